@@ -1,0 +1,63 @@
+// The working precision of the reference path.
+//
+// The reference path is written once, as templates over a scalar type T, and instantiated with
+// `long double` and with Boost.Multiprecision binary floats (expression templates off, which is
+// what Eigen and `auto` need). Tolerances derive from numeric_limits<T>, never from double.
+#pragma once
+
+#include <Eigen/Dense>
+#include <boost/math/constants/constants.hpp>
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace rcac {
+
+/// 50 decimal digits (168-bit significand), the project's reference precision.
+using mp50 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>,
+                                           boost::multiprecision::et_off>;
+/// 100 decimal digits, used to certify the digits of mp50 results.
+using mp100 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<100>,
+                                            boost::multiprecision::et_off>;
+
+template <class T> using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T> using Mat3 = Eigen::Matrix<T, 3, 3>;
+template <class T> using VecX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+template <class T> using MatX = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
+
+template <class T> T pi() { return boost::math::constants::pi<T>(); }
+
+/// Degrees to radians in the working precision (the input in degrees is exact, the conversion is not).
+template <class T> T deg_to_rad(const T& deg) { return deg * pi<T>() / T(180); }
+template <class T> T rad_to_deg(const T& rad) { return rad * T(180) / pi<T>(); }
+
+template <class T> T epsilon() { return std::numeric_limits<T>::epsilon(); }
+
+/// Decimal digits needed to round-trip T (max_digits10).
+template <class T> int round_trip_digits() { return std::numeric_limits<T>::max_digits10; }
+
+template <class T> std::string precision_name();
+template <> inline std::string precision_name<double>() { return "double"; }
+template <> inline std::string precision_name<long double>() { return "long-double"; }
+template <> inline std::string precision_name<mp50>() { return "mp50"; }
+template <> inline std::string precision_name<mp100>() { return "mp100"; }
+
+/// True when every entry is finite.
+template <class Derived> bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  using std::isfinite;
+  using boost::multiprecision::isfinite;
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!isfinite(m(i, j))) return false;
+  return true;
+}
+
+/// Convert an Eigen matrix of doubles (scenario inputs) exactly into T.
+template <class T, class Derived> auto exact_cast(const Eigen::MatrixBase<Derived>& m) {
+  return m.template cast<T>().eval();
+}
+
+}  // namespace rcac
