@@ -1,0 +1,486 @@
+// Scenario files (docs/SCENARIO_FORMAT.md): complete and bit-exact round trips, strict reading
+// (every bad input is an InputError naming its field), --set overrides, and no crash on any input.
+#include "rcac/common/scenario_json.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <string>
+
+namespace {
+
+using json = nlohmann::json;
+using rcac::InputError;
+using rcac::Scenario;
+
+// The InputError thrown by f, or fails the test.
+template <class F> InputError error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
+    return InputError("<other>", e.what());
+  }
+  ADD_FAILURE() << "expected InputError, nothing was thrown";
+  return InputError("<none>", "");
+}
+
+std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+std::filesystem::path temp_dir() {
+  auto dir = std::filesystem::temp_directory_path() /
+             ("rcac_test_scenario_json_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(ScenarioJson, EveryBuiltinRoundTripsThroughJsonText) {
+  for (const auto& name : rcac::builtin_scenario_names()) {
+    SCOPED_TRACE(name);
+    const Scenario s = rcac::builtin_scenario(name);
+    const json j = rcac::scenario_to_json(s);
+    const Scenario back = rcac::scenario_from_json_text(j.dump(2));
+    EXPECT_EQ(rcac::scenario_to_json(back).dump(), j.dump());
+    // A few fields directly, so the dump comparison is not the only witness.
+    EXPECT_EQ(back.name, s.name);
+    EXPECT_EQ(back.plant, s.plant);
+    EXPECT_EQ(back.J_B_kgm2, s.J_B_kgm2);
+    EXPECT_EQ(back.wheels.size(), s.wheels.size());
+    EXPECT_EQ(back.command_rate.size(), s.command_rate.size());
+    EXPECT_EQ(back.command_attitude.angle_deg, s.command_attitude.angle_deg);
+    EXPECT_EQ(back.duration_s, s.duration_s);
+    EXPECT_EQ(back.noise_seed, s.noise_seed);
+  }
+}
+
+TEST(ScenarioJson, TheJsonHasExactlyTheDocumentedKeys) {
+  const json j = rcac::scenario_to_json(rcac::builtin_scenario("nominal"));
+  std::set<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.insert(it.key());
+  const std::set<std::string> expected = {
+      "name", "description", "plant", "J_B_kgm2", "inertia_rotation", "wheels", "face_angle_deg", "misalignment",
+      "disturbance_torque_Nm", "initial_attitude", "initial_omega_rad_s", "initial_gimbal_deg", "command_attitude",
+      "command_rate", "omega_noise_std_rad_s", "noise_seed", "sample_time_s", "n_c", "eta_z", "eta_u", "eta_theta",
+      "k_w", "a", "H", "duration_s", "omega_divergence_bound_rad_s", "integrator_tolerance", "options"};
+  EXPECT_EQ(keys, expected);
+  EXPECT_TRUE(j["H"].is_null());
+  EXPECT_EQ(j["wheels"][0].size(), 5u);
+  EXPECT_EQ(j["options"].size(), 5u);
+  EXPECT_EQ(j["options"]["covariance_update"], "symmetric");
+}
+
+// Each mutation changes one member; the JSON must see it and carry it back. Together they cover
+// every member of Scenario, so a member forgotten by scenario_to_json fails here.
+TEST(ScenarioJson, EveryMemberIsWrittenAndReadBack) {
+  const std::vector<std::pair<std::string, std::function<void(Scenario&)>>> mutations = {
+      {"name", [](Scenario& s) { s.name = "other"; }},
+      {"description", [](Scenario& s) { s.description = "d\u00e9j\u00e0 \"quoted\""; }},
+      {"J_B_kgm2", [](Scenario& s) { s.J_B_kgm2(0, 1) = s.J_B_kgm2(1, 0) = 0.5; }},
+      {"inertia_rotation.axis", [](Scenario& s) { s.inertia_rotation.axis = {0, 0, 1}; }},
+      {"inertia_rotation.angle_deg", [](Scenario& s) { s.inertia_rotation.angle_deg = 30; }},
+      {"wheels.alpha", [](Scenario& s) { s.wheels[1].alpha_kgm2 = 0.021; }},
+      {"wheels.beta", [](Scenario& s) { s.wheels[2].beta_kgm2 = 0.013; }},
+      {"wheels.mass", [](Scenario& s) { s.wheels[3].mass_kg = 0.002; }},
+      {"wheels.spin", [](Scenario& s) { s.wheels[0].spin_rad_s = 500; }},
+      {"wheels.position", [](Scenario& s) { s.wheels[0].position_m = {0.01, 0.02, 0.03}; }},
+      {"face_angle_deg", [](Scenario& s) { s.face_angle_deg = 50; }},
+      {"misalignment", [](Scenario& s) { s.misalignment = {{0, 1, 0}, 5}; }},
+      {"disturbance_torque_Nm", [](Scenario& s) { s.disturbance_torque_Nm = {1e-3, 0, 0}; }},
+      {"initial_attitude", [](Scenario& s) { s.initial_attitude = {{0, 1, 0}, 12.5}; }},
+      {"initial_omega_rad_s", [](Scenario& s) { s.initial_omega_rad_s = {0.01, 0, -0.02}; }},
+      {"initial_gimbal_deg", [](Scenario& s) { s.initial_gimbal_deg = {1, 2, 3, 4}; }},
+      {"command_attitude", [](Scenario& s) { s.command_attitude = {{0, 0, 1}, 33}; }},
+      {"command_rate", [](Scenario& s) { s.command_rate = {{1.0, 2.0, {0, 0, 0.1}}}; }},
+      {"omega_noise_std_rad_s", [](Scenario& s) { s.omega_noise_std_rad_s = 0.05; }},
+      {"noise_seed", [](Scenario& s) { s.noise_seed = 18446744073709551615ull; }},
+      {"sample_time_s", [](Scenario& s) { s.sample_time_s = 0.05; }},
+      {"n_c", [](Scenario& s) { s.n_c = 3; }},
+      {"eta_z", [](Scenario& s) { s.eta_z = 2; }},
+      {"eta_u", [](Scenario& s) { s.eta_u = 0.5; }},
+      {"eta_theta", [](Scenario& s) { s.eta_theta = 0.1; }},
+      {"k_w", [](Scenario& s) { s.k_w = 0; }},
+      {"a", [](Scenario& s) { s.a = {1, 2, 4}; }},
+      {"H", [](Scenario& s) { s.H_override = rcac::target_model_H(s); }},
+      {"duration_s", [](Scenario& s) { s.duration_s = 20; }},
+      {"omega_divergence_bound_rad_s", [](Scenario& s) { s.omega_divergence_bound_rad_s = 5; }},
+      {"integrator_tolerance", [](Scenario& s) { s.integrator_tolerance = 1e-12; }},
+      {"plant", [](Scenario& s) {
+         s.plant = rcac::PlantKind::Thrusters;
+         s.wheels.clear();
+         s.initial_gimbal_deg.clear();
+       }},
+      {"covariance_update", [](Scenario& s) { s.options.covariance_update = rcac::CovarianceUpdate::Joseph; }},
+      {"control_term", [](Scenario& s) { s.options.control_term = rcac::ControlTerm::Unfiltered; }},
+      {"theta_for_control", [](Scenario& s) { s.options.theta_for_control = rcac::ThetaForControl::Updated; }},
+      {"adapt_during_wait", [](Scenario& s) { s.options.adapt_during_wait = false; }},
+      {"thruster_h_sign", [](Scenario& s) { s.options.thruster_h_sign = rcac::ThrusterHSign::Printed; }},
+  };
+  const std::string base = rcac::scenario_to_json(rcac::builtin_scenario("nominal")).dump();
+  for (const auto& [what, mutate] : mutations) {
+    SCOPED_TRACE(what);
+    Scenario s = rcac::builtin_scenario("nominal");
+    mutate(s);
+    rcac::validate(s);
+    const std::string dumped = rcac::scenario_to_json(s).dump();
+    EXPECT_NE(dumped, base);
+    const Scenario back = rcac::scenario_from_json_text(dumped);
+    EXPECT_EQ(rcac::scenario_to_json(back).dump(), dumped);
+  }
+}
+
+// nlohmann writes doubles in shortest round-trip form; check that parse(dump(x)) is x bit for bit,
+// including subnormals, -0 and integral values (written "10.0", read back as a float).
+RC_GTEST_PROP(ScenarioJson, DoublesRoundTripBitForBit, (std::uint64_t pattern)) {
+  double x;
+  std::memcpy(&x, &pattern, sizeof x);
+  RC_PRE(std::isfinite(x));
+  const json back = json::parse(json(x).dump());
+  RC_ASSERT(back.is_number_float());
+  RC_ASSERT(bits(back.get<double>()) == bits(x));
+}
+
+TEST(ScenarioJson, SpecialDoublesRoundTripThroughAScenario) {
+  for (double x : {0.1, 1.0 / 3.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 10.0, 0.30000000000000004}) {
+    SCOPED_TRACE(x);
+    Scenario s = rcac::builtin_scenario("nominal");
+    s.eta_theta = x;  // any positive finite value is valid here
+    s.initial_omega_rad_s = {-0.0, x, -x};
+    const Scenario back = rcac::scenario_from_json_text(rcac::scenario_to_json(s).dump());
+    EXPECT_EQ(bits(back.eta_theta), bits(x));
+    EXPECT_EQ(bits(back.initial_omega_rad_s(0)), bits(-0.0));
+    EXPECT_EQ(bits(back.initial_omega_rad_s(2)), bits(-x));
+  }
+}
+
+TEST(ScenarioJson, AFileGivesOnlyWhatItChangesOnTopOfItsBase) {
+  const Scenario s = rcac::scenario_from_json_text(
+      R"({"base": "slew", "duration_s": 20, "wheels": [{"spin_rad_s": 500}, {}, {}, {}],
+          "options": {"covariance_update": "joseph"}})");
+  const Scenario slew = rcac::builtin_scenario("slew");
+  EXPECT_EQ(s.name, "slew");
+  EXPECT_EQ(s.duration_s, 20);
+  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);
+  EXPECT_EQ(s.wheels[0].position_m, slew.wheels[0].position_m);  // the rest of wheel 0 kept
+  EXPECT_EQ(s.wheels[1].position_m, slew.wheels[1].position_m);
+  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Joseph);
+  EXPECT_EQ(s.options.control_term, slew.options.control_term);
+  ASSERT_EQ(s.command_rate.size(), 1u);
+  EXPECT_EQ(s.command_rate[0].omega_rad_s, slew.command_rate[0].omega_rad_s);
+  // No base: nominal.
+  EXPECT_EQ(rcac::scenario_from_json(json::object()).name, "nominal");
+  // Integral floats are accepted for integers, and integers for doubles.
+  const Scenario t = rcac::scenario_from_json(json::parse(R"({"n_c": 3.0, "k_w": 0, "sample_time_s": 1})"));
+  EXPECT_EQ(t.n_c, 3);
+  EXPECT_EQ(t.k_w, 0);
+  EXPECT_EQ(t.sample_time_s, 1.0);
+}
+
+struct BadCase {
+  std::string json_text;
+  std::string field;
+  std::string reason_contains;
+};
+
+TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
+  const std::vector<BadCase> cases = {
+      // structure and unknown keys
+      {R"([1, 2])", "scenario", "expected a JSON object"},
+      {R"({"duraton_s": 5})", "duraton_s", "unknown key (did you mean \"duration_s\"?)"},
+      {R"({"wheels": [{}, {}, {"alfa_kgm2": 1}, {}]})", "wheels[2].alfa_kgm2", "unknown key"},
+      {R"({"options": {"covariance": "literal"}})", "options.covariance", "unknown key"},
+      {R"({"initial_attitude": {"axis": [1, 0, 0], "angle_rad": 1}})", "initial_attitude.angle_rad", "unknown key"},
+      {R"({"zzzzzzzzzzzzzz": 1})", "zzzzzzzzzzzzzz", "known keys here"},
+      // types
+      {R"({"duration_s": "50"})", "duration_s", "expected a number"},
+      {R"({"duration_s": true})", "duration_s", "expected a number"},
+      {R"({"eta_z": "nan"})", "eta_z", "expected a number"},
+      {R"({"a": [1, 2]})", "a", "expected an array of 3 numbers"},
+      {R"({"a": 1})", "a", "expected an array of 3 numbers"},
+      {R"({"a": [1, 2, "x"]})", "a[2]", "expected a number"},
+      {R"({"J_B_kgm2": [[10, 0, 0], [0, 9, 0]]})", "J_B_kgm2", "3x3 matrix"},
+      {R"({"J_B_kgm2": [[10, 0, 0], [0, 9, 0], [0, 0, null]]})", "J_B_kgm2[2][2]", "expected a number"},
+      {R"({"wheels": {"alpha_kgm2": 1}})", "wheels", "expected an array of objects"},
+      {R"({"wheels": [1, 2, 3, 4]})", "wheels[0]", "expected a JSON object"},
+      {R"({"initial_gimbal_deg": [0, 0, "0", 0]})", "initial_gimbal_deg[2]", "expected a number"},
+      {R"({"description": 5})", "description", "expected a string"},
+      {R"({"options": {"adapt_during_wait": 1}})", "options.adapt_during_wait", "expected true or false"},
+      {R"({"options": 3})", "options", "expected a JSON object"},
+      {R"({"H": [[1, 2], [3]]})", "H", "all the same length"},
+      {R"({"H": "none"})", "H", "expected null or a matrix"},
+      // non-finite numbers
+      {R"({"duration_s": 1e999})", "duration_s", "finite"},
+      {R"({"a": [1, 2, -1e999]})", "a[2]", "finite"},
+      {R"({"wheels": [{}, {"mass_kg": 1e400}, {}, {}]})", "wheels[1].mass_kg", "finite"},
+      {R"({"J_B_kgm2": [[10, 0, 0], [0, 1e999, 0], [0, 0, 5]]})", "J_B_kgm2[1][1]", "finite"},
+      // enums list what is allowed
+      {R"({"options": {"covariance_update": "josef"}})", "options.covariance_update", "literal, symmetric, joseph"},
+      {R"({"options": {"control_term": 1}})", "options.control_term", "filtered, unfiltered"},
+      {R"({"options": {"theta_for_control": "new"}})", "options.theta_for_control", "printed, updated"},
+      {R"({"options": {"thruster_h_sign": "+"}})", "options.thruster_h_sign", "corrected, printed"},
+      {R"({"plant": "wheels"})", "plant", "cmg, thrusters"},
+      // integers
+      {R"({"n_c": 2.5})", "n_c", "expected an integer"},
+      {R"({"n_c": "2"})", "n_c", "expected an integer"},
+      {R"({"n_c": 1e10})", "n_c", "expected an integer"},
+      {R"({"n_c": 0})", "n_c", "[1, 50]"},
+      {R"({"n_c": 51})", "n_c", "[1, 50]"},
+      {R"({"k_w": -1})", "k_w", ">= 0"},
+      {R"({"k_w": 0.5})", "k_w", "expected an integer"},
+      {R"({"noise_seed": -1})", "noise_seed", "expected an integer in [0, 18446744073709551615]"},
+      {R"({"noise_seed": 1.5})", "noise_seed", "expected an integer"},
+      {R"({"noise_seed": 18446744073709551616})", "noise_seed", "expected an integer"},
+      // physics, via validate()
+      {R"({"J_B_kgm2": [[-10, 0, 0], [0, -9, 0], [0, 0, -5]]})", "J_B_kgm2", "not positive definite"},
+      {R"({"J_B_kgm2": [[10, 11, 0], [11, 10, 0], [0, 0, 5]]})", "J_B_kgm2", "not positive definite"},
+      {R"({"J_B_kgm2": [[10, 0, 0], [0, 1, 0], [0, 0, 1]]})", "J_B_kgm2", "triangle inequality"},
+      {R"({"J_B_kgm2": [[10, 1, 0], [0, 9, 0], [0, 0, 5]]})", "J_B_kgm2", "not symmetric"},
+      {R"({"J_B_kgm2": [[0, 0, 0], [0, 0, 0], [0, 0, 0]]})", "J_B_kgm2", "zero"},
+      {R"({"a": [1, 1, 3]})", "a", "distinct"},
+      {R"({"a": [0, 1, 2]})", "a", "positive"},
+      {R"({"a": [-1, 1, 2]})", "a", "positive"},
+      {R"({"initial_attitude": {"axis": [0, 0, 0]}})", "initial_attitude.axis", "non-zero"},
+      {R"({"command_attitude": {"axis": [0, 0, 0], "angle_deg": 10}})", "command_attitude.axis", "non-zero"},
+      {R"({"sample_time_s": 0})", "sample_time_s", "> 0"},
+      {R"({"sample_time_s": -0.1})", "sample_time_s", "> 0"},
+      {R"({"duration_s": 50.05})", "duration_s", "whole number of samples"},
+      {R"({"duration_s": 0})", "duration_s", "> 0"},
+      {R"({"command_rate": [{"t_start_s": 0.5, "t_end_s": 1.25, "omega_rad_s": [0, 0, 0]}]})",
+       "command_rate[0].t_end_s", "whole number of samples"},
+      {R"({"command_rate": [{"t_start_s": 1, "t_end_s": 0.5}]})", "command_rate[0].t_end_s", "after t_start_s"},
+      {R"({"wheels": [{}, {}, {}]})", "wheels", "exactly 4 wheels"},
+      {R"({"wheels": [{}, {"alpha_kgm2": 0.05}, {}, {}]})", "wheels[1].alpha_kgm2", "alpha <= 2 beta"},
+      {R"({"wheels": [{}, {}, {"spin_rad_s": 0}, {}]})", "wheels[2].spin_rad_s", "> 0"},
+      {R"({"initial_gimbal_deg": [0, 0, 0]})", "initial_gimbal_deg", "one angle per wheel"},
+      {R"({"eta_theta": 0})", "eta_theta", "> 0"},
+      {R"({"eta_z": 0, "eta_u": 0})", "eta_u", "eta_z + eta_u"},
+      {R"({"H": [[1, 2, 3, 4]]})", "H", "7 x l_u"},
+      {R"({"omega_noise_std_rad_s": -1})", "omega_noise_std_rad_s", ">= 0"},
+      {R"({"integrator_tolerance": 1})", "integrator_tolerance", "[0, 1)"},
+      {R"({"plant": "thrusters"})", "wheels", "must be empty"},
+      {R"({"plant": "thrusters", "wheels": []})", "initial_gimbal_deg", "must be empty"},
+      {R"({"base": "thrusters", "plant": "cmg"})", "wheels", "exactly 4 wheels"},
+      // base
+      {R"({"base": "nominl"})", "base", "unknown built-in scenario"},
+      {R"({"base": 5})", "base", "expected a string"},
+      // text level
+      {R"({"duration_s": 5,})", "scenario", "invalid JSON at byte 18"},
+      {R"({"duration_s": 5, "duration_s": 6})", "duration_s", "duplicate key"},
+      {R"({"wheels": [{}, {"mass_kg": 1, "mass_kg": 2}]})", "wheels[1].mass_kg", "duplicate key"},
+      {"", "scenario", "invalid JSON at byte"},
+      {"{\"name\": \"a\xff\"}", "scenario", "invalid JSON"},
+  };
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.json_text);
+    const InputError e = error_of([&] { rcac::scenario_from_json_text(c.json_text); });
+    EXPECT_EQ(e.field(), c.field) << e.what();
+    EXPECT_NE(e.reason().find(c.reason_contains), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos);
+  }
+}
+
+TEST(ScenarioJson, NonFiniteValuesBuiltInCodeAreRejected) {
+  json j = json::object();
+  j["eta_z"] = std::nan("");
+  EXPECT_EQ(error_of([&] { rcac::scenario_from_json(j); }).field(), "eta_z");
+  j = json::object();
+  j["a"] = json::array({1.0, INFINITY, 3.0});
+  EXPECT_EQ(error_of([&] { rcac::scenario_from_json(j); }).field(), "a[1]");
+}
+
+TEST(ScenarioJson, LoadScenarioReadsBuiltinsAndFiles) {
+  EXPECT_EQ(rcac::scenario_to_json(rcac::load_scenario("gimbal-lock")).dump(),
+            rcac::scenario_to_json(rcac::builtin_scenario("gimbal-lock")).dump());
+
+  const auto dir = temp_dir();
+  const std::string path = (dir / "short.json").string();
+  std::ofstream(path) << R"({"base": "passthrough", "name": "short", "duration_s": 10})";
+  const Scenario s = rcac::load_scenario(path);
+  EXPECT_EQ(s.name, "short");
+  EXPECT_EQ(s.duration_s, 10);
+  EXPECT_EQ(s.J_B_kgm2, rcac::builtin_scenario("passthrough").J_B_kgm2);
+
+  const std::string bad = (dir / "bad.json").string();
+  std::ofstream(bad) << "{\"duration_s\": 10\n";
+  InputError e = error_of([&] { rcac::load_scenario(bad); });
+  EXPECT_EQ(e.field(), "scenario");
+  EXPECT_NE(e.reason().find("invalid JSON at byte"), std::string::npos) << e.what();
+
+  e = error_of([&] { rcac::load_scenario((dir / "missing.json").string()); });
+  EXPECT_EQ(e.field(), "scenario");
+  EXPECT_NE(e.reason().find("cannot read " + (dir / "missing.json").string() + ": No such file"), std::string::npos)
+      << e.what();
+  EXPECT_NE(e.reason().find("not a built-in scenario"), std::string::npos) << e.what();
+
+  // A directory opens but cannot be read (root can read any file, so this is the unreadable case
+  // that holds for every user).
+  e = error_of([&] { rcac::load_scenario(dir.string()); });
+  EXPECT_EQ(e.field(), "scenario");
+  EXPECT_NE(e.reason().find("cannot read " + dir.string() + ": Is a directory"), std::string::npos) << e.what();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioJson, OverridesSetOneKeyEach) {
+  Scenario s = rcac::builtin_scenario("nominal");
+  rcac::apply_override(s, "duration_s=20");
+  EXPECT_EQ(s.duration_s, 20);
+  rcac::apply_override(s, "options.covariance_update=literal");
+  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Literal);
+  rcac::apply_override(s, "options.adapt_during_wait=false");
+  EXPECT_FALSE(s.options.adapt_during_wait);
+  rcac::apply_override(s, "a=[1,2,4]");
+  EXPECT_EQ(s.a, Eigen::Vector3d(1, 2, 4));
+  rcac::apply_override(s, "a[2]=5");
+  EXPECT_EQ(s.a, Eigen::Vector3d(1, 2, 5));
+  rcac::apply_override(s, "wheels[0].spin_rad_s=500");
+  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);
+  EXPECT_EQ(s.wheels[1].spin_rad_s, 600);
+  rcac::apply_override(s, "J_B_kgm2=[[10,0,0],[0,9,0],[0,0,5]]");
+  EXPECT_EQ(s.J_B_kgm2(1, 1), 9);
+  rcac::apply_override(s, "J_B_kgm2[0][0]=12");
+  EXPECT_EQ(s.J_B_kgm2(0, 0), 12);
+  rcac::apply_override(s, "name=my run");  // not JSON: taken as a string
+  EXPECT_EQ(s.name, "my run");
+  rcac::apply_override(s, "description=\"5\"");
+  EXPECT_EQ(s.description, "5");
+  rcac::apply_override(s, "noise_seed=18446744073709551615");
+  EXPECT_EQ(s.noise_seed, 18446744073709551615ull);
+  rcac::apply_override(s, "initial_attitude.angle_deg=0.1");
+  EXPECT_EQ(s.initial_attitude.angle_deg, 0.1);
+  rcac::apply_override(s, "command_rate[0]={\"t_start_s\":1,\"t_end_s\":2,\"omega_rad_s\":[0,0,0.1]}");  // appends
+  ASSERT_EQ(s.command_rate.size(), 1u);
+  EXPECT_EQ(s.command_rate[0].t_end_s, 2);
+  Eigen::MatrixXd H = rcac::target_model_H(s);
+  H(6, 0) = 0.25;
+  rcac::apply_override(s, "H=" + json(std::vector<std::vector<double>>{
+                                     {0, 1, 0, -1}, {-1, 0, 1, 0}, {1, 1, 1, 1}, {0, 1, 0, -1}, {-1, 0, 1, 0},
+                                     {1, 1, 1, 1}, {0.25, 0, 0, 0}}).dump());
+  ASSERT_TRUE(s.H_override.has_value());
+  EXPECT_EQ(*s.H_override, H);
+  rcac::apply_override(s, "H[6][0]=0.5");
+  EXPECT_EQ((*s.H_override)(6, 0), 0.5);
+  rcac::apply_override(s, "H=null");
+  EXPECT_FALSE(s.H_override.has_value());
+}
+
+TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
+  const Scenario original = rcac::builtin_scenario("nominal");
+  const std::string before = rcac::scenario_to_json(original).dump();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"duration_s", "--set"},
+      {"=5", "--set"},
+      {"duraton_s=5", "duraton_s"},
+      {"wheels[0].alfa_kgm2=1", "wheels[0].alfa_kgm2"},
+      {"wheels[7].mass_kg=1", "wheels[7]"},
+      {"wheels[x].mass_kg=1", "wheels[x].mass_kg"},
+      {"options.covariance_update=josef", "options.covariance_update"},
+      {"duration_s=abc", "duration_s"},
+      {"duration_s=1e999", "duration_s"},
+      {"a=[1,2,1e999]", "a[2]"},
+      {"a=[1,1,3]", "a"},
+      {"H[0][0]=1", "H"},
+      {"H=[[1,2,3],[4,5,6],[7,8,9]]", "H"},
+      {"n_c=0", "n_c"},
+      {"sample_time_s=0.3", "duration_s"},  // 50 s is not a whole number of 0.3 s samples
+      {"plant=thrusters", "wheels"},
+      {"options.covariance_update.x=1", "options.covariance_update.x"},
+      {"base=slew", "base"},
+      {"name=\xff", "name"},  // not JSON, and not UTF-8 either
+  };
+  for (const auto& [kv, field] : cases) {
+    SCOPED_TRACE(kv);
+    Scenario s = original;
+    const InputError e = error_of([&] { rcac::apply_override(s, kv); });
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_EQ(rcac::scenario_to_json(s).dump(), before);
+  }
+}
+
+TEST(ScenarioJson, OverridesThatAreOnlyValidTogetherCanBeAppliedTogether) {
+  Scenario s = rcac::builtin_scenario("nominal");
+  rcac::apply_overrides(s, {"sample_time_s=0.3", "duration_s=51"});
+  EXPECT_EQ(s.sample_time_s, 0.3);
+  EXPECT_EQ(s.duration_s, 51);
+  rcac::apply_overrides(s, {"plant=thrusters", "wheels=[]", "initial_gimbal_deg=[]"});
+  EXPECT_EQ(s.plant, rcac::PlantKind::Thrusters);
+  EXPECT_EQ(rcac::control_dim(s), 3);
+}
+
+// Arbitrary damage to a valid scenario file: the reader either accepts it or throws InputError,
+// never anything else (and never crashes).
+RC_GTEST_PROP(ScenarioJson, NoTextCrashesTheReader, ()) {
+  std::string text = rcac::scenario_to_json(rcac::builtin_scenario("slew")).dump();
+  const int edits = *rc::gen::inRange(1, 6);
+  static const std::string alphabet = "{}[]\":,.-+eE0123456789 truefalsn\\x\xff";
+  for (int i = 0; i < edits; ++i) {
+    const size_t pos = *rc::gen::inRange<size_t>(0, text.size());
+    const char c = alphabet[*rc::gen::inRange<size_t>(0, alphabet.size())];
+    switch (*rc::gen::inRange(0, 3)) {
+      case 0: text[pos] = c; break;
+      case 1: text.erase(pos, 1); break;
+      default: text.insert(pos, 1, c); break;
+    }
+  }
+  try {
+    rcac::scenario_from_json_text(text);
+  } catch (const InputError&) {
+  }
+}
+
+json random_json(int depth) {
+  switch (*rc::gen::inRange(0, depth > 0 ? 9 : 7)) {
+    case 0: return nullptr;
+    case 1: return *rc::gen::arbitrary<bool>();
+    case 2: return *rc::gen::arbitrary<int>();
+    case 3: return *rc::gen::element(-1e308, 1e-320, 0.5, 3.0, 1e20, -0.0, 18446744073709551615.0);
+    case 4: return *rc::gen::element<std::string>("", "nan", "literal", "cmg", "1", "\xc3\xa9");
+    case 5: return *rc::gen::arbitrary<std::uint64_t>();
+    case 6: return *rc::gen::arbitrary<std::int64_t>();
+    case 7: {
+      json a = json::array();
+      const int n = *rc::gen::inRange(0, 8);
+      for (int i = 0; i < n; ++i) a.push_back(random_json(depth - 1));
+      return a;
+    }
+    default: {
+      json o = json::object();
+      const int n = *rc::gen::inRange(0, 4);
+      for (int i = 0; i < n; ++i)
+        o[*rc::gen::element<std::string>("axis", "angle_deg", "alpha_kgm2", "x", "t_end_s")] = random_json(depth - 1);
+      return o;
+    }
+  }
+}
+
+// Any JSON value at any key of a complete scenario: accepted or an InputError.
+RC_GTEST_PROP(ScenarioJson, NoValueAtAnyKeyCrashesTheReader, ()) {
+  json j = rcac::scenario_to_json(rcac::builtin_scenario("nominal"));
+  std::vector<std::string> keys;
+  for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
+  const std::string key = *rc::gen::elementOf(keys);
+  j[key] = random_json(2);
+  try {
+    const Scenario s = rcac::scenario_from_json(j);
+    // Whatever was accepted writes back to the same JSON (the reader lost nothing).
+    const std::string dumped = rcac::scenario_to_json(s).dump();
+    RC_ASSERT(rcac::scenario_to_json(rcac::scenario_from_json_text(dumped)).dump() == dumped);
+  } catch (const InputError&) {
+  }
+}
+
+}  // namespace
