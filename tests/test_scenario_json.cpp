@@ -393,6 +393,7 @@ TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
       {"duration_s=1e999", "duration_s"},
       {"a=[1,2,1e999]", "a[2]"},
       {"a=[1,1,3]", "a"},
+      {"a=[1,2,3", "a"},  // a JSON syntax error, not the string "[1,2,3"
       {"H[0][0]=1", "H"},
       {"H=[[1,2,3],[4,5,6],[7,8,9]]", "H"},
       {"n_c=0", "n_c"},
@@ -409,6 +410,21 @@ TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
     EXPECT_EQ(e.field(), field) << e.what();
     EXPECT_EQ(rcac::scenario_to_json(s).dump(), before);
   }
+}
+
+TEST(ScenarioJson, AnObjectGivenToSetMergesWithTheCurrentValues) {
+  Scenario s = rcac::scenario_from_json_text(R"({"wheels": [{"spin_rad_s": 500}, {}, {}, {}]})");
+  rcac::apply_override(s, "wheels[0]={\"mass_kg\":0.002}");
+  EXPECT_EQ(s.wheels[0].mass_kg, 0.002);
+  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);  // from the current scenario, not from nominal
+  rcac::apply_override(s, "options={\"control_term\":\"unfiltered\"}");
+  EXPECT_EQ(s.options.control_term, rcac::ControlTerm::Unfiltered);
+  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Symmetric);
+  // The same through scenario_from_json_onto, and "base" still overrides the start.
+  const Scenario t = rcac::scenario_from_json_onto(json::parse(R"({"wheels": [{}, {}, {}, {}]})"), &s);
+  EXPECT_EQ(t.wheels[0].spin_rad_s, 500);
+  const Scenario u = rcac::scenario_from_json_onto(json::parse(R"({"base": "nominal"})"), &s);
+  EXPECT_EQ(u.wheels[0].spin_rad_s, 600);
 }
 
 TEST(ScenarioJson, OverridesThatAreOnlyValidTogetherCanBeAppliedTogether) {

@@ -247,15 +247,20 @@ void read_options(const json& j, const std::string& path, ErrataOptions& o) {
         }}});
 }
 
-Scenario read_scenario(const json& j) {
+// The keys of j applied to a starting scenario: builtin_scenario(j["base"]) if given, else
+// *start if given (for --set, so that partial objects merge with the current values), else nominal.
+Scenario read_scenario(const json& j, const Scenario* start) {
   if (!j.is_object()) fail("scenario", "expected a JSON object");
-  std::string base = "nominal";
-  if (j.contains("base")) base = string_value(j["base"], "base");
   Scenario s;
-  try {
-    s = builtin_scenario(base);
-  } catch (const InputError& e) {
-    fail("base", e.reason());
+  if (start && !j.contains("base")) {
+    s = *start;
+  } else {
+    const std::string base = j.contains("base") ? string_value(j["base"], "base") : "nominal";
+    try {
+      s = builtin_scenario(base);
+    } catch (const InputError& e) {
+      fail("base", e.reason());
+    }
   }
   using P = const std::string&;
   using V = const json&;
@@ -473,9 +478,11 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   return j;
 }
 
-Scenario scenario_from_json(const nlohmann::json& j) {
+Scenario scenario_from_json(const nlohmann::json& j) { return scenario_from_json_onto(j, nullptr); }
+
+Scenario scenario_from_json_onto(const nlohmann::json& j, const Scenario* start) {
   try {
-    return read_scenario(j);
+    return read_scenario(j, start);
   } catch (const InputError&) {
     throw;
   } catch (const json::exception& e) {
@@ -516,8 +523,12 @@ void apply_overrides(Scenario& s, const std::vector<std::string>& key_eq_values)
     json value;
     try {
       value = parse_tracked(text, key);
-    } catch (const SyntaxError&) {
-      value = text;  // not JSON: a bare word such as literal is the string "literal"
+    } catch (const SyntaxError& e) {
+      // Not JSON: a bare word such as literal is the string "literal". Text that was meant as an
+      // array, object or quoted string gets the syntax error instead.
+      const std::string t = trim(text);
+      if (!t.empty() && (t[0] == '[' || t[0] == '{' || t[0] == '"')) fail(key, e.message);
+      value = text;
     } catch (const InputError& e) {
       // Inside the value (e.g. "a=[1,2,1e999]"): prefix the key's path.
       const std::string& f = e.field();
@@ -525,7 +536,7 @@ void apply_overrides(Scenario& s, const std::vector<std::string>& key_eq_values)
     }
     set_path(j, key, std::move(value));
   }
-  s = scenario_from_json(j);
+  s = scenario_from_json_onto(j, &s);
 }
 
 void apply_override(Scenario& s, const std::string& key_eq_value) { apply_overrides(s, {key_eq_value}); }

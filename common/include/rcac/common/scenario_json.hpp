@@ -22,6 +22,10 @@ nlohmann::json scenario_to_json(const Scenario& s);
 /// Strict reader: builtin_scenario(j["base"]) (default "nominal"), then every key of j; then validate().
 Scenario scenario_from_json(const nlohmann::json& j);
 
+/// As scenario_from_json, but without a "base" key the keys are applied to *start (when not null)
+/// instead of nominal: list elements and objects given in part keep start's other values.
+Scenario scenario_from_json_onto(const nlohmann::json& j, const Scenario* start);
+
 /// Parses JSON text (rejecting duplicate keys) and reads it with scenario_from_json.
 /// Malformed text → InputError("scenario", "invalid JSON at byte N: ...").
 Scenario scenario_from_json_text(const std::string& text);
@@ -31,7 +35,9 @@ Scenario load_scenario(const std::string& name_or_path);
 
 /// One `--set KEY=VALUE`: KEY a dotted path as in the JSON ("wheels[0].spin_rad_s",
 /// "options.covariance_update", "J_B_kgm2[0][1]"), VALUE parsed as JSON, or taken as a JSON string if
-/// it does not parse. The result is read back with scenario_from_json, so all checks apply.
+/// it does not parse. An object or a list of objects given as VALUE merges with the current values
+/// (e.g. wheels[0]={"mass_kg":0.002} changes only the mass). The result is read back with
+/// scenario_from_json_onto, so all checks apply.
 void apply_override(Scenario& s, const std::string& key_eq_value);
 
 /// Several `--set`s applied together and validated once, so that changes which are only valid
