@@ -1,6 +1,7 @@
 // Scenario files (docs/SCENARIO_FORMAT.md): complete and bit-exact round trips, strict reading
 // (every bad input is an InputError naming its field), --set overrides, and no crash on any input.
 #include "rcac/common/scenario_json.hpp"
+#include "rcac/common/trace.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -435,6 +436,35 @@ TEST(ScenarioJson, OverridesThatAreOnlyValidTogetherCanBeAppliedTogether) {
   rcac::apply_overrides(s, {"plant=thrusters", "wheels=[]", "initial_gimbal_deg=[]"});
   EXPECT_EQ(s.plant, rcac::PlantKind::Thrusters);
   EXPECT_EQ(rcac::control_dim(s), 3);
+}
+
+std::string docs_file(const std::string& name) {
+  // __FILE__ is the absolute source path under CMake: tests/.. is the source tree.
+  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "docs" / name).string();
+}
+
+TEST(ScenarioJson, TheDocumentedExampleReadsAndEveryKeyIsDocumented) {
+  const std::string doc = rcac::read_text_file(docs_file("SCENARIO_FORMAT.md"), "doc");
+  const size_t begin = doc.find("```json\n");
+  ASSERT_NE(begin, std::string::npos);
+  const size_t end = doc.find("```", begin + 8);
+  const Scenario ex = rcac::scenario_from_json_text(doc.substr(begin + 8, end - begin - 8));
+  EXPECT_EQ(ex.name, "slew-short-joseph");
+  EXPECT_EQ(ex.duration_s, 20);
+  EXPECT_EQ(ex.options.covariance_update, rcac::CovarianceUpdate::Joseph);
+
+  const json j = rcac::scenario_to_json(rcac::builtin_scenario("slew"));
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    EXPECT_NE(doc.find("| `" + it.key() + "` |"), std::string::npos) << it.key();
+    const json& v = it.value();
+    const json* obj = v.is_object() ? &v : (v.is_array() && !v.empty() && v[0].is_object() ? &v[0] : nullptr);
+    if (!obj || it.key().find("rotation") != std::string::npos || it.key().find("attitude") != std::string::npos ||
+        it.key() == "misalignment")
+      continue;  // rotations are documented once as {"axis", "angle_deg"}
+    const std::string prefix = it.key() + (v.is_array() ? "[i]." : ".");
+    for (auto k = obj->begin(); k != obj->end(); ++k)
+      EXPECT_NE(doc.find("| `" + prefix + k.key() + "` |"), std::string::npos) << prefix + k.key();
+  }
 }
 
 // Arbitrary damage to a valid scenario file: the reader either accepts it or throws InputError,
