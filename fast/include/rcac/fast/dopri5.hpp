@@ -95,9 +95,12 @@ template <int N> class Dopri5 {
       double err = 0;
       for (int i = 0; i < N; ++i) {
         const double sc = opt_.atol + opt_.rtol * std::max(std::abs(x(i)), std::abs(x_new_(i)));
-        err = std::max(err, std::abs(err_vec_(i)) / sc);
+        const double ri = std::abs(err_vec_(i)) / sc;
+        if (!(ri <= err)) err = ri;  // written so that a NaN propagates (std::max would drop it)
       }
-      if (!std::isfinite(err)) err = std::numeric_limits<double>::infinity();  // NaN: reject, shrink
+      // A non-finite stage or estimate (overflow, NaN) rejects the step and shrinks h, so a
+      // blow-up ends in the step-size underflow or step budget error, never in a NaN "solution".
+      if (!std::isfinite(err) || !x_new_.allFinite()) err = std::numeric_limits<double>::infinity();
       double fac = err > 0 ? 0.9 * std::pow(err, -0.2) : 5.0;
       fac = std::min(5.0, std::max(0.2, fac));
       if (err <= 1) {

@@ -78,8 +78,8 @@ template <class T> class StructuredRls {
   template <class A, class B, class C>
   void update(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z) {
     const T W = eta_z_ + eta_u_;
-    c_.noalias() = -(H_ * u_prev);  // c = z − u_f, u_f = H u_{k−1} (A.34)
-    c_ += z;
+    c_.noalias() = H_ * u_prev;  // u_f = H u_{k−1} (A.34)
+    c_ = z - c_;                 // c = z − u_f (elementwise: no temporary)
     d_.noalias() = Ur_.transpose() * c_;
     for (int j = 0; j < rank_; ++j) {
       const T w = W * sigma_(j) * sigma_(j);             // weight of row j

@@ -1,0 +1,659 @@
+// Fast path (fast/) against the reference path: plant, performance variable, command frame, RCAC
+// updates (dense and structured), integrator, closed loop.
+//
+// Tolerances, and why:
+//  * single evaluations (plant, z): 1e-13 relative to the magnitude of the terms — a few hundred
+//    ulps of double for expressions of a few dozen operations, rearranged but mathematically equal;
+//  * fast dense RCAC step vs reference<double>: the same operations in the same order, so agreement
+//    to the last bits (16 ε relative, for kernel-level differences in summation order);
+//  * structured vs dense RLS: 1000 ε κ(P), the bound of proofs_checks/structured_rls_check;
+//  * closed loop vs reference<long double>: the fast integrator's local error is ≤ rtol per
+//    interval and the settling loop does not amplify it exponentially, so after N intervals the
+//    trajectories agree to N · rtol (rad, rad/s, rotation-matrix entries).
+#include <gtest/gtest.h>
+
+#include "rcac/common/metrics.hpp"
+#include "rcac/common/noise.hpp"
+#include "rcac/fast/closed_loop.hpp"
+#include "rcac/fast/dopri5.hpp"
+#include "rcac/fast/performance.hpp"
+#include "rcac/fast/plant.hpp"
+#include "rcac/fast/rcac.hpp"
+#include "rcac/fast/structured_rls.hpp"
+#include "rcac/reference/closed_loop.hpp"
+#include "rcac/reference/performance.hpp"
+#include "rcac/reference/plant.hpp"
+#include "rcac/reference/rcac.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+// Count calls to malloc (operator new and Eigen's allocator both go through it) to check that the
+// closed loop allocates nothing per sample. glibc only: the interposed malloc forwards to glibc's.
+extern "C" void* __libc_malloc(size_t);
+static long g_malloc_calls = 0;
+extern "C" void* malloc(size_t n) {
+  ++g_malloc_calls;
+  return __libc_malloc(n);
+}
+#define RCAC_COUNT_MALLOC 1
+#endif
+
+namespace {
+
+using namespace rcac;
+using LD = long double;
+using fast::Mat3;
+using fast::Vec3;
+using fast::Vec4;
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// Deterministic, portable random numbers for test inputs.
+struct Rng {
+  NoiseStream s{12345};
+  double uniform(double lo, double hi) { return lo + (hi - lo) * s.next_uniform(); }
+  double normal() { return s.next_gaussian(); }
+  Vec3 vec3(double scale) { return Vec3(normal(), normal(), normal()) * scale; }
+  Mat3 rotation() { return reference::rodrigues(uniform(-M_PI, M_PI), Vec3(vec3(1))); }
+};
+
+template <class A, class B> double max_abs_diff(const A& a, const B& b) {
+  return (a.template cast<double>() - b.template cast<double>()).cwiseAbs().maxCoeff();
+}
+
+std::vector<Scenario> plant_scenarios() {
+  std::vector<Scenario> v = {builtin_scenario("nominal"), builtin_scenario("misalignment"),
+                             builtin_scenario("rotated-inertia"), builtin_scenario("passthrough")};
+  Scenario odd = builtin_scenario("nominal");  // non-nominal wheels and face angle, a disturbance
+  odd.face_angle_deg = 61.5;
+  odd.wheels[2].alpha_kgm2 = 0.021;
+  odd.wheels[1].beta_kgm2 = 0.0125;
+  odd.wheels[3].mass_kg = 0.25;
+  odd.wheels[0].spin_rad_s = 450;
+  odd.disturbance_torque_Nm = Vec3(1e-3, -2e-3, 5e-4);
+  v.push_back(odd);
+  return v;
+}
+
+// ---------------------------------------------------------------- plant (A.9–A.15)
+
+TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
+  Rng rng;
+  for (const Scenario& sc : plant_scenarios()) {
+    const fast::CmgPlant fp = fast::make_cmg_plant(sc);
+    const auto rl = reference::make_cmg_plant<LD>(sc);
+    const auto rd = reference::make_cmg_plant<double>(sc);
+    for (int trial = 0; trial < 200; ++trial) {
+      Vec4 theta, u;
+      for (int i = 0; i < 4; ++i) theta(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
+      const Vec3 omega = rng.vec3(trial % 2 ? 1.0 : 0.05);
+      const Mat3 R = rng.rotation();
+      fast::CmgMatrices fm;
+      fast::cmg_matrices(fp, theta, omega, fm);
+      const auto ml = reference::cmg_matrices<LD>(rl, theta.cast<LD>(), omega.cast<LD>());
+      const auto md = reference::cmg_matrices<double>(rd, theta, omega);
+      const double sJ = ml.J.cast<double>().norm(), sB = ml.B_cmg.cast<double>().norm();
+      EXPECT_LE(max_abs_diff(fm.J, ml.J), 1e-13 * sJ) << sc.name;
+      EXPECT_LE(max_abs_diff(fm.B1, ml.B1), 1e-13 * ml.B1.cast<double>().norm()) << sc.name;
+      EXPECT_LE(max_abs_diff(fm.B2, ml.B2), 1e-13 * sB) << sc.name;
+      EXPECT_LE(max_abs_diff(fm.B_cmg, ml.B_cmg), 1e-13 * sB) << sc.name;
+      EXPECT_LE(max_abs_diff(fm.B_cmg, md.B_cmg), 1e-13 * sB) << sc.name;
+      EXPECT_LE(max_abs_diff(fm.wheel_momentum, ml.wheel_momentum), 1e-13 * ml.wheel_momentum.cast<double>().norm());
+      for (int i = 0; i < 4; ++i)
+        EXPECT_LE(max_abs_diff(fast::gimbal_orientation(fp, i, theta(i)), ml.O[i]), 1e-15);
+      // (A.B21) B₁ does not depend on θ or ω.
+      EXPECT_EQ(fm.B1, fp.B1);
+
+      // ω̇ (A.11) and the full right-hand side, scaled by the size of the terms of (A.11).
+      const Vec3 wd_ref = reference::cmg_omega_dot<LD>(rl, ml, omega.cast<LD>(), u.cast<LD>()).cast<double>();
+      const double terms = (omega.norm() * (sJ * omega.norm() + fm.wheel_momentum.norm()) + sB * u.norm()) /
+                           Eigen::SelfAdjointEigenSolver<Mat3>(fm.J).eigenvalues()(0);
+      EXPECT_LE((fast::cmg_omega_dot(fp, fm, omega, u) - wd_ref).cwiseAbs().maxCoeff(), 1e-13 * terms) << sc.name;
+      fast::CmgState x, xd;
+      Eigen::Map<Mat3>(x.data()) = R;
+      x.segment<3>(9) = omega;
+      x.tail<4>() = theta;
+      fast::cmg_rhs(fp, x, u, xd);
+      const auto xd_ref = reference::cmg_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
+      EXPECT_LE(max_abs_diff(xd.head<9>(), xd_ref.head(9)), 1e-13 * omega.norm()) << sc.name;
+      EXPECT_LE((xd.segment<3>(9) - xd_ref.segment(9, 3).cast<double>()).cwiseAbs().maxCoeff(), 1e-13 * terms);
+      EXPECT_EQ(Vec4(xd.tail<4>()), u);
+    }
+  }
+}
+
+TEST(FastPlant, ThrusterRhsMatchesReference) {
+  Rng rng;
+  Scenario sc = builtin_scenario("thrusters");
+  sc.inertia_rotation = {Vec3(1, 1, 1), 30};
+  sc.disturbance_torque_Nm = Vec3(1e-3, 0, -1e-3);
+  const fast::ThrusterPlant fp = fast::make_thruster_plant(sc);
+  const auto rl = reference::make_thruster_plant<LD>(sc);
+  for (int trial = 0; trial < 200; ++trial) {
+    fast::ThrusterState x, xd;
+    Eigen::Map<Mat3>(x.data()) = rng.rotation();
+    const Vec3 omega = rng.vec3(0.5), u = rng.vec3(1);
+    x.segment<3>(9) = omega;
+    fast::thruster_rhs(fp, x, u, xd);
+    const auto ref = reference::thruster_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
+    const double terms = (10 * omega.squaredNorm() + u.norm() + 2e-3) / 5.0;  // |J| ω² + |τ|, over λ_min(J)
+    EXPECT_LE(max_abs_diff(xd.head<9>(), ref.head(9)), 1e-13 * omega.norm());
+    EXPECT_LE(max_abs_diff(xd.tail<3>(), ref.tail(3)), 1e-13 * terms);
+  }
+}
+
+// (A.C2) J̇ = Σ u_i O_i (e₂^× J_i − J_i e₂^×) O_iᵀ, checked by differentiating the fast J along θ̇ = u.
+TEST(FastPlant, InertiaRateMatchesAC2) {
+  Rng rng;
+  const Scenario sc = builtin_scenario("nominal");
+  const fast::CmgPlant fp = fast::make_cmg_plant(sc);
+  const auto rl = reference::make_cmg_plant<LD>(sc);
+  for (int trial = 0; trial < 20; ++trial) {
+    Vec4 theta, u;
+    for (int i = 0; i < 4; ++i) theta(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
+    const double h = 1e-5;
+    fast::CmgMatrices mp, mm;
+    fast::cmg_matrices(fp, theta + h * u, Vec3::Zero(), mp);
+    fast::cmg_matrices(fp, theta - h * u, Vec3::Zero(), mm);
+    const Mat3 Jdot_fd = (mp.J - mm.J) / (2 * h);
+    const auto ml = reference::cmg_matrices<LD>(rl, theta.cast<LD>(), Eigen::Matrix<LD, 3, 1>::Zero());
+    const Mat3 Jdot = reference::inertia_rate<LD>(rl, ml, u.cast<LD>()).cast<double>();
+    // Central difference: truncation h² |J'''| ~ 1e-10 · 0.02, rounding ε |J| / h ~ 2e-11 · 10.
+    EXPECT_LE((Jdot_fd - Jdot).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+// ---------------------------------------------------------------- performance (A.18–A.23, A.36)
+
+TEST(FastPerformance, ZAndEigenangleMatchReference) {
+  Rng rng;
+  const Vec3 a(1, 2, 3);
+  for (int trial = 0; trial < 500; ++trial) {
+    const Mat3 RB = rng.rotation(), RC = rng.rotation();
+    const Vec3 w = rng.vec3(0.3), wC = rng.vec3(0.2);
+    const fast::Vec7 z = fast::performance_z(RB, w, RC, wC, a);
+    const auto ref = reference::performance<LD>(RB.cast<LD>(), w.cast<LD>(), RC.cast<LD>(), wC.cast<LD>(), a.cast<LD>());
+    EXPECT_LE(max_abs_diff(z, ref.z), 1e-13 * 6);  // |S|, |s| ≤ Σ a_i = 6
+    const Mat3 Rt = RC.transpose() * RB;
+    const double phi_ref = double(rad_to_deg(reference::eigenangle_rad<LD>(Rt.cast<LD>())));
+    EXPECT_LE(std::abs(fast::eigenangle_deg(Rt) - phi_ref), 1e-13 * 180);
+  }
+  // Near 0 and π the atan2 form keeps its relative accuracy.
+  for (double ang : {1e-9, 1e-6, M_PI - 1e-6}) {
+    const Mat3 R = reference::rodrigues(ang, Vec3(1, 2, 3));
+    const double ref = double(rad_to_deg(reference::eigenangle_rad<LD>(R.cast<LD>())));
+    EXPECT_LE(std::abs(fast::eigenangle_deg(R) - ref), 1e-12 * ref) << ang;
+  }
+}
+
+TEST(FastPerformance, CommandScheduleIsReferenceCommandBitForBit) {
+  Scenario sc = builtin_scenario("slew");
+  sc.command_rate.push_back(RateSegment{20.0, 23.5, Vec3(-0.05, 0.02, 0.1)});
+  const fast::CommandSchedule cmd(sc);
+  for (int k = 0; k <= sample_intervals(sc); ++k) {
+    const auto ref = reference::command_at_sample<double>(sc, k);
+    const fast::Command c = cmd.at(k);
+    ASSERT_EQ(c.R_C, ref.R_C) << k;
+    ASSERT_EQ(c.omega_C, ref.omega_C) << k;
+  }
+}
+
+// ---------------------------------------------------------------- RCAC updates (A.24–A.31)
+
+reference::RcacConfig<double> to_reference(const fast::RcacConfig& c) {
+  reference::RcacConfig<double> r;
+  r.l_u = c.l_u;
+  r.l_z = c.l_z;
+  r.n_c = c.n_c;
+  r.eta_z = c.eta_z;
+  r.eta_u = c.eta_u;
+  r.eta_theta = c.eta_theta;
+  r.k_w = c.k_w;
+  r.H = c.H;
+  r.options = c.options;
+  return r;
+}
+
+TEST(FastRcac, DenseStepEqualsReferenceDoubleForEveryForm) {
+  Rng rng;
+  for (auto form : {CovarianceUpdate::Literal, CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
+    for (auto term : {ControlTerm::Filtered, ControlTerm::Unfiltered})
+      for (const char* name : {"nominal", "thrusters"}) {
+        Scenario sc = builtin_scenario(name);
+        sc.options.covariance_update = form;
+        sc.options.control_term = term;
+        sc.eta_u = 0.5;  // unequal weights, so the two control terms differ
+        const fast::RcacConfig fc = fast::make_rcac_config(sc);
+        const auto rc = to_reference(fc);
+        const int n = fc.theta_dim(), p = fc.phi_dim();
+        // An arbitrary SPD P (an `eval` request may carry any), arbitrary Θ.
+        Eigen::MatrixXd A(n, n);
+        for (int j = 0; j < n; ++j)
+          for (int i = 0; i < n; ++i) A(i, j) = rng.normal();
+        Eigen::MatrixXd P = A * A.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
+        Eigen::VectorXd theta(n), phi_prev(p), phi(p), u_prev(fc.l_u), z(fc.l_z);
+        for (auto* v : {&theta, &phi_prev, &phi, &u_prev, &z})
+          for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = rng.normal();
+        Eigen::VectorXd th_f = theta, th_r = theta;
+        Eigen::MatrixXd P_f = P, P_r = P;
+        fast::DenseRcacUpdate upd(fc);
+        upd.update(th_f, P_f, phi_prev, u_prev, z, phi);
+        reference::rcac_update<double>(rc, th_r, P_r, phi_prev, u_prev, z, phi);
+        const double tol_th = 16 * kEps * th_r.cwiseAbs().maxCoeff(), tol_P = 16 * kEps * P_r.cwiseAbs().maxCoeff();
+        EXPECT_LE((th_f - th_r).cwiseAbs().maxCoeff(), tol_th) << to_string(form) << " " << to_string(term) << " " << name;
+        EXPECT_LE((P_f - P_r).cwiseAbs().maxCoeff(), tol_P) << to_string(form) << " " << to_string(term) << " " << name;
+        EXPECT_NE(th_f, theta);  // it did update
+      }
+}
+
+// A-3 × A-4: fast::rcac_step (the eval component) and fast::Controller (dense and structured)
+// follow reference::rcac_step / RcacController<double> on the same z sequence.
+TEST(FastRcac, ControllerFollowsReferenceSemanticsForA3AndA4) {
+  for (auto tfc : {ThetaForControl::Printed, ThetaForControl::Updated})
+    for (bool adapt : {true, false}) {
+      Scenario sc = builtin_scenario("nominal");
+      sc.options.theta_for_control = tfc;
+      sc.options.adapt_during_wait = adapt;
+      const fast::RcacConfig fc = fast::make_rcac_config(sc);
+      reference::RcacController<double> ref(to_reference(fc));
+      fast::Controller dense(fc, false), structured(fc, true);
+      ASSERT_FALSE(dense.structured());
+      ASSERT_TRUE(structured.structured());
+      Rng rng;
+      double max_du_dense = 0, max_du_struct = 0, max_u = 0;
+      for (int k = 0; k < 120; ++k) {
+        fast::Vec7 z;
+        for (int i = 0; i < 7; ++i) z(i) = (i < 3 ? 0.1 : 1.0) * rng.normal() * std::exp(-k / 60.0);
+        // The eval component, from the reference controller's state before the step.
+        const auto& st = ref.state();
+        const Eigen::VectorXd phi = reference::regressor(ref.config(), st);
+        const fast::RcacStepResult ev = fast::rcac_step(fc, k, st.theta, st.P, st.phi_prev, st.u.front(), z, phi);
+        const auto ev_ref = reference::rcac_step<double>(ref.config(), k, st.theta, st.P, st.phi_prev, st.u.front(), z, phi);
+        ASSERT_LE((ev.u - ev_ref.u).cwiseAbs().maxCoeff(), 16 * kEps * (1 + ev_ref.u.cwiseAbs().maxCoeff())) << k;
+        ASSERT_LE((ev.theta_next - ev_ref.theta_next).cwiseAbs().maxCoeff(),
+                  16 * kEps * (1e-300 + ev_ref.theta_next.cwiseAbs().maxCoeff())) << k;
+        if (!reference::updates_at(ref.config(), k)) ASSERT_EQ(ev.theta_next, st.theta) << k;
+
+        const Eigen::VectorXd u_ref = ref.step(k, z);
+        fast::SmallVec ud, us;
+        dense.step(k, z, ud);
+        structured.step(k, z, us);
+        if (k < fc.k_w) {
+          ASSERT_TRUE(ud.isZero(0.0) && us.isZero(0.0)) << k;  // (A.24)
+        }
+        max_u = std::max(max_u, u_ref.cwiseAbs().maxCoeff());
+        max_du_dense = std::max(max_du_dense, (Eigen::VectorXd(ud) - u_ref).cwiseAbs().maxCoeff());
+        max_du_struct = std::max(max_du_struct, (Eigen::VectorXd(us) - u_ref).cwiseAbs().maxCoeff());
+      }
+      ASSERT_GT(max_u, 0.01);
+      // The dense controller repeats the reference arithmetic; the structured one agrees to its
+      // rounding bound ε κ(P) (κ ≲ 1e6 here, see the structured test below).
+      EXPECT_LE(max_du_dense, 1e-12 * max_u) << to_string(tfc) << " adapt " << adapt;
+      EXPECT_LE(max_du_struct, 1000 * kEps * 1e6 * max_u) << to_string(tfc) << " adapt " << adapt;
+      EXPECT_LE((dense.theta() - ref.state().theta).cwiseAbs().maxCoeff(),
+                1e-12 * ref.state().theta.cwiseAbs().maxCoeff());
+    }
+}
+
+TEST(FastRcac, StructuredEqualsDenseAndKeepsItsStructure) {
+  for (auto form : {CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
+    for (const char* name : {"nominal", "thrusters"}) {
+      Scenario sc = builtin_scenario(name);
+      sc.options.covariance_update = form;
+      sc.eta_z = 1.5;
+      sc.eta_u = 0.5;
+      const fast::RcacConfig fc = fast::make_rcac_config(sc);
+      fast::Controller dense(fc, false), structured(fc, true);
+      Rng rng;
+      for (int k = 0; k < 200; ++k) {
+        fast::Vec7 z;
+        for (int i = 0; i < 7; ++i) z(i) = (i < 3 ? 0.1 : 1.0) * rng.normal();
+        fast::SmallVec u1, u2;
+        dense.step(k, z, u1);
+        structured.step(k, z, u2);
+      }
+      const Eigen::MatrixXd Pd = dense.P(), Ps = structured.P();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Pd, Eigen::EigenvaluesOnly);
+      const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
+      ASSERT_GT(kappa, 10.0);  // the data did shape P
+      const double bound = 1000 * kEps * kappa;
+      EXPECT_LE((Ps - Pd).cwiseAbs().maxCoeff(), bound * Pd.cwiseAbs().maxCoeff()) << name << " " << to_string(form);
+      EXPECT_LE((structured.theta() - dense.theta()).cwiseAbs().maxCoeff(),
+                bound * dense.theta().cwiseAbs().maxCoeff()) << name << " " << to_string(form);
+      EXPECT_EQ(Ps, Ps.transpose());  // exactly symmetric
+    }
+  // The (A.35) H has rank 3: the row of M' along its null direction never changes, and each P_j
+  // stays exactly symmetric.
+  const fast::RcacConfig fc = fast::make_rcac_config(builtin_scenario("nominal"));
+  fast::StructuredRls<double> s(fc.H, fc.phi_dim(), 1, 1, 0.01, CovarianceUpdate::Symmetric);
+  ASSERT_EQ(s.rank(), 3);
+  EXPECT_NEAR(s.sigma()(0), 2 * std::sqrt(2.0), 8 * kEps);
+  EXPECT_NEAR(s.sigma()(1), 2, 8 * kEps);
+  EXPECT_NEAR(s.sigma()(2), 2, 8 * kEps);
+  EXPECT_LE((fc.H * s.V().col(3)).norm(), 8 * kEps);
+  Rng rng;
+  Eigen::VectorXd phi(fc.phi_dim()), u(4), z(7);
+  for (int k = 0; k < 50; ++k) {
+    for (auto* v : {&phi, &u, &z})
+      for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = rng.normal();
+    s.update(phi, u, z);
+  }
+  EXPECT_TRUE(s.rotated_gains().row(3).isZero(0.0));
+  EXPECT_FALSE(s.rotated_gains().row(0).isZero(0.0));
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(s.P_block(j), s.P_block(j).transpose());
+}
+
+// ---------------------------------------------------------------- integrator
+
+TEST(FastDopri5, ConvergesToExactSolutionAndLandsOnTheBoundary) {
+  // ẋ = A x, A skew plus damping (a rotation-like linear system): x(t) = exp(A t) x0.
+  using S = Eigen::Matrix<double, 12, 1>;
+  Eigen::Matrix<double, 12, 12> A = Eigen::Matrix<double, 12, 12>::Zero();
+  for (int i = 0; i < 6; ++i) {
+    A(2 * i, 2 * i + 1) = 1.0 + i;
+    A(2 * i + 1, 2 * i) = -(1.0 + i);
+    A(2 * i, 2 * i) = A(2 * i + 1, 2 * i + 1) = -0.1 * i;
+  }
+  S x0 = S::Ones();
+  const double dt = 0.1;
+  const int intervals = 20;
+  S exact = x0;
+  {  // exact flow of each 2×2 block: e^{−a t} [[cos bt, sin bt], [−sin bt, cos bt]]
+    const double t = dt * intervals;
+    for (int i = 0; i < 6; ++i) {
+      const double a = 0.1 * i, b = 1.0 + i, c = std::cos(b * t) * std::exp(-a * t), s = std::sin(b * t) * std::exp(-a * t);
+      exact(2 * i) = c * x0(2 * i) + s * x0(2 * i + 1);
+      exact(2 * i + 1) = -s * x0(2 * i) + c * x0(2 * i + 1);
+    }
+  }
+  double previous_error = 1;
+  for (double tol : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    fast::Dopri5<12> ig({tol, tol, 100000});
+    S x = x0;
+    for (int k = 0; k < intervals; ++k) ig.integrate([&](const S& y, S& yd) { yd = A * y; }, x, dt);
+    const double err = (x - exact).cwiseAbs().maxCoeff();
+    // Local errors ≤ tol per step, 5th-order propagation: global error within a small multiple
+    // of tol times the number of steps.
+    EXPECT_LE(err, 10 * tol * ig.stats().accepted_steps) << tol;
+    EXPECT_LT(err, previous_error) << tol;
+    previous_error = err;
+  }
+  // Clamping: constant ẋ = 1 from 0 for 7 intervals of 0.1 lands on 0.1 k as a sum of dt's.
+  using S1 = Eigen::Matrix<double, 1, 1>;
+  fast::Dopri5<1> ig1;
+  S1 y = S1::Zero();
+  double t = 0;
+  for (int k = 0; k < 7; ++k) {
+    ig1.integrate([](const S1&, S1& yd) { yd(0) = 1; }, y, 0.1);
+    t += 0.1;
+    EXPECT_NEAR(y(0), t, 4 * kEps * t);
+  }
+}
+
+TEST(FastDopri5, GuardThrowsInsteadOfHanging) {
+  using S1 = Eigen::Matrix<double, 1, 1>;
+  // ẏ = y², y(0) = 1 blows up at t = 1: an interval across it must throw.
+  fast::Dopri5<1> ig({1e-10, 1e-12, 100000});
+  S1 y = S1::Ones();
+  EXPECT_THROW(ig.integrate([](const S1& v, S1& vd) { vd(0) = v(0) * v(0); }, y, 2.0), std::runtime_error);
+  // A step budget of 3 is spent at once by a tight tolerance.
+  fast::Dopri5<1> ig2({1e-12, 1e-14, 3});
+  S1 w = S1::Ones();
+  EXPECT_THROW(ig2.integrate([](const S1& v, S1& vd) { vd(0) = std::cos(50 * v(0)); }, w, 1.0), std::runtime_error);
+  EXPECT_THROW(fast::Dopri5<1>({0, 0, 10}), std::invalid_argument);
+}
+
+// (A.B25) with u̇ = 0 and τ_dist = 0, R_B (J ω + Σ α ν O e₁ − B₁ u) is constant in each interval:
+// a physics check of fast RHS and integrator together.
+TEST(FastDopri5, InertialMomentumIsConservedOverAnInterval) {
+  const Scenario sc = builtin_scenario("nominal");
+  const fast::CmgPlant p = fast::make_cmg_plant(sc);
+  Rng rng;
+  const auto momentum = [&](const fast::CmgState& x, const Vec4& u) {
+    fast::CmgMatrices m;
+    fast::cmg_matrices(p, x.tail<4>(), x.segment<3>(9), m);
+    return Vec3(fast::state_R(x) * (m.J * x.segment<3>(9) + m.wheel_momentum - m.B1 * u));
+  };
+  fast::Dopri5<16> ig;
+  for (int trial = 0; trial < 10; ++trial) {
+    fast::CmgState x;
+    Eigen::Map<Mat3>(x.data()) = rng.rotation();
+    x.segment<3>(9) = rng.vec3(0.1);
+    for (int i = 0; i < 4; ++i) x(12 + i) = rng.uniform(-M_PI, M_PI);
+    const Vec4 u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec3 h0 = momentum(x, u);
+    ig.integrate([&](const fast::CmgState& y, fast::CmgState& yd) { fast::cmg_rhs(p, y, u, yd); }, x, 0.1);
+    // |h| ~ 24 N·m·s; local errors ≤ 1e-10 relative over ~10 steps.
+    EXPECT_LE((momentum(x, u) - h0).norm(), 1e-8 * h0.norm());
+  }
+}
+
+// ---------------------------------------------------------------- closed loop
+
+struct Trace {
+  std::vector<double> t, phi;
+};
+Trace trace_of(const fast::FastRunResult& r) {
+  Trace tr;
+  for (const auto& s : r.samples) tr.t.push_back(s.t_s), tr.phi.push_back(s.phi_eig_deg);
+  return tr;
+}
+
+// Fast vs reference<long double> sample by sample, to N · rtol.
+void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
+  reference::RunSettings<LD> rs;
+  rs.max_intervals = max_intervals;
+  const auto ref = reference::simulate<LD>(sc, rs);
+  fast::FastSettings fs;
+  fs.max_intervals = max_intervals;
+  const auto f = fast::simulate(sc, fs);
+  ASSERT_FALSE(ref.diverged);
+  ASSERT_FALSE(f.diverged) << f.divergence_reason;
+  ASSERT_EQ(f.samples.size(), ref.samples.size());
+  const double bound = double(ref.samples.size()) * f.rtol;
+  double dR = 0, dw = 0, du = 0, dphi = 0;
+  for (size_t i = 0; i < f.samples.size(); ++i) {
+    const auto& a = f.samples[i];
+    const auto& b = ref.samples[i];
+    ASSERT_EQ(a.k, b.k);
+    ASSERT_EQ(a.t_s, double(b.t_s));
+    dR = std::max(dR, max_abs_diff(a.R_B, b.R_B));
+    dw = std::max(dw, max_abs_diff(a.omega_rad_s, b.omega_rad_s));
+    du = std::max(du, max_abs_diff(Eigen::VectorXd(a.u), b.u));
+    dphi = std::max(dphi, std::abs(a.phi_eig_deg - double(b.phi_eig_deg)) * M_PI / 180);
+    if (sc.plant == PlantKind::Cmg) {
+      ASSERT_LE(max_abs_diff(Eigen::VectorXd(a.theta_rad), b.theta_rad), bound);
+      ASSERT_LE(std::abs(a.min_singular_value - double(b.min_singular_value)), 20 * bound) << i;  // |∂σ/∂x| ≲ 20 N·m·s
+    } else {
+      ASSERT_TRUE(std::isnan(a.min_singular_value));
+      ASSERT_EQ(a.theta_rad.size(), 0);
+    }
+  }
+  EXPECT_LE(dR, bound) << sc.name;
+  EXPECT_LE(dw, bound) << sc.name;
+  EXPECT_LE(du, bound) << sc.name;
+  EXPECT_LE(dphi, bound) << sc.name;
+  // Same settling time to the sample whenever the run settles.
+  const Trace tf = trace_of(f);
+  std::vector<double> tr, pr;
+  for (const auto& s : ref.samples) tr.push_back(double(s.t_s)), pr.push_back(double(s.phi_eig_deg));
+  EXPECT_EQ(settling_time_s(tf.t, tf.phi), settling_time_s(tr, pr)) << sc.name;
+}
+
+TEST(FastClosedLoop, NominalSettlesAtTheReferenceSettlingTime) {
+  const Scenario sc = builtin_scenario("nominal");
+  const auto f = fast::simulate(sc);
+  ASSERT_FALSE(f.diverged);
+  EXPECT_EQ(f.rcac_update, "structured-svd/symmetric/filtered");
+  EXPECT_EQ(f.samples.size(), 501u);
+  const Trace tr = trace_of(f);
+  const auto settled = settling_time_s(tr.t, tr.phi);
+  ASSERT_TRUE(settled.has_value());
+  EXPECT_NEAR(*settled, 21.6, 1e-9);  // the reference long-double value (checked below as well)
+  EXPECT_LT(final_error_deg(tr.t, tr.phi), kSettlingThresholdDeg);
+  EXPECT_EQ(f.rtol, 1e-10);
+  EXPECT_EQ(f.atol, 1e-12);
+  expect_agrees_with_reference(sc, -1);
+}
+
+TEST(FastClosedLoop, SlewAgreesWithReference) { expect_agrees_with_reference(builtin_scenario("slew"), -1); }
+
+// The gimbal-lock start is a singular configuration (σ_min(B_CMG) ≈ 1e-15): the escape from it is
+// driven by rounding-level differences that grow about e-fold every 6 s, so only the first 60 s
+// are comparable between precisions (and the settling time is precision-dependent; see report).
+TEST(FastClosedLoop, GimbalLockFirst60sAgreesWithReference) {
+  const Scenario sc = builtin_scenario("gimbal-lock");
+  expect_agrees_with_reference(sc, 600);
+  fast::FastSettings fs;
+  fs.max_intervals = 600;
+  const auto f = fast::simulate(sc, fs);
+  EXPECT_LT(f.samples.front().min_singular_value, 1e-12);
+}
+
+TEST(FastClosedLoop, ThrustersSettleAndAgreeWithReference) {
+  const Scenario sc = builtin_scenario("thrusters");
+  const auto f = fast::simulate(sc);
+  ASSERT_FALSE(f.diverged) << f.divergence_reason;
+  const Trace tr = trace_of(f);
+  const auto settled = settling_time_s(tr.t, tr.phi);
+  ASSERT_TRUE(settled.has_value());
+  EXPECT_LT(*settled, 100.0);
+  EXPECT_LT(final_error_deg(tr.t, tr.phi), 1e-3);
+  expect_agrees_with_reference(sc, 600);
+}
+
+TEST(FastClosedLoop, LiteralCovarianceRunsThroughTheDenseLiteralUpdate) {
+  Scenario sc = builtin_scenario("nominal");
+  sc.options.covariance_update = CovarianceUpdate::Literal;
+  const auto lit = fast::simulate(sc);
+  EXPECT_EQ(lit.rcac_update, "dense/literal/filtered");
+  sc.options.covariance_update = CovarianceUpdate::Symmetric;
+  fast::FastSettings dense_only;
+  dense_only.allow_structured = false;
+  const auto sym = fast::simulate(sc, dense_only);
+  EXPECT_EQ(sym.rcac_update, "dense/symmetric/filtered");
+  // A-1's mechanism: nothing keeps the literal P symmetric; the symmetric form is symmetric exactly.
+  const double asym_lit = (lit.P_final - lit.P_final.transpose()).cwiseAbs().maxCoeff();
+  EXPECT_GT(asym_lit, 0.0);
+  EXPECT_EQ(sym.P_final, sym.P_final.transpose());
+  ASSERT_EQ(lit.samples.size(), sym.samples.size());
+}
+
+TEST(FastClosedLoop, StructuredAndDenseClosedLoopsAgree) {
+  const Scenario sc = builtin_scenario("nominal");
+  fast::FastSettings dense_only;
+  dense_only.allow_structured = false;
+  const auto d = fast::simulate(sc, dense_only);
+  const auto s = fast::simulate(sc);
+  ASSERT_EQ(d.samples.size(), s.samples.size());
+  const double bound = double(s.samples.size()) * s.rtol;
+  double dR = 0, du = 0;
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    dR = std::max(dR, max_abs_diff(s.samples[i].R_B, d.samples[i].R_B));
+    du = std::max(du, max_abs_diff(Eigen::VectorXd(s.samples[i].u), Eigen::VectorXd(d.samples[i].u)));
+  }
+  EXPECT_LE(dR, bound);
+  EXPECT_LE(du, bound);
+}
+
+TEST(FastClosedLoop, NoiseIsTheReferenceStream) {
+  const Scenario sc = builtin_scenario("angle-sweep");
+  fast::FastSettings fs;
+  fs.max_intervals = 30;
+  const auto f = fast::simulate(sc, fs);
+  NoiseStream n(sc.noise_seed);
+  for (const auto& s : f.samples)
+    for (int i = 0; i < 3; ++i)
+      ASSERT_EQ(s.omega_meas_rad_s(i), s.omega_rad_s(i) + sc.omega_noise_std_rad_s * n.next_gaussian());
+  // Without noise nothing is drawn and ω is measured exactly.
+  const auto g = fast::simulate(builtin_scenario("nominal"), fs);
+  for (const auto& s : g.samples) ASSERT_EQ(s.omega_meas_rad_s, s.omega_rad_s);
+}
+
+TEST(FastClosedLoop, SampleSemanticsProgressAndSnapshots) {
+  const Scenario sc = builtin_scenario("nominal");
+  fast::FastSettings fs;
+  fs.max_intervals = 40;
+  fs.theta_snapshot_steps = {3, 40};
+  std::vector<std::pair<int, int>> calls;
+  fs.progress = [&](int k, int N) { calls.emplace_back(k, N); };
+  const auto f = fast::simulate(sc, fs);
+  ASSERT_EQ(f.samples.size(), 41u);  // k = 0..N inclusive
+  ASSERT_EQ(calls.size(), 41u);
+  for (int k = 0; k <= 40; ++k) {
+    EXPECT_EQ(calls[k], std::make_pair(k, 40));
+    EXPECT_EQ(f.samples[k].k, k);
+    EXPECT_DOUBLE_EQ(f.samples[k].t_s, 0.1 * k);
+    if (k < sc.k_w) EXPECT_TRUE(f.samples[k].u.isZero(0.0));
+  }
+  EXPECT_FALSE(f.samples[40].u.isZero(0.0));  // u_N is computed (and not integrated)
+  ASSERT_EQ(f.theta_snapshots.size(), 2u);
+  EXPECT_EQ(f.theta_snapshots.at(40), f.theta_final);
+  EXPECT_NE(f.theta_snapshots.at(3), f.theta_final);
+  EXPECT_GT(f.integrator.accepted_steps, 40);
+}
+
+TEST(FastClosedLoop, DivergenceIsReportedAndTheTraceKept) {
+  Scenario sc = builtin_scenario("nominal");
+  sc.omega_divergence_bound_rad_s = 0.05;
+  const auto f = fast::simulate(sc);
+  ASSERT_TRUE(f.diverged);
+  EXPECT_NE(f.divergence_reason.find("omega_divergence_bound_rad_s"), std::string::npos) << f.divergence_reason;
+  ASSERT_GT(f.samples.size(), 5u);
+  EXPECT_LT(f.samples.size(), 501u);
+  EXPECT_LE(f.samples.back().omega_rad_s.norm(), 0.05);  // the state that exceeded it is not sampled
+
+  fast::FastSettings tight;
+  tight.rtol = tight.atol = 1e-14;
+  tight.max_steps_per_interval = 2;
+  const auto g = fast::simulate(builtin_scenario("nominal"), tight);
+  ASSERT_TRUE(g.diverged);
+  EXPECT_NE(g.divergence_reason.find("dopri5"), std::string::npos) << g.divergence_reason;
+  EXPECT_LT(g.samples.size(), 501u);
+}
+
+TEST(FastClosedLoop, ScenarioToleranceIsUsedAndRecorded) {
+  Scenario sc = builtin_scenario("nominal");
+  sc.integrator_tolerance = 1e-8;
+  fast::FastSettings fs;
+  fs.max_intervals = 10;
+  const auto f = fast::simulate(sc, fs);
+  EXPECT_EQ(f.rtol, 1e-8);
+  EXPECT_EQ(f.atol, 1e-8);
+  fs.rtol = 1e-9;
+  fs.atol = 1e-11;
+  const auto g = fast::simulate(sc, fs);
+  EXPECT_EQ(g.rtol, 1e-9);
+  EXPECT_EQ(g.atol, 1e-11);
+  EXPECT_FALSE(f.integrator_method.empty());
+}
+
+#ifdef RCAC_COUNT_MALLOC
+// Allocations happen before and after the per-sample loop, never inside it: the count does not
+// grow with the number of samples (structured and dense updates, CMG and thrusters).
+TEST(FastClosedLoop, PerSampleLoopDoesNotAllocate) {
+  for (const char* name : {"nominal", "thrusters", "angle-sweep", "slew"})
+    for (bool structured : {true, false}) {
+      const Scenario sc = builtin_scenario(name);
+      fast::FastSettings fs;
+      fs.allow_structured = structured;
+      long counts[2];
+      for (int j = 0; j < 2; ++j) {
+        fs.max_intervals = j == 0 ? 20 : 200;
+        const long before = g_malloc_calls;
+        const auto r = fast::simulate(sc, fs);
+        counts[j] = g_malloc_calls - before;
+        ASSERT_FALSE(r.diverged);
+      }
+      EXPECT_EQ(counts[0], counts[1]) << name << (structured ? " structured" : " dense");
+      EXPECT_GT(counts[0], 0);  // the counter works
+    }
+}
+#endif
+
+}  // namespace
