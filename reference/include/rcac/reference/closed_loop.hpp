@@ -143,3 +143,10 @@ template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T
 }
 
 }  // namespace rcac::reference
+
+// The closed loop is compiled once per precision in reference/src (multiprecision instantiations
+// take minutes); every other translation unit links those.
+namespace rcac::reference {
+extern template RunResult<long double> simulate<long double>(const Scenario&, const RunSettings<long double>&);
+extern template RunResult<mp50> simulate<mp50>(const Scenario&, const RunSettings<mp50>&);
+}  // namespace rcac::reference
