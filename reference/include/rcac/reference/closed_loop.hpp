@@ -48,6 +48,8 @@ template <class T> struct RunSettings {
   int max_intervals = -1;                    ///< stop early (e.g. first 60 s of a golden trace); −1: all
   std::vector<int> theta_snapshot_steps;     ///< steps k after which Θ_{k+1} is kept
   std::function<void(int, int)> progress;    ///< (k, N), called once per sample
+  /// Called after the RCAC step at k with the controller's state (Θ_{k+1}, P_{k+1}); for checks.
+  std::function<void(int, const RcacState<T>&)> on_rcac_step;
 };
 
 /// Default tolerance: ε^(5/6), e.g. 1e-16 in long double, 1e-42 in mp50, 1e-84 in mp100.
@@ -107,6 +109,7 @@ template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T
             ? min_singular_value(cmg_matrices(plant.cmg, smp.theta_rad, smp.omega_rad_s).B_cmg)
             : std::numeric_limits<T>::quiet_NaN();
     smp.u = controller.step(k, smp.z);
+    if (settings.on_rcac_step) settings.on_rcac_step(k, controller.state());
     for (int ks : settings.theta_snapshot_steps)
       if (ks == k) result.theta_snapshots[k] = controller.state().theta;
     result.samples.push_back(smp);
