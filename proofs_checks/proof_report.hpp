@@ -1,0 +1,35 @@
+// A small harness for proof checks: each check reports its residual, the scale it is measured
+// against, the digits it certifies (−log10(residual / scale)), and whether it met its bound.
+#pragma once
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace rcac::proofs {
+
+class Report {
+ public:
+  /// residual and scale in any real type; passes when residual ≤ bound.
+  template <class T> void check(const std::string& name, const T& residual, const T& scale, const T& bound) {
+    using std::log10;
+    const long double r = static_cast<long double>(residual), s = static_cast<long double>(scale);
+    const bool ok = residual <= bound;  // NaN fails
+    const long double digits = r > 0 ? -log10(r / s) : static_cast<long double>(std::numeric_limits<T>::digits10);
+    std::printf("%-4s %-72s residual %.3Le  (scale %.2Le)  certifies %5.1Lf digits\n", ok ? "PASS" : "FAIL",
+                name.c_str(), r, s, digits);
+    failures_ += ok ? 0 : 1;
+  }
+  void note(const std::string& text) { std::printf("     %s\n", text.c_str()); }
+  int exit_code() const {
+    std::printf("%s: %d check(s) failed\n", failures_ ? "FAILED" : "ALL PASSED", failures_);
+    return failures_ ? 1 : 0;
+  }
+
+ private:
+  int failures_ = 0;
+};
+
+}  // namespace rcac::proofs

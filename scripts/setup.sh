@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project needs (as root) and builds it in ./build.
+# Used by both README commands and by .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+packages=(build-essential cmake libeigen3-dev libboost-dev librapidcheck-dev libgtest-dev libgmock-dev
+          libcli11-dev nlohmann-json3-dev libbenchmark-dev python3)
+missing=()
+for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if [ ${#missing[@]} -gt 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# Two jobs: the multiprecision translation units need ~1.5 GB each.
+cmake --build build -j "$(nproc)"
