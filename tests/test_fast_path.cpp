@@ -292,9 +292,11 @@ TEST(FastRcac, ControllerFollowsReferenceSemanticsForA3AndA4) {
       }
       ASSERT_GT(max_u, 0.01);
       // The dense controller repeats the reference arithmetic; the structured one agrees to its
-      // rounding bound ε κ(P) (κ ≲ 1e6 here, see the structured test below).
+      // rounding bound 1000 ε κ(P) (proofs_checks/structured_rls_check).
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(dense.P(), Eigen::EigenvaluesOnly);
+      const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
       EXPECT_LE(max_du_dense, 1e-12 * max_u) << to_string(tfc) << " adapt " << adapt;
-      EXPECT_LE(max_du_struct, 1000 * kEps * 1e6 * max_u) << to_string(tfc) << " adapt " << adapt;
+      EXPECT_LE(max_du_struct, 1000 * kEps * kappa * max_u) << to_string(tfc) << " adapt " << adapt;
       EXPECT_LE((dense.theta() - ref.state().theta).cwiseAbs().maxCoeff(),
                 1e-12 * ref.state().theta.cwiseAbs().maxCoeff());
     }
@@ -505,7 +507,9 @@ TEST(FastClosedLoop, SlewAgreesWithReference) { expect_agrees_with_reference(bui
 
 // The gimbal-lock start is a singular configuration (σ_min(B_CMG) ≈ 1e-15): the escape from it is
 // driven by rounding-level differences that grow about e-fold every 6 s, so only the first 60 s
-// are comparable between precisions (and the settling time is precision-dependent; see report).
+// are comparable between precisions. (Measured: the fast path leaves 150° at 160.7 s whatever rtol
+// in 1e-8…1e-13, so the seed is the working precision's rounding, not the integrator error; the
+// settling time is 175.3 s fast, 125.2 s reference double, 196.8 s reference long double.)
 TEST(FastClosedLoop, GimbalLockFirst60sAgreesWithReference) {
   const Scenario sc = builtin_scenario("gimbal-lock");
   expect_agrees_with_reference(sc, 600);

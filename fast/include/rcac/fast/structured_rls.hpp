@@ -14,7 +14,9 @@
 //  Covariance: the Hessian of the batch cost is Σ_j (η_Θ I + w_j Σ_i φ_i φ_iᵀ) ⊗ v_j v_jᵀ
 //  (using Φ_fᵀΦ_f = φφᵀ ⊗ HᵀH and HᵀH = Σ_j σ_j² v_j v_jᵀ), so the dense P of (A.31) is
 //     P = Σ_j P_j ⊗ v_j v_jᵀ,  i.e. P[c l_u + a, d l_u + b] = Σ_j P_j(c, d) V(a, j) V(b, j),
-//  which is (I_p ⊗ V) blockdiag_j(P_j) (I_p ⊗ V)ᵀ with the rotated coordinates ordered like vec M'.
+//  i.e. P = (I_p ⊗ V) P' (I_p ⊗ V)ᵀ with P' the covariance of vec M' (vec Θ = (I_p ⊗ V) vec M'),
+//  P'[c l_u + j, d l_u + i] = δ_ij P_j(c, d): block diagonal, blocks P_j, once vec M' is reordered
+//  row by row (index j p + c instead of c l_u + j).
 //
 // Numerics: each P_j is updated as P_j − u uᵀ/g (u = P_j φ, g = 1/w_j + φᵀ u) on the lower
 // triangle and mirrored, so it is symmetric exactly; with the Joseph option the product
