@@ -59,6 +59,20 @@ TEST(ReferenceClosedLoop, EveryCombinationOfA3AndA4SettlesTheNominalScenario) {
     }
 }
 
+TEST(ReferenceClosedLoop, TheUnfilteredControlTermAsPrintedDivergesTheNominalScenario) {
+  // A-2 as printed, with A-3 as printed: the gimbal rates blow up within seconds (docs/ERRATA.md).
+  Scenario sc = builtin_scenario("nominal");
+  sc.options.control_term = ControlTerm::Unfiltered;
+  const Outcome o = run(sc);
+  EXPECT_TRUE(o.diverged);
+  // ... while with Θ_{k+1} in the control law (A-3 updated) the same cost settles.
+  sc.options.theta_for_control = ThetaForControl::Updated;
+  const Outcome updated = run(sc);
+  EXPECT_FALSE(updated.diverged);
+  EXPECT_TRUE(updated.settling_time_s.has_value());
+  std::cout << "A-2 unfiltered + A-3 updated: settling " << updated.settling_time_s.value_or(-1) << " s\n";
+}
+
 TEST(ReferenceClosedLoop, ThrustersWithTheCorrectedTargetModelSettle) {
   Scenario sc = builtin_scenario("thrusters");
   sc.duration_s = 150;
