@@ -1,0 +1,272 @@
+// The rcac command line: CLI11 definitions, dispatch, and the one place where errors become exit
+// statuses (docs/CLI.md).
+#include "rcac/cli/app.hpp"
+
+#include "cli_internal.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <new>
+#include <stdexcept>
+
+namespace rcac::cli {
+
+std::string exit_status_help() {
+  return "Exit status: 0 ok (compare: within tolerance; golden verify: verified); 1 compare: beyond tolerance, "
+         "missing column or row count mismatch; 2 bad usage or input (one line 'rcac: error: <field>: <reason>' on "
+         "stderr, no output file written); 3 the run diverged (non-finite state or |omega| above "
+         "omega_divergence_bound_rad_s; summary printed, trace kept); 4 golden verification failed; 5 internal error.\n"
+         "Documentation: docs/CLI.md (commands), docs/SCENARIO_FORMAT.md (scenario keys), docs/TRACE_FORMAT.md "
+         "(trace columns).";
+}
+
+namespace {
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+void print_error(const std::string& field_and_reason) {
+  std::cout.flush();
+  std::cerr << "rcac: error: " << one_line(field_and_reason) << std::endl;
+}
+
+const char* kPrecisionHelp =
+    "working precision. Reference path: long-double (default), mp50 (50 digits), mp100 (100 digits, slow), double. "
+    "Fast path: double only (default)";
+
+int run_app(int argc, char** argv) {
+  CLI::App app{
+      "rcac " RCAC_VERSION ": retrospective cost adaptive control (RCAC) of spacecraft attitude with 4 single-gimbal "
+      "CMGs (Zhao, Cruz, Bernstein, JGCD 2019), a verified numerical reference implementation.\n\n"
+      "Commands:\n"
+      "  run        one closed-loop run of a scenario: summary (settling time, final error, min singular value of "
+      "B_CMG), optional trace and manifest\n"
+      "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
+      "  eval       evaluate one component (plant, performance, rcac_step) for a JSON request on stdin\n"
+      "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
+      "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n\n"
+      "Examples:\n"
+      "  rcac run                                   # nominal scenario, reference path, long double\n"
+      "  rcac run --scenario slew --path fast --json\n"
+      "  rcac scenario show nominal > my.json       # edit, then: rcac run --scenario my.json\n"
+      "  rcac run --set duration_s=20 --set options.covariance_update=joseph --out out/\n"
+      "  rcac compare golden/nominal/trace.csv mytrace.csv --rtol 1e-6 --atol 1e-9\n"
+      "Run 'rcac <command> --help' for the options of a command.",
+      "rcac"};
+  app.footer(exit_status_help());
+  app.set_version_flag("--version", std::string("rcac ") + RCAC_VERSION);
+  app.require_subcommand(1);
+  app.get_formatter()->column_width(34);
+
+  // ---- run ----
+  RunArgs ra;
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Run one closed-loop simulation (SPEC 5) and print a summary: settling time (first sample time after which "
+      "phi_eig <= 3 deg at every sample), final error (mean phi_eig over the last 1 s, deg), minimum singular value "
+      "of B_CMG (N m s/rad) and its time, steps (samples k = 0..N), wall time, and whether the run diverged. With "
+      "no options: the built-in nominal scenario, reference path, long double.");
+  run->add_option("--scenario", ra.scenario,
+                  "built-in scenario name (see 'rcac scenario list') or a scenario JSON file "
+                  "(docs/SCENARIO_FORMAT.md). Default: nominal")
+      ->type_name("NAME|FILE");
+  run->add_option("--path", ra.path,
+                  "reference (templates in long double / multiprecision, extrapolation integrator; default) or "
+                  "fast (double, Dormand-Prince 5(4))")
+      ->type_name("fast|reference");
+  run->add_option("--precision", ra.precision, kPrecisionHelp)->type_name("P");
+  run->add_option("--set", ra.sets,
+                  "override one scenario key, e.g. --set duration_s=20 --set options.covariance_update=literal "
+                  "--set wheels[0].spin_rad_s=500 (VALUE is JSON, or a bare string). Repeatable; all are applied "
+                  "together, then validated")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  run->add_option("--out", ra.out,
+                  "write DIR/trace.csv (columns: docs/TRACE_FORMAT.md, max_digits10 digits of the precision) and "
+                  "DIR/manifest.json (scenario, options, errata choices, integrator, noise, version, checksums, "
+                  "command line). DIR is created if missing; files are written atomically")
+      ->type_name("DIR");
+  run->add_option("--tolerance", ra.tolerance,
+                  "integrator tolerance (relative and absolute per component; decimal, parsed in the working "
+                  "precision). Default: the scenario's integrator_tolerance if > 0, else the path's default "
+                  "(reference: eps^(5/6), e.g. 1.6e-16 in long double; fast: rtol 1e-10, atol 1e-12)")
+      ->type_name("TOL");
+  run->add_flag("--json", ra.json,
+                "also print the summary as one JSON object on the last line of stdout: settling_time_s (null if it "
+                "never settles), final_error_deg, min_singular_value, min_singular_value_time_s, steps, diverged, "
+                "divergence_reason, path, precision, integrator, tolerance, wall_time_s, version, ...");
+  run->footer(exit_status_help());
+
+  // ---- scenario ----
+  CLI::App* scen = app.add_subcommand("scenario", "Built-in scenarios (SPEC section 7) as JSON files.");
+  scen->require_subcommand(1);
+  std::string show_name;
+  std::vector<std::string> show_sets;
+  CLI::App* show = scen->add_subcommand(
+      "show", "Print a scenario as a complete JSON file (every key, docs/SCENARIO_FORMAT.md); edit it and pass it "
+              "to 'rcac run --scenario FILE'.");
+  show->add_option("NAME", show_name, "built-in scenario name or scenario file")->required()->type_name("NAME|FILE");
+  show->add_option("--set", show_sets, "override a key before printing (as for run)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  CLI::App* list = scen->add_subcommand("list", "List the built-in scenarios with a one-line description.");
+  scen->footer(exit_status_help());
+
+  // ---- eval ----
+  EvalArgs ea;
+  CLI::App* eval = app.add_subcommand(
+      "eval",
+      "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
+      "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"theta\":[4]}, \"u\":[4]}\n"
+      "     -> R_dot, omega_dot, theta_dot, J, B1, B2, B_cmg (thruster scenario: no theta, theta_dot, B1, B2, B_cmg)\n"
+      "  {\"component\":\"performance\", \"R_B\":3x3, \"omega\":[3], \"R_C\":3x3, \"omega_C\":[3]}\n"
+      "     -> z, R_tilde, omega_tilde, S, s, eigenangle_deg\n"
+      "  {\"component\":\"rcac_step\", \"k\":k, \"theta\":[l_Theta], \"P\":l_Theta x l_Theta, \"phi_prev\":[..], "
+      "\"u_prev\":[l_u], \"z\":[7], \"phi\":[..]}\n"
+      "     -> theta_next, P_next, u   (Theta: column-major vec of A-5; options A-1..A-4 from the scenario)\n"
+      "Optional in every request: \"scenario\" (built-in name, file, or scenario object; default nominal), \"id\" "
+      "(echoed). Matrices are lists of rows. Numbers: JSON numbers or decimal strings (strings keep every digit in "
+      "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double and mp50 -> decimal "
+      "strings with max_digits10 digits; non-finite -> \"nan\", \"inf\", \"-inf\".");
+  eval->add_option("--path", ea.path, "reference (default) or fast (double)")->type_name("fast|reference");
+  eval->add_option("--precision", ea.precision,
+                   "reference: long-double (default), mp50, double; fast: double")
+      ->type_name("P");
+  eval->add_option("--request", ea.request_file, "read the request from FILE instead of stdin")->type_name("FILE");
+  eval->footer(exit_status_help());
+
+  // ---- golden ----
+  CLI::App* golden = app.add_subcommand("golden", "Golden datasets: generate (reference path) and verify.");
+  golden->require_subcommand(1);
+  GoldenGenerateArgs ga;
+  CLI::App* gen = golden->add_subcommand(
+      "generate",
+      "Run the reference path and write DIR/trace.csv, DIR/theta.csv (Theta_{k+1} after step k, columns k, "
+      "theta_1..theta_lTheta) and DIR/manifest.json (as for run, plus SHA-256 of every data file and, with "
+      "--certify-precision, per-channel certified digits: the run repeated in a higher precision with a tighter "
+      "tolerance, compared channel by channel, overall and per --certify-window seconds).");
+  gen->add_option("--scenario", ga.scenario, "built-in scenario name or scenario file (required)")
+      ->required()
+      ->type_name("NAME|FILE");
+  gen->add_option("--set", ga.sets, "override a scenario key (as for run); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  gen->add_option("--precision", ga.precision, "mp50 (default), long-double, mp100 or double")->type_name("P");
+  gen->add_option("--tolerance", ga.tolerance, "integrator tolerance; default: the precision's eps^(5/6)")
+      ->type_name("TOL");
+  gen->add_option("--duration", ga.duration, "run length in seconds (whole samples), i.e. --set duration_s=S")
+      ->type_name("S");
+  gen->add_option("--theta-steps", ga.theta_steps,
+                  "steps k at which Theta_{k+1} is stored in theta.csv; default: every tenth of the run")
+      ->type_name("k1,k2,...");
+  gen->add_option("--certify-precision", ga.certify_precision,
+                  "none (default), or a precision above --precision (long-double, mp50, mp100) to certify the "
+                  "digits of the golden values (mp100 of a 50 s run takes a long time)")
+      ->type_name("P|none");
+  gen->add_option("--certify-tolerance", ga.certify_tolerance,
+                  "integrator tolerance of the certification run; default: the golden run's tolerance / 1e6")
+      ->type_name("TOL");
+  gen->add_option("--certify-window", ga.certify_window_s,
+                  "seconds per window of the digits-over-time record (default 10)")
+      ->type_name("S");
+  gen->add_option("--out", ga.out, "output directory (required; created if missing)")->required()->type_name("DIR");
+  gen->footer(exit_status_help());
+
+  GoldenVerifyArgs gv;
+  CLI::App* ver = golden->add_subcommand(
+      "verify",
+      "Verify a golden (or run --out) directory: manifest.json complete, every listed file present with its "
+      "SHA-256 and size, CSV well-formed with the documented columns and row count, and a re-simulation of the "
+      "first --samples sample intervals from the manifest's scenario agreeing with the stored trace (and Theta) to "
+      "the digits the check's precision and integrator tolerance allow. Exit 0 verified, 4 failed (one-line reason).");
+  ver->add_option("DIR", gv.dir, "the directory")->required()->type_name("DIR");
+  ver->add_option("--precision", gv.precision,
+                  "precision of the re-simulation; default: the manifest's. A lower one (e.g. long-double for an "
+                  "mp50 golden) is faster and checks agreement to that precision only")
+      ->type_name("P");
+  ver->add_option("--samples", gv.samples, "sample intervals to re-simulate (default 10)")->type_name("N");
+  golden->footer(exit_status_help());
+  ver->footer(exit_status_help());
+
+  // ---- compare ----
+  CompareArgs ca;
+  CLI::App* cmp = app.add_subcommand(
+      "compare",
+      "Compare CANDIDATE.csv against REFERENCE.csv (traces, docs/TRACE_FORMAT.md). Columns are matched by name in "
+      "any order; extra candidate columns are ignored; rows by index. Per channel: max absolute and relative "
+      "difference, digits of agreement (-log10 max_rel), first sample beyond tolerance (|c - r| > atol + rtol |r|). "
+      "Within tolerance only if no value is beyond it, no column is missing and the row counts are equal.");
+  cmp->add_option("REFERENCE", ca.reference, "reference trace, e.g. a golden trace.csv")->required()->type_name("REFERENCE.csv");
+  cmp->add_option("CANDIDATE", ca.candidate, "trace to check (yours)")->required()->type_name("CANDIDATE.csv");
+  cmp->add_option("--columns", ca.columns, "compare only these columns; default: every reference column except k")
+      ->type_name("a,b,...");
+  cmp->add_option("--rtol", ca.rtol, "relative tolerance (default 1e-6)")->type_name("R");
+  cmp->add_option("--atol", ca.atol, "absolute tolerance (default 1e-9)")->type_name("A");
+  cmp->add_flag("--json", ca.json, "print the report as JSON (compare_report_json) instead of text");
+  cmp->footer(exit_status_help());
+
+  if (argc <= 1) {
+    std::cout << app.help();
+    print_error("usage: a command is required (run, scenario, eval, golden, compare)");
+    return kExitBadInput;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(std::string("usage: ") + e.what() + " (see rcac --help)");
+    return kExitBadInput;
+  }
+
+  if (*run) return cmd_run(ra);
+  if (*show) return cmd_scenario_show(show_name, show_sets);
+  if (*list) return cmd_scenario_list();
+  if (*eval) return cmd_eval(ea);
+  if (*gen) return cmd_golden_generate(ga);
+  if (*ver) return cmd_golden_verify(gv);
+  if (*cmp) return cmd_compare(ca);
+  print_error("usage: a command is required (see rcac --help)");
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  set_command_line(std::vector<std::string>(argv, argv + argc));
+  try {
+    return run_app(argc, argv);
+  } catch (const VerifyError& e) {
+    print_error(e.what());
+    return kExitGoldenFailed;
+  } catch (const InputError& e) {
+    print_error(e.what());
+    return kExitBadInput;
+  } catch (const nlohmann::json::exception& e) {  // a JSON value of the wrong type that slipped past a check
+    print_error(std::string("input: ") + e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    print_error(std::string("input: ") + e.what());
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    print_error("memory: out of memory");
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    print_error(std::string("internal: ") + e.what());
+    return kExitInternal;
+  } catch (...) {
+    print_error("internal: unknown exception");
+    return kExitInternal;
+  }
+}
+
+}  // namespace rcac::cli

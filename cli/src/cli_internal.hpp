@@ -1,0 +1,117 @@
+// Shared pieces of the rcac commands (internal to rcac_cli_lib).
+#pragma once
+
+#include "rcac/cli/engine.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rcac::cli {
+
+/// A golden-verification failure: exit status 4, printed like an InputError.
+class VerifyError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// The command line as given (for manifests), set once by main().
+const std::vector<std::string>& command_line();
+void set_command_line(std::vector<std::string> argv);
+std::string command_line_text();
+
+/// An output directory, created if missing (with parents) and checked writable before any work,
+/// so a long run does not end in "cannot write". InputError("out", …) otherwise.
+struct OutDir {
+  std::string path;
+  std::vector<std::string> created;  ///< directories this call created (removed again on failure)
+};
+OutDir prepare_out_dir(const std::string& dir);
+/// Writes every (name, content) atomically into dir. If one fails, the files written by this call
+/// and the directories prepare_out_dir created are removed, so nothing partial remains.
+void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, std::string>>& files);
+/// Removes the directories prepare_out_dir created (when the command fails before writing).
+void abandon_out_dir(const OutDir& dir);
+
+/// Progress "k/N" on stderr, only when stderr is a terminal (else an empty function).
+std::function<void(int, int)> progress_printer(const std::string& label);
+
+/// The summary of a run: metrics (SPEC 6) and provenance; the --json object of `rcac run`.
+nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s);
+/// The same as a human-readable block.
+std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& summary);
+
+/// trace.csv text: a provenance comment line, then table_to_csv.
+std::string trace_csv_text(const Scenario& s, const RunOutcome& o);
+
+/// The manifest of `rcac run --out` and `rcac golden generate` (docs/CLI.md, "Manifest").
+/// files: name → content, each recorded with its SHA-256.
+nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const RunOutcome& o,
+                             const nlohmann::json& summary,
+                             const std::vector<std::pair<std::string, std::string>>& files);
+/// Keys every manifest has (checked by `rcac golden verify`).
+const std::vector<std::string>& manifest_required_keys();
+
+/// load_scenario(name_or_path) then apply_overrides(sets).
+Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets);
+
+/// A JSON number or null for NaN/inf.
+nlohmann::json number_or_null(double x);
+/// %.*g
+std::string format_g(double x, int digits = 6);
+
+// ---- the commands ----
+struct RunArgs {
+  std::string scenario = "nominal";
+  std::string path = "reference";
+  std::string precision;  ///< empty: the path's default
+  std::vector<std::string> sets;
+  std::string out;
+  std::string tolerance;
+  bool json = false;
+};
+int cmd_run(const RunArgs& a);
+
+int cmd_scenario_show(const std::string& name, const std::vector<std::string>& sets);
+int cmd_scenario_list();
+
+struct EvalArgs {
+  std::string path = "reference";
+  std::string precision;
+  std::string request_file;  ///< empty or "-": standard input
+};
+int cmd_eval(const EvalArgs& a);
+
+struct GoldenGenerateArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string precision = "mp50";
+  std::string tolerance;
+  std::string duration;
+  std::string theta_steps;
+  std::string certify_precision = "none";
+  std::string certify_tolerance;
+  double certify_window_s = 10;
+  std::string out;
+};
+int cmd_golden_generate(const GoldenGenerateArgs& a);
+
+struct GoldenVerifyArgs {
+  std::string dir;
+  std::string precision;  ///< empty: the manifest's
+  int samples = 10;       ///< sample intervals re-simulated
+};
+int cmd_golden_verify(const GoldenVerifyArgs& a);
+
+struct CompareArgs {
+  std::string reference, candidate;
+  std::string columns;
+  double rtol = 1e-6, atol = 1e-9;
+  bool json = false;
+};
+int cmd_compare(const CompareArgs& a);
+
+}  // namespace rcac::cli

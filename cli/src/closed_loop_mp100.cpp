@@ -1,0 +1,12 @@
+// The reference closed loop in mp100 (100 digits), used by `rcac golden generate
+// --certify-precision mp100` to certify the digits of an mp50 golden trace and by `rcac run
+// --precision mp100`. One translation unit, compiled once: it takes several minutes.
+#include "reference_engine.hpp"
+
+namespace rcac::reference {
+template RunResult<mp100> simulate<mp100>(const Scenario&, const RunSettings<mp100>&);
+}  // namespace rcac::reference
+
+namespace rcac::cli {
+RunOutcome run_reference_mp100(const Scenario& s, const RunRequest& r) { return run_reference<mp100>(s, r); }
+}  // namespace rcac::cli

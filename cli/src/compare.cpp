@@ -1,0 +1,49 @@
+// `rcac compare` and `rcac scenario show|list`.
+#include "cli_internal.hpp"
+
+#include "rcac/common/scenario_json.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace rcac::cli {
+
+int cmd_compare(const CompareArgs& a) {
+  if (!std::isfinite(a.rtol) || a.rtol < 0) throw InputError("rtol", "must be a finite number >= 0");
+  if (!std::isfinite(a.atol) || a.atol < 0) throw InputError("atol", "must be a finite number >= 0");
+  std::vector<std::string> columns;
+  size_t start = 0;
+  while (!a.columns.empty()) {
+    const size_t comma = a.columns.find(',', start);
+    std::string c = a.columns.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto b = c.find_first_not_of(" \t");
+    c = b == std::string::npos ? "" : c.substr(b, c.find_last_not_of(" \t") - b + 1);
+    if (c.empty()) throw InputError("columns", "empty column name in \"" + a.columns + "\"");
+    columns.push_back(c);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  const Table ref = read_csv(a.reference);
+  const Table cand = read_csv(a.candidate);
+  const CompareResult r = compare_tables(ref, cand, columns, a.rtol, a.atol);
+  if (a.json) std::cout << compare_report_json(r).dump(2) << "\n";
+  else std::cout << compare_report_text(r);
+  std::cout.flush();
+  return r.within_tolerance ? 0 : 1;
+}
+
+int cmd_scenario_show(const std::string& name, const std::vector<std::string>& sets) {
+  const Scenario s = load_scenario_with_overrides(name, sets);
+  std::cout << scenario_to_json(s).dump(2) << "\n";
+  return 0;
+}
+
+int cmd_scenario_list() {
+  for (const std::string& n : builtin_scenario_names()) {
+    const Scenario s = builtin_scenario(n);
+    std::cout << n << std::string(n.size() < 17 ? 17 - n.size() : 1, ' ') << s.description << "\n";
+  }
+  return 0;
+}
+
+}  // namespace rcac::cli

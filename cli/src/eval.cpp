@@ -1,0 +1,78 @@
+// `rcac eval`: one JSON request on standard input → one JSON response on standard output.
+#include "cli_internal.hpp"
+
+#include "rcac/common/scenario_json.hpp"
+
+#include <iostream>
+#include <iterator>
+#include <set>
+
+namespace rcac::cli {
+namespace {
+
+/// Strict JSON: malformed text and duplicate keys (which plain readers silently resolve) are errors.
+nlohmann::json parse_request(const std::string& text) {
+  using nlohmann::json;
+  std::vector<std::set<std::string>> keys;
+  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
+    if (ev == json::parse_event_t::object_start) keys.emplace_back();
+    else if (ev == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    else if (ev == json::parse_event_t::key && !keys.empty()) {
+      const std::string k = parsed.get<std::string>();
+      if (!keys.back().insert(k).second) throw InputError(k, "duplicate key in the request");
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, cb, true);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto colon = what.find("parse error");
+    throw InputError("request", "invalid JSON at byte " + std::to_string(e.byte) + ": " +
+                                    (colon == std::string::npos ? what : what.substr(colon)));
+  }
+}
+
+Scenario request_scenario(const nlohmann::json& rq) {
+  const auto it = rq.find("scenario");
+  if (it == rq.end()) return builtin_scenario("nominal");
+  try {
+    if (it->is_string()) return load_scenario(it->get<std::string>());
+    if (it->is_object()) return scenario_from_json(*it);
+  } catch (const InputError& e) {
+    if (e.field() == "scenario") throw;
+    throw InputError("scenario." + e.field(), e.reason());
+  }
+  throw InputError("scenario", "expected a built-in name, a file name or a scenario object, got " +
+                                   std::string(it->type_name()));
+}
+
+}  // namespace
+
+int cmd_eval(const EvalArgs& a) {
+  std::string path = a.path, precision = a.precision;
+  resolve_path_precision(path, precision, true);
+  std::string text;
+  if (a.request_file.empty() || a.request_file == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (std::cin.bad()) throw InputError("request", "cannot read standard input");
+  } else {
+    text = read_text_file(a.request_file, "request");
+  }
+  const nlohmann::json rq = parse_request(text);
+  if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
+  const auto c = rq.find("component");
+  if (c == rq.end()) throw InputError("component", "missing (one of plant, performance, rcac_step)");
+  if (!c->is_string()) throw InputError("component", "expected a string (plant, performance, rcac_step)");
+  const Scenario s = request_scenario(rq);
+  nlohmann::json out = eval_engine(path, precision, rq, s);
+  out["component"] = *c;
+  out["path"] = path;
+  out["precision"] = precision;
+  if (rq.contains("id")) out["id"] = rq["id"];
+  std::cout << out.dump() << "\n";
+  std::cout.flush();
+  return 0;
+}
+
+}  // namespace rcac::cli

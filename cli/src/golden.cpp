@@ -1,0 +1,389 @@
+// `rcac golden generate` and `rcac golden verify`.
+#include "cli_internal.hpp"
+
+#include "rcac/common/scenario_json.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <set>
+
+namespace rcac::cli {
+namespace {
+
+int precision_rank(const std::string& p) {
+  if (p == "double") return 0;
+  if (p == "long-double") return 1;
+  if (p == "mp50") return 2;
+  if (p == "mp100") return 3;
+  return -1;
+}
+
+std::vector<int> parse_steps(const std::string& text, int N) {
+  std::vector<int> steps;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    errno = 0;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || errno != 0)
+      throw InputError("theta-steps", "expected a comma-separated list of step indices, got \"" + item + "\"");
+    if (v < 0 || v > N)
+      throw InputError("theta-steps", "step " + item + " is outside 0.." + std::to_string(N) + " (the run's samples)");
+    steps.push_back(static_cast<int>(v));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  std::sort(steps.begin(), steps.end());
+  steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  return steps;
+}
+
+Table theta_table(const RunOutcome& o) {
+  Table t;
+  t.columns.push_back("k");
+  for (int i = 1; i <= o.theta_dim; ++i) t.columns.push_back("theta_" + std::to_string(i));
+  for (const auto& [k, v] : o.theta_snapshots) {
+    std::vector<std::string> row{std::to_string(k)};
+    row.insert(row.end(), v.begin(), v.end());
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Table rows_subset(const Table& t, size_t begin, size_t end) {
+  Table s;
+  s.columns = t.columns;
+  s.rows.assign(t.rows.begin() + static_cast<long>(std::min(begin, t.rows.size())),
+                t.rows.begin() + static_cast<long>(std::min(end, t.rows.size())));
+  return s;
+}
+
+/// −log10 of the worst relative difference, unclamped below, capped at cap (exact agreement).
+double digits_from_rel(double max_rel, double cap) {
+  if (!(max_rel > 0)) return std::isnan(max_rel) ? 0 : cap;
+  if (!std::isfinite(max_rel)) return 0;
+  return std::max(0.0, std::min(cap, -std::log10(max_rel)));
+}
+
+double column_max_abs(const Table& t, size_t col) {
+  double m = 0;
+  for (const auto& r : t.rows) {
+    const double v = std::fabs(std::strtod(r[col].c_str(), nullptr));
+    if (std::isfinite(v)) m = std::max(m, v);
+  }
+  return m;
+}
+
+/// Per channel digits of candidate (the golden) against reference (the certification run).
+nlohmann::json certify_channels(const Table& ref, const Table& cand, double cap, double& min_digits) {
+  const CompareResult r = compare_tables(ref, cand, {}, 0, 0);
+  nlohmann::json ch = nlohmann::json::object();
+  min_digits = cap;
+  for (const ChannelDiff& d : r.channels) {
+    const size_t col = static_cast<size_t>(std::find(ref.columns.begin(), ref.columns.end(), d.column) - ref.columns.begin());
+    const double scale = column_max_abs(ref, col);
+    const double digits = digits_from_rel(d.max_rel, cap);
+    const double scaled = scale > 0 ? digits_from_rel(d.max_abs / scale, cap) : digits_from_rel(d.max_abs, cap);
+    ch[d.column] = {{"min_digits", digits}, {"scaled_digits", scaled}, {"max_abs", number_or_null(d.max_abs)},
+                    {"max_rel", number_or_null(d.max_rel)}};
+    min_digits = std::min(min_digits, digits);
+  }
+  return ch;
+}
+
+nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const GoldenGenerateArgs& a,
+                             const std::vector<int>& theta_steps) {
+  RunRequest rq;
+  rq.tolerance = a.certify_tolerance.empty() ? format_g(golden.tolerance * 1e-6, 17) : a.certify_tolerance;
+  rq.theta_steps = theta_steps;
+  rq.progress = progress_printer("rcac golden certify " + a.certify_precision);
+  const RunOutcome c = run_engine("reference", a.certify_precision, s, rq);
+  const double cap = golden.digits;  // no more digits than the golden file holds
+  nlohmann::json j;
+  j["precision"] = c.precision;
+  j["tolerance"] = c.tolerance_text;
+  j["integrator"] = c.integrator;
+  j["method"] = "the same scenario re-run in " + c.precision + " with integrator tolerance " + rq.tolerance +
+                "; per channel, min_digits = -log10(max over samples of |golden - certified| / |certified|) "
+                "(compare_tables; near zeros the relative difference is large), scaled_digits = -log10(max |golden - "
+                "certified| / max |certified|); capped at the digits written (" + std::to_string(golden.digits) + ")";
+  j["diverged"] = c.diverged;
+  j["rows_certified"] = std::min(c.trace.rows.size(), golden.trace.rows.size());
+  if (c.trace.rows.size() != golden.trace.rows.size())
+    j["warning"] = "row counts differ: golden " + std::to_string(golden.trace.rows.size()) + ", certification " +
+                   std::to_string(c.trace.rows.size());
+  const size_t n = std::min(c.trace.rows.size(), golden.trace.rows.size());
+  const Table ref = rows_subset(c.trace, 0, n), cand = rows_subset(golden.trace, 0, n);
+  double min_digits = cap;
+  j["channels"] = certify_channels(ref, cand, cap, min_digits);
+  j["min_digits"] = min_digits;
+  // How the digits evolve: per window (t_prev, t_w] of certify_window_s seconds.
+  nlohmann::json ev;
+  ev["window_s"] = a.certify_window_s;
+  nlohmann::json t_end = nlohmann::json::array(), overall = nlohmann::json::array();
+  std::map<std::string, nlohmann::json> per;
+  size_t begin = 0;
+  for (int w = 1; begin < n; ++w) {
+    const double edge = w * a.certify_window_s;
+    size_t end = begin;
+    while (end < n && golden.t_s[end] <= edge * (1 + 1e-12)) ++end;
+    if (end == begin) continue;
+    double md = cap;
+    const nlohmann::json chw = certify_channels(rows_subset(ref, begin, end), rows_subset(cand, begin, end), cap, md);
+    t_end.push_back(golden.t_s[end - 1]);
+    overall.push_back(md);
+    for (auto it = chw.begin(); it != chw.end(); ++it) per[it.key()].push_back(it.value()["min_digits"]);
+    begin = end;
+  }
+  ev["t_end_s"] = t_end;
+  ev["min_digits"] = overall;
+  ev["channels"] = per;
+  j["evolution"] = ev;
+  if (!theta_steps.empty()) {
+    const Table tr = theta_table(c), tc = theta_table(golden);
+    if (tr.rows.size() == tc.rows.size()) {
+      double md = cap;
+      nlohmann::json per_step = nlohmann::json::object();
+      for (size_t i = 0; i < tr.rows.size(); ++i) {
+        double mdi = cap;
+        certify_channels(rows_subset(tr, i, i + 1), rows_subset(tc, i, i + 1), cap, mdi);
+        per_step[tr.rows[i][0]] = mdi;
+        md = std::min(md, mdi);
+      }
+      j["theta"] = {{"min_digits", md}, {"per_step", per_step}};
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
+int cmd_golden_generate(const GoldenGenerateArgs& a) {
+  if (a.scenario.empty()) throw InputError("scenario", "required (a built-in name or a scenario file)");
+  if (a.out.empty()) throw InputError("out", "required (the golden directory to write)");
+  std::string path = "reference", precision = a.precision;
+  resolve_path_precision(path, precision, false);
+  if (a.certify_precision != "none") {
+    if (precision_rank(a.certify_precision) < 0 || a.certify_precision == "double")
+      throw InputError("certify-precision", "must be none, long-double, mp50 or mp100, got \"" + a.certify_precision + "\"");
+    if (precision_rank(a.certify_precision) <= precision_rank(precision))
+      throw InputError("certify-precision", "must be more precise than --precision " + precision);
+  }
+  if (!std::isfinite(a.certify_window_s) || a.certify_window_s <= 0)
+    throw InputError("certify-window", "must be > 0 seconds");
+  std::vector<std::string> sets = a.sets;
+  if (!a.duration.empty()) sets.push_back("duration_s=" + a.duration);
+  const Scenario s = load_scenario_with_overrides(a.scenario, sets);
+  const int N = sample_intervals(s);
+  std::vector<int> steps;
+  if (!a.theta_steps.empty()) {
+    steps = parse_steps(a.theta_steps, N);
+  } else {  // default: every tenth of the run
+    for (int i = 1; i <= 10; ++i) steps.push_back(static_cast<int>(std::lround(double(i) * N / 10)));
+    steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
+  }
+  OutDir out = prepare_out_dir(a.out);
+  try {
+    RunRequest rq;
+    rq.tolerance = a.tolerance;
+    rq.theta_steps = steps;
+    rq.progress = progress_printer("rcac golden " + s.name);
+    const auto t0 = std::chrono::steady_clock::now();
+    const RunOutcome o = run_engine(path, precision, s, rq);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    nlohmann::json summary = run_summary(s, o, wall);
+    nlohmann::json cert = nullptr;
+    if (a.certify_precision != "none") cert = certification(s, o, a, steps);
+    const std::string trace = trace_csv_text(s, o);
+    const std::string theta = "# rcac " + std::string(RCAC_VERSION) + " golden, scenario " + s.name +
+                              ": row k holds Theta_{k+1}, the RCAC parameters after the update at step k (A-5 order)\n" +
+                              table_to_csv(theta_table(o));
+    nlohmann::json m = make_manifest("golden", s, o, summary, {{"trace.csv", trace}, {"theta.csv", theta}});
+    m["theta_steps"] = steps;
+    m["theta_dim"] = o.theta_dim;
+    m["certification"] = cert;
+    write_outputs(out, {{"trace.csv", trace}, {"theta.csv", theta}, {"manifest.json", m.dump(2) + "\n"}});
+    std::cout << summary_text(s, o, summary);
+    if (!cert.is_null())
+      std::cout << "  certified           " << cert["precision"].get<std::string>() << ": min digits "
+                << format_g(cert["min_digits"].get<double>(), 4) << " over all channels"
+                << (cert.contains("theta") ? ", theta " + format_g(cert["theta"]["min_digits"].get<double>(), 4) : "")
+                << "\n";
+    std::cout << "  wrote               " << a.out << "/{trace.csv, theta.csv, manifest.json}\n";
+    return o.diverged ? 3 : 0;
+  } catch (...) {
+    abandon_out_dir(out);
+    throw;
+  }
+}
+
+// ------------------------------------------------------------------ verify
+
+namespace {
+
+nlohmann::json read_manifest(const std::string& dir) {
+  std::string text;
+  try {
+    text = read_text_file(dir + "/manifest.json", "manifest.json");
+  } catch (const InputError& e) {
+    throw VerifyError("manifest.json", e.reason());
+  }
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw VerifyError("manifest.json", "not valid JSON (truncated or edited?) at byte " + std::to_string(e.byte));
+  }
+  if (!m.is_object()) throw VerifyError("manifest.json", "not a JSON object");
+  for (const std::string& k : manifest_required_keys())
+    if (!m.contains(k)) throw VerifyError("manifest.json", "missing key \"" + k + "\"");
+  if (m["format"] != "rcac-manifest/1") throw VerifyError("manifest.json", "format is not rcac-manifest/1");
+  if (!m["files"].is_object()) throw VerifyError("manifest.json", "files: expected an object");
+  if (!m["precision"].is_string()) throw VerifyError("manifest.json", "precision: expected a string");
+  if (!m["path"].is_string()) throw VerifyError("manifest.json", "path: expected a string");
+  if (!m["trace_columns"].is_array()) throw VerifyError("manifest.json", "trace_columns: expected an array");
+  if (!m["results"].is_object() || !m["results"].contains("steps") || !m["results"]["steps"].is_number_unsigned())
+    throw VerifyError("manifest.json", "results.steps: missing or not a count");
+  if (!m["integrator"].is_object()) throw VerifyError("manifest.json", "integrator: expected an object");
+  return m;
+}
+
+Table checked_csv(const std::string& dir, const std::string& name, const nlohmann::json& entry) {
+  if (!entry.is_object() || !entry.contains("sha256") || !entry["sha256"].is_string() || !entry.contains("bytes") ||
+      !entry["bytes"].is_number_unsigned())
+    throw VerifyError("manifest.json", "files." + name + ": needs sha256 and bytes");
+  std::string text;
+  try {
+    text = read_text_file(dir + "/" + name, name);
+  } catch (const InputError& e) {
+    throw VerifyError(name, e.reason());
+  }
+  const auto bytes = entry["bytes"].get<unsigned long long>();
+  if (text.size() < bytes)
+    throw VerifyError(name, "truncated: " + std::to_string(text.size()) + " bytes, the manifest records " +
+                                std::to_string(bytes));
+  const std::string sha = sha256_hex(text);
+  if (sha != entry["sha256"].get<std::string>() || text.size() != bytes)
+    throw VerifyError(name, "SHA-256 mismatch: the file was modified (file " + sha.substr(0, 16) + "..., manifest " +
+                                entry["sha256"].get<std::string>().substr(0, 16) + "...)");
+  try {
+    return parse_csv(text, name);
+  } catch (const InputError& e) {
+    throw VerifyError(name, e.reason());
+  }
+}
+
+}  // namespace
+
+int cmd_golden_verify(const GoldenVerifyArgs& a) {
+  if (a.samples < 0) throw InputError("samples", "must be >= 0");
+  const nlohmann::json m = read_manifest(a.dir);
+  Scenario s;
+  try {
+    s = scenario_from_json(m["scenario"]);
+  } catch (const InputError& e) {
+    throw VerifyError("manifest.json", "scenario." + std::string(e.what()));
+  }
+  const bool golden = m["kind"] == "golden";
+  const nlohmann::json& files = m["files"];
+  if (!files.contains("trace.csv")) throw VerifyError("manifest.json", "files: trace.csv is not listed");
+  if (golden && !files.contains("theta.csv")) throw VerifyError("manifest.json", "files: theta.csv is not listed");
+  if (golden && !(m.contains("theta_steps") && m["theta_steps"].is_array()))
+    throw VerifyError("manifest.json", "missing key \"theta_steps\"");
+  std::map<std::string, Table> tables;
+  for (auto it = files.begin(); it != files.end(); ++it) tables[it.key()] = checked_csv(a.dir, it.key(), it.value());
+
+  // Well-formed trace: the documented columns for this plant, as recorded, rows k = 0, 1, ...
+  const Table& trace = tables["trace.csv"];
+  const std::vector<std::string> expected = trace_columns(s);
+  if (trace.columns != expected) throw VerifyError("trace.csv", "columns differ from docs/TRACE_FORMAT.md for this scenario");
+  if (m["trace_columns"].get<std::vector<std::string>>() != expected)
+    throw VerifyError("manifest.json", "trace_columns differ from the trace");
+  const size_t steps = m["results"]["steps"].get<size_t>();
+  if (trace.rows.size() != steps)
+    throw VerifyError("trace.csv", std::to_string(trace.rows.size()) + " rows, the manifest records " + std::to_string(steps));
+  const int N = sample_intervals(s);
+  const bool diverged = m["results"].value("diverged", false);
+  if (!diverged && trace.rows.size() != static_cast<size_t>(N) + 1)
+    throw VerifyError("trace.csv", std::to_string(trace.rows.size()) + " rows for " + std::to_string(N + 1) + " samples");
+  for (size_t i = 0; i < trace.rows.size(); ++i)
+    if (trace.rows[i][0] != std::to_string(i)) throw VerifyError("trace.csv", "row " + std::to_string(i) + ": k is not " + std::to_string(i));
+  std::vector<int> theta_steps;
+  if (golden) {
+    theta_steps = m["theta_steps"].get<std::vector<int>>();
+    const Table& th = tables["theta.csv"];
+    if (th.columns.empty() || th.columns[0] != "k") throw VerifyError("theta.csv", "first column must be k");
+    if (m.contains("theta_dim") && th.columns.size() != m["theta_dim"].get<size_t>() + 1)
+      throw VerifyError("theta.csv", "expected k and " + std::to_string(m["theta_dim"].get<size_t>()) + " theta columns");
+    for (const auto& r : th.rows)
+      if (std::find(theta_steps.begin(), theta_steps.end(), std::atoi(r[0].c_str())) == theta_steps.end())
+        throw VerifyError("theta.csv", "row k = " + r[0] + " is not in theta_steps");
+  }
+
+  // Re-simulation of the first samples.
+  std::string path = m["path"].get<std::string>();
+  std::string precision = a.precision.empty() ? m["precision"].get<std::string>() : a.precision;
+  try {
+    resolve_path_precision(path, precision, false);
+  } catch (const InputError& e) {
+    if (a.precision.empty()) throw VerifyError("manifest.json", e.what());
+    throw;
+  }
+  const bool same_precision = precision == m["precision"].get<std::string>();
+  const int K = std::min<int>(a.samples, static_cast<int>(trace.rows.size()) - 1);
+  RunRequest rq;
+  rq.max_intervals = K;
+  if (same_precision) {
+    const nlohmann::json& integ = m["integrator"];
+    if (path == "reference") rq.tolerance = integ.value("tolerance", "");
+    else if (integ.value("rtol", "") == integ.value("atol", "")) rq.tolerance = integ.value("rtol", "");
+  }
+  for (int k : theta_steps)
+    if (k <= K) rq.theta_steps.push_back(k);
+  RunOutcome v;
+  try {
+    v = run_engine(path, precision, s, rq);
+  } catch (const InputError& e) {
+    throw VerifyError("manifest.json", std::string("re-simulation: ") + e.what());
+  }
+  // Agreement to what the check's precision and integrator tolerance allow.
+  const double tol = std::max(std::pow(10.0, -(v.digits10 - 3)), 1000 * v.tolerance);
+  const Table stored = rows_subset(trace, 0, static_cast<size_t>(K) + 1);
+  const CompareResult r = compare_tables(stored, rows_subset(v.trace, 0, static_cast<size_t>(K) + 1), {}, tol, tol);
+  double worst_digits = 40;
+  for (const ChannelDiff& d : r.channels) {
+    worst_digits = std::min(worst_digits, d.digits_of_agreement);
+    if (d.first_row_beyond_tol >= 0)
+      throw VerifyError("trace.csv", "re-simulation in " + precision + " disagrees: " + d.column + " at k = " +
+                                         std::to_string(d.first_row_beyond_tol) + " (max |diff| " + format_g(d.max_abs, 3) +
+                                         " > tolerance " + format_g(tol, 3) + ")");
+  }
+  if (!r.within_tolerance) throw VerifyError("trace.csv", "re-simulation produced " + std::to_string(v.trace.rows.size()) + " rows, expected " + std::to_string(K + 1));
+  if (golden && !rq.theta_steps.empty()) {
+    Table stored_theta = tables["theta.csv"];
+    stored_theta.rows.erase(std::remove_if(stored_theta.rows.begin(), stored_theta.rows.end(),
+                                           [&](const std::vector<std::string>& row) { return std::atoi(row[0].c_str()) > K; }),
+                            stored_theta.rows.end());
+    const CompareResult rt = compare_tables(stored_theta, theta_table(v), {}, tol, tol);
+    if (!rt.within_tolerance) throw VerifyError("theta.csv", "re-simulated Theta disagrees at the stored steps <= " + std::to_string(K));
+  }
+  std::cout << "golden verify: OK: " << a.dir << "\n";
+  std::cout << "  checksums           ";
+  for (auto it = files.begin(); it != files.end(); ++it) std::cout << it.key() << " ";
+  std::cout << "(SHA-256 and size match)\n";
+  std::cout << "  manifest            complete (" << manifest_required_keys().size() << " required keys)\n";
+  std::cout << "  trace               " << trace.rows.size() << " rows x " << trace.columns.size()
+            << " columns, well-formed\n";
+  std::cout << "  re-simulation       k = 0.." << K << " in " << precision << " (" << path << " path)"
+            << (same_precision ? "" : ", to " + precision + " agreement only") << ": within rtol = atol = "
+            << format_g(tol, 3) << ", min digits " << format_g(worst_digits, 4) << "\n";
+  return 0;
+}
+
+}  // namespace rcac::cli

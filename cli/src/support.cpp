@@ -1,0 +1,350 @@
+// Shared pieces of the rcac commands: output directories, manifests, summaries, dispatch.
+#include "cli_internal.hpp"
+#include "numeric_io.hpp"
+
+#include "rcac/common/metrics.hpp"
+#include "rcac/common/noise.hpp"
+#include "rcac/common/scenario_json.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace rcac::cli {
+namespace {
+std::vector<std::string>& argv_storage() {
+  static std::vector<std::string> v;
+  return v;
+}
+}  // namespace
+
+const std::vector<std::string>& command_line() { return argv_storage(); }
+void set_command_line(std::vector<std::string> argv) { argv_storage() = std::move(argv); }
+
+std::string command_line_text() {
+  // POSIX shell quoting, so the recorded line can be pasted back.
+  std::string out;
+  for (const std::string& a : command_line()) {
+    if (!out.empty()) out += ' ';
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                          "0123456789_-+=.,/:@%") == std::string::npos;
+    if (plain) {
+      out += a;
+    } else {
+      out += '\'';
+      for (char c : a) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      out += '\'';
+    }
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------ output directories
+
+OutDir prepare_out_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw InputError("out", "the output directory name is empty");
+  OutDir od;
+  od.path = dir;
+  auto cleanup = [&] {
+    for (auto it = od.created.rbegin(); it != od.created.rend(); ++it) ::rmdir(it->c_str());
+  };
+  // Create missing components one by one, remembering which, so a failure can undo them.
+  fs::path acc;
+  for (const fs::path& part : fs::path(dir)) {
+    acc /= part;
+    if (part.empty() || part == "/") continue;
+    const std::string p = acc.string();
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) {
+        cleanup();
+        throw InputError("out", "cannot create directory " + dir + ": " + p + " exists and is not a directory");
+      }
+      continue;
+    }
+    if (::mkdir(p.c_str(), 0777) != 0) {
+      const int err = errno;
+      cleanup();
+      throw InputError("out", "cannot create directory " + dir + ": " + p + ": " + std::strerror(err));
+    }
+    od.created.push_back(p);
+  }
+  // Probe: a file that can be created can be written (root ignores permission bits, access() lies).
+  const std::string probe = dir + "/.rcac-probe." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    const int err = errno;
+    cleanup();
+    throw InputError("out", "cannot write in directory " + dir + ": " + std::strerror(err));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return od;
+}
+
+void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> written;
+  try {
+    for (const auto& [name, content] : files) {
+      const std::string path = dir.path + "/" + name;
+      write_file_atomically(path, content);
+      written.push_back(path);
+    }
+  } catch (...) {
+    for (const std::string& p : written) ::unlink(p.c_str());
+    for (auto it = dir.created.rbegin(); it != dir.created.rend(); ++it) ::rmdir(it->c_str());
+    throw;
+  }
+}
+
+void abandon_out_dir(const OutDir& dir) {
+  for (auto it = dir.created.rbegin(); it != dir.created.rend(); ++it) ::rmdir(it->c_str());
+}
+
+// ------------------------------------------------------------------ progress
+
+std::function<void(int, int)> progress_printer(const std::string& label) {
+  if (!::isatty(STDERR_FILENO)) return {};
+  using clock = std::chrono::steady_clock;
+  auto last = std::make_shared<clock::time_point>(clock::now());
+  return [label, last](int k, int N) {
+    const auto now = clock::now();
+    if (k != N && now - *last < std::chrono::milliseconds(200)) return;
+    *last = now;
+    std::fprintf(stderr, "\r%s: sample %d/%d (%3.0f%%)%s", label.c_str(), k, N, N > 0 ? 100.0 * k / N : 100.0,
+                 k == N ? "\n" : "");
+    std::fflush(stderr);
+  };
+}
+
+// ------------------------------------------------------------------ summaries
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+std::string format_g(double x, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s) {
+  // A diverged run never settles, whatever its last samples were.
+  const std::optional<double> settling = o.diverged ? std::nullopt : settling_time_s(o.t_s, o.phi_eig_deg);
+  const double final_error = final_error_deg(o.t_s, o.phi_eig_deg);
+  double min_sv = std::numeric_limits<double>::quiet_NaN(), min_sv_t = min_sv;
+  for (size_t i = 0; i < o.min_sv.size(); ++i)
+    if (std::isfinite(o.min_sv[i]) && !(o.min_sv[i] >= min_sv)) {
+      min_sv = o.min_sv[i];
+      min_sv_t = o.t_s[i];
+    }
+  nlohmann::json j;
+  j["scenario"] = s.name;
+  j["settling_time_s"] = settling ? nlohmann::json(*settling) : nlohmann::json(nullptr);
+  j["final_error_deg"] = number_or_null(final_error);
+  j["min_singular_value"] = number_or_null(min_sv);
+  j["min_singular_value_time_s"] = number_or_null(min_sv_t);
+  j["steps"] = o.trace.rows.size();
+  j["t_end_s"] = o.t_s.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.t_s.back());
+  j["duration_s"] = s.duration_s;
+  j["sample_time_s"] = s.sample_time_s;
+  j["diverged"] = o.diverged;
+  j["divergence_reason"] = o.diverged ? nlohmann::json(o.divergence_reason) : nlohmann::json(nullptr);
+  j["path"] = o.path;
+  j["precision"] = o.precision;
+  j["integrator"] = o.integrator.value("method", "");
+  j["tolerance"] = o.tolerance;
+  j["rcac_update"] = o.rcac_update;
+  j["wall_time_s"] = wall_time_s;
+  j["version"] = RCAC_VERSION;
+  return j;
+}
+
+std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& j) {
+  std::string t;
+  auto line = [&](const std::string& k, const std::string& v) {
+    t += "  " + k + std::string(k.size() < 20 ? 20 - k.size() : 1, ' ') + v + "\n";
+  };
+  t += "rcac run: scenario " + s.name + ", " + o.path + " path, " + o.precision + "\n";
+  if (!j["settling_time_s"].is_null())
+    line("settling time", format_g(j["settling_time_s"].get<double>(), 10) + " s (phi_eig <= 3 deg at every sample from then on)");
+  else
+    line("settling time", o.diverged ? "never (the run diverged)" : "never (phi_eig > 3 deg at the last sample)");
+  line("final error", j["final_error_deg"].is_null() ? "n/a"
+                                                      : format_g(j["final_error_deg"].get<double>(), 6) +
+                                                            " deg (mean phi_eig over the last 1 s)");
+  if (j["min_singular_value"].is_null())
+    line("min sv of B_CMG", "n/a (" + std::string(s.plant == PlantKind::Thrusters ? "thruster plant" : "no sample") + ")");
+  else
+    line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
+                                format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
+  const size_t rows = o.trace.rows.size();
+  line("steps", std::to_string(rows) + " samples (k = 0.." + std::to_string(rows ? rows - 1 : 0) +
+                    ", T_s = " + format_g(s.sample_time_s, 10) + " s, t_end = " +
+                    (o.t_s.empty() ? std::string("n/a") : format_g(o.t_s.back(), 10) + " s") + ")");
+  line("integrator", o.integrator.value("method", "") + ", tolerance " + format_g(o.tolerance, 3));
+  line("rcac update", o.rcac_update);
+  line("wall time", format_g(j["wall_time_s"].get<double>(), 4) + " s");
+  line("diverged", o.diverged ? "yes: " + o.divergence_reason : "no");
+  return t;
+}
+
+std::string trace_csv_text(const Scenario& s, const RunOutcome& o) {
+  return "# rcac " + std::string(RCAC_VERSION) + " trace, scenario " + s.name + ", " + o.path + " path, " +
+         o.precision + ", integrator tolerance " + o.tolerance_text + " (columns: docs/TRACE_FORMAT.md)\n" +
+         table_to_csv(o.trace);
+}
+
+// ------------------------------------------------------------------ manifests
+
+const std::vector<std::string>& manifest_required_keys() {
+  static const std::vector<std::string> keys = {"format",    "kind",      "version", "command_line", "scenario",
+                                                "errata",    "path",      "precision", "integrator", "noise",
+                                                "seed",      "results",   "files",   "trace_columns"};
+  return keys;
+}
+
+nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const RunOutcome& o,
+                             const nlohmann::json& summary,
+                             const std::vector<std::pair<std::string, std::string>>& files) {
+  nlohmann::json m;
+  m["format"] = "rcac-manifest/1";
+  m["kind"] = kind;
+  m["version"] = RCAC_VERSION;
+  m["command_line"] = command_line_text();
+  m["argv"] = command_line();
+  m["scenario"] = scenario_to_json(s);  // every parameter and option: reads back to the same scenario
+  const ErrataOptions& e = s.options;
+  m["errata"] = {
+      {"A-1", "options.covariance_update = " + to_string(e.covariance_update)},
+      {"A-2", "options.control_term = " + to_string(e.control_term)},
+      {"A-3", "options.theta_for_control = " + to_string(e.theta_for_control)},
+      {"A-4", std::string("options.adapt_during_wait = ") + (e.adapt_during_wait ? "true" : "false")},
+      {"A-5", "fixed: Theta = vec[P_1 ... P_nc Q_1 ... Q_nc], column-major, so Phi_k Theta_k = [P_1 ... Q_nc] phi_k"},
+      {"A-6", "fixed: (R_z + R_u)^-1 read as (eta_z + eta_u)^-1 I_{l_z}"},
+      {"A-7", "options.thruster_h_sign = " + to_string(e.thruster_h_sign) +
+                  (s.plant == PlantKind::Cmg ? " (not used: cmg plant)" : "")},
+      {"A-8", "fixed: the equations (A.32), (A.13-A.15) govern the torque directions, not the text of Fig. 5"},
+      {"A-10", "duration_s = " + format_g(s.duration_s, 17) + ", integrator tolerance " + o.tolerance_text +
+                   ", noise: see noise"},
+      {"A-11", "fixed: literal (A.39): O_i replaced by O_i' = R(theta', e')^T O_i in the plant; J_B and r_i "
+               "unchanged; the sensors measure the plant's state"},
+  };
+  m["path"] = o.path;
+  m["precision"] = o.precision;
+  m["digits"] = o.digits;
+  m["integrator"] = o.integrator;
+  m["rcac_update"] = o.rcac_update;
+  m["noise"] = {{"algorithm", NoiseStream::algorithm()},
+                {"seed", s.noise_seed},
+                {"omega_noise_std_rad_s", s.omega_noise_std_rad_s},
+                {"samples", "in the trace: omega_meas_i_rad_s - omega_i_rad_s"}};
+  m["seed"] = s.noise_seed;
+  m["results"] = summary;
+  m["trace_columns"] = o.trace.columns;
+  m["rows"] = o.trace.rows.size();
+  nlohmann::json f = nlohmann::json::object();
+  for (const auto& [name, content] : files) f[name] = {{"sha256", sha256_hex(content)}, {"bytes", content.size()}};
+  m["files"] = f;
+  return m;
+}
+
+Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets) {
+  Scenario s = load_scenario(name_or_path);
+  if (!sets.empty()) apply_overrides(s, sets);
+  return s;
+}
+
+// ------------------------------------------------------------------ engine glue
+
+std::vector<std::string> trace_columns(const Scenario& s) {
+  std::vector<std::string> c = {"k", "t_s"};
+  for (int i = 1; i <= 3; ++i)
+    for (int j = 1; j <= 3; ++j) c.push_back("R_B_" + std::to_string(i) + std::to_string(j));
+  for (int i = 1; i <= 3; ++i) c.push_back("omega_" + std::to_string(i) + "_rad_s");
+  if (s.plant == PlantKind::Cmg)
+    for (size_t i = 1; i <= s.wheels.size(); ++i) c.push_back("theta_" + std::to_string(i) + "_rad");
+  for (int i = 1; i <= 3; ++i) c.push_back("omega_meas_" + std::to_string(i) + "_rad_s");
+  for (int i = 1; i <= kPerformanceDim; ++i) c.push_back("z_" + std::to_string(i));
+  for (int i = 1; i <= control_dim(s); ++i) c.push_back("u_" + std::to_string(i));
+  c.push_back("phi_eig_deg");
+  c.push_back("min_sv_B_cmg");
+  return c;
+}
+
+void resolve_path_precision(std::string& path, std::string& precision, bool eval) {
+  if (path != "reference" && path != "fast")
+    throw InputError("path", "must be \"reference\" or \"fast\", got \"" + path + "\"");
+  if (precision.empty()) precision = path == "reference" ? "long-double" : "double";
+  if (path == "fast") {
+    if (precision != "double")
+      throw InputError("precision", "the fast path computes in double only, got \"" + precision +
+                                        "\" (use --path reference for long-double or mp50)");
+    return;
+  }
+  const std::vector<std::string> known = eval ? std::vector<std::string>{"double", "long-double", "mp50"}
+                                              : std::vector<std::string>{"double", "long-double", "mp50", "mp100"};
+  if (std::find(known.begin(), known.end(), precision) == known.end()) {
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError("precision", "unknown precision \"" + precision + "\" for the reference path (known: " + list + ")");
+  }
+}
+
+RunOutcome run_engine(const std::string& path, const std::string& precision, const Scenario& s, const RunRequest& r) {
+  if (path == "fast") return run_fast(s, r);
+  if (precision == "double") return run_reference_double(s, r);
+  if (precision == "long-double") return run_reference_long_double(s, r);
+  if (precision == "mp50") return run_reference_mp50(s, r);
+  if (precision == "mp100") return run_reference_mp100(s, r);
+  throw InputError("precision", "unknown precision \"" + precision + "\"");
+}
+
+nlohmann::json eval_engine(const std::string& path, const std::string& precision, const nlohmann::json& request,
+                           const Scenario& s) {
+  if (path == "fast") return eval_fast(request, s);
+  if (precision == "double") return eval_reference_double(request, s);
+  if (precision == "long-double") return eval_reference_long_double(request, s);
+  if (precision == "mp50") return eval_reference_mp50(request, s);
+  throw InputError("precision", "unknown precision \"" + precision + "\" for eval");
+}
+
+// ------------------------------------------------------------------ request helpers
+
+void check_request_keys(const nlohmann::json& request, const std::vector<std::string>& allowed,
+                        const std::string& component) {
+  for (auto it = request.begin(); it != request.end(); ++it) {
+    const std::string& key = it.key();
+    if (key == "component" || key == "scenario" || key == "id") continue;
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw InputError(key, "unknown key for component \"" + component + "\" (expected " + list +
+                              "; optional: scenario, id)");
+  }
+}
+
+const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component) {
+  const auto it = request.find(key);
+  if (it == request.end()) throw InputError(key, "missing (required by " + component + ")");
+  return *it;
+}
+
+int parse_step_index(const nlohmann::json& j, const std::string& field) {
+  if (!j.is_number()) throw InputError(field, "expected a non-negative integer, got " + std::string(j.type_name()));
+  const double d = j.get<double>();
+  if (!std::isfinite(d) || d != std::floor(d) || d < 0 || d > 2147483647.0)
+    throw InputError(field, "expected a non-negative integer, got " + j.dump());
+  return static_cast<int>(d);
+}
+
+}  // namespace rcac::cli
