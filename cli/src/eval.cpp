@@ -10,27 +10,78 @@
 namespace rcac::cli {
 namespace {
 
-/// Strict JSON: malformed text and duplicate keys (which plain readers silently resolve) are errors.
-nlohmann::json parse_request(const std::string& text) {
-  using nlohmann::json;
-  std::vector<std::set<std::string>> keys;
-  const json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) {
-    if (ev == json::parse_event_t::object_start) keys.emplace_back();
-    else if (ev == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
-    else if (ev == json::parse_event_t::key && !keys.empty()) {
-      const std::string k = parsed.get<std::string>();
-      if (!keys.back().insert(k).second) throw InputError(k, "duplicate key in the request");
-    }
+/// A first pass over the request text that knows where it is: duplicate keys (which plain readers
+/// silently resolve) and numbers that overflow a double are errors naming their path, e.g. "u[1]".
+class CheckingSax : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    value();
+    frames_.push_back({false, -1, "", {}});
     return true;
-  };
-  try {
-    return json::parse(text, cb, true);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto colon = what.find("parse error");
-    throw InputError("request", "invalid JSON at byte " + std::to_string(e.byte) + ": " +
-                                    (colon == std::string::npos ? what : what.substr(colon)));
   }
+  bool key(string_t& k) override {
+    Frame& f = frames_.back();
+    f.key = k;
+    if (!f.keys.insert(k).second) throw InputError(path(), "duplicate key in the request");
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override {
+    value();
+    frames_.push_back({true, -1, "", {}});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::json::exception& ex) override {
+    if (ex.id == 406) {  // number overflow
+      value();
+      throw InputError(frames_.empty() ? "request" : path(), "expected a finite number, got " + last_token);
+    }
+    std::string what = ex.what();
+    const auto at = what.find("parse error");
+    throw InputError("request", "invalid JSON at byte " + std::to_string(position) + ": " +
+                                    (at == std::string::npos ? what : what.substr(at)));
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    long index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  bool value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      if (f.array) p += "[" + std::to_string(f.index) + "]";
+      else p += (p.empty() ? "" : ".") + f.key;
+    }
+    return p;
+  }
+  std::vector<Frame> frames_;
+};
+
+nlohmann::json parse_request(const std::string& text) {
+  CheckingSax sax;
+  nlohmann::json::sax_parse(text, &sax);
+  return nlohmann::json::parse(text);
 }
 
 Scenario request_scenario(const nlohmann::json& rq) {

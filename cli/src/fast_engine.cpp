@@ -85,11 +85,11 @@ nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
       if (it.key() != "R" && it.key() != "omega" && !(cmg && it.key() == "theta"))
         throw InputError("state." + it.key(), cmg ? "unknown key (expected R, omega, theta)"
                                                   : "unknown key (expected R, omega; the thruster plant has no gimbals)");
-    const fast::Mat3 R = parse_matrix<double>(require_key(state, "R", "plant state"), "state.R", 3, 3);
-    const fast::Vec3 omega = parse_vector<double>(require_key(state, "omega", "plant state"), "state.omega", 3);
+    const fast::Mat3 R = parse_matrix<double>(require_key(state, "R", "plant state", "state."), "state.R", 3, 3);
+    const fast::Vec3 omega = parse_vector<double>(require_key(state, "omega", "plant state", "state."), "state.omega", 3);
     if (cmg) {
       const fast::CmgPlant p = fast::make_cmg_plant(sc);
-      const fast::Vec4 theta = parse_vector<double>(require_key(state, "theta", "plant state"), "state.theta", 4);
+      const fast::Vec4 theta = parse_vector<double>(require_key(state, "theta", "plant state", "state."), "state.theta", 4);
       const fast::Vec4 u = parse_vector<double>(require_key(rq, "u", component), "u", 4);
       fast::CmgState x, xdot;
       Eigen::Map<fast::Mat3>(x.data()) = R;

@@ -166,8 +166,9 @@ template <class D> nlohmann::json matrix_json(const Eigen::MatrixBase<D>& m) {
 /// The keys a request may have; anything else is InputError(key, "unknown key ...").
 void check_request_keys(const nlohmann::json& request, const std::vector<std::string>& allowed,
                         const std::string& component);
-/// request[key], or InputError(key, "missing").
-const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component);
+/// request[key], or InputError(prefix + key, "missing").
+const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component,
+                                  const std::string& prefix = "");
 /// A non-negative integer (JSON integer or integral number).
 int parse_step_index(const nlohmann::json& j, const std::string& field);
 

@@ -91,9 +91,9 @@ template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const
                                                   : "unknown key (expected R, omega; the thruster plant has no gimbals)");
     const reference::Plant<T> plant = reference::make_plant<T>(sc);
     const int n = plant.control_dim();
-    const Mat3<T> R = parse_matrix<T>(require_key(state, "R", "plant state"), "state.R", 3, 3);
-    const Vec3<T> omega = parse_vector<T>(require_key(state, "omega", "plant state"), "state.omega", 3);
-    const VecX<T> theta = cmg ? parse_vector<T>(require_key(state, "theta", "plant state"), "state.theta", n) : VecX<T>();
+    const Mat3<T> R = parse_matrix<T>(require_key(state, "R", "plant state", "state."), "state.R", 3, 3);
+    const Vec3<T> omega = parse_vector<T>(require_key(state, "omega", "plant state", "state."), "state.omega", 3);
+    const VecX<T> theta = cmg ? parse_vector<T>(require_key(state, "theta", "plant state", "state."), "state.theta", n) : VecX<T>();
     const VecX<T> u = parse_vector<T>(require_key(rq, "u", component), "u", n);
     // The closed loop's own right-hand side, so eval and run agree bit for bit.
     const VecX<T> xdot = plant.rhs(reference::pack_state<T>(R, omega, theta), u);

@@ -333,9 +333,10 @@ void check_request_keys(const nlohmann::json& request, const std::vector<std::st
   }
 }
 
-const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component) {
+const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component,
+                                  const std::string& prefix) {
   const auto it = request.find(key);
-  if (it == request.end()) throw InputError(key, "missing (required by " + component + ")");
+  if (it == request.end()) throw InputError(prefix + key, "missing (required by " + component + ")");
   return *it;
 }
 
