@@ -1,0 +1,123 @@
+// Both paths against the golden traces of golden/ (50-digit reference path, see golden/README.md):
+// per channel the normwise digits of agreement, how they evolve per 10 s window, and the first
+// sample where agreement drops below 6 digits. Limits: tests/golden_limits.hpp.
+#include <gtest/gtest.h>
+
+#include "golden_limits.hpp"
+#include "rcac/cli/engine.hpp"
+#include "rcac/common/scenario_json.hpp"
+#include "rcac/common/trace.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace rcac {
+namespace {
+namespace fs = std::filesystem;
+
+struct Agreement {
+  double min_digits = 40;
+  std::string worst_channel;
+};
+
+long double value(const std::string& s) { return std::strtold(s.c_str(), nullptr); }
+
+/// The family of a channel: its name without the index (R_B_12 → R_B, omega_3_rad_s → omega_rad_s).
+/// Differences are measured against the largest value of the family, because some channels are
+/// zero in exact arithmetic by symmetry (e.g. R_B_12 in the slew about e₂): the golden holds their
+/// rounding noise (~1e-45), and relative to it any other path would show no digits at all.
+std::string family(const std::string& name) {
+  std::string f;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '_' && i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) {
+      while (i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) ++i;
+      continue;
+    }
+    f += name[i];
+  }
+  return f;
+}
+
+/// Normwise digits per channel, per-window digits, and the first sample below 6 digits.
+Agreement compare_and_report(const std::string& label, const Table& golden, const Table& cand) {
+  Agreement a;
+  std::map<std::string, size_t> cand_col;
+  for (size_t j = 0; j < cand.columns.size(); ++j) cand_col[cand.columns[j]] = j;
+  const size_t rows = std::min(golden.rows.size(), cand.rows.size());
+  EXPECT_EQ(golden.rows.size(), cand.rows.size()) << label;
+  size_t t_col = 0;
+  for (size_t j = 0; j < golden.columns.size(); ++j) if (golden.columns[j] == "t_s") t_col = j;
+  std::map<std::string, long double> family_max;
+  for (size_t j = 0; j < golden.columns.size(); ++j)
+    for (size_t i = 0; i < rows; ++i) {
+      const long double g = std::fabs(value(golden.rows[i][j]));
+      if (!std::isnan(g)) family_max[family(golden.columns[j])] = std::max(family_max[family(golden.columns[j])], g);
+    }
+  std::printf("%s: %zu samples\n  %-18s %12s %12s %8s %14s  digits per 10 s window\n", label.c_str(), rows, "channel",
+              "max |diff|", "max |family|", "digits", "first < 6 (s)");
+  for (size_t j = 0; j < golden.columns.size(); ++j) {
+    const std::string& name = golden.columns[j];
+    if (name == "k" || name == "t_s" || name.rfind("omega_meas", 0) == 0) continue;
+    EXPECT_TRUE(cand_col.count(name)) << label << ": candidate lacks " << name;
+    if (!cand_col.count(name)) continue;
+    long double max_d = 0;
+    // Floor 1e-3 (in the channel's unit): in gimbal-lock the whole ω family is zero in exact
+    // arithmetic (the bus never moves in 50 digits; docs/ERRATA.md A-13), so the comparison there is
+    // absolute, in units of 1e-3 rad/s.
+    const long double max_g = std::max(family_max[family(name)], 1e-3L);
+    if (!(max_g > 0)) continue;  // a family that is identically zero or NaN (thrusters' min_sv)
+    std::vector<long double> window_max;
+    double first_below = NAN;
+    for (size_t i = 0; i < rows; ++i) {
+      const long double d = std::fabs(value(cand.rows[i][cand_col[name]]) - value(golden.rows[i][j]));
+      max_d = std::max(max_d, d);
+      const size_t w = static_cast<size_t>(value(golden.rows[i][t_col]) / 10);
+      if (window_max.size() <= w) window_max.resize(w + 1, 0);
+      window_max[w] = std::max(window_max[w], d);
+      if (std::isnan(first_below) && d > 1e-6L * max_g) first_below = static_cast<double>(value(golden.rows[i][t_col]));
+    }
+    const double digits = max_d > 0 ? static_cast<double>(-std::log10(max_d / max_g)) : 40.0;
+    std::printf("  %-18s %12.3Le %12.3Le %8.2f %14s ", name.c_str(), max_d, max_g, digits,
+                std::isnan(first_below) ? "never" : std::to_string(first_below).c_str());
+    for (long double wm : window_max) std::printf(" %5.1f", wm > 0 ? static_cast<double>(-std::log10(wm / max_g)) : 40.0);
+    std::printf("\n");
+    if (digits < a.min_digits) a.min_digits = digits, a.worst_channel = name;
+  }
+  std::printf("  => smallest: %.2f digits (%s)\n", a.min_digits, a.worst_channel.c_str());
+  return a;
+}
+
+std::vector<fs::path> golden_dirs() {
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(fs::path(RCAC_SOURCE_DIR) / "golden"))
+    if (e.is_directory() && fs::exists(e.path() / "manifest.json")) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  return dirs;
+}
+
+TEST(GoldenComparison, BothPathsAgreeWithEveryGoldenTraceToTheStatedDigits) {
+  const auto dirs = golden_dirs();
+  ASSERT_FALSE(dirs.empty()) << "no golden traces found";
+  for (const fs::path& dir : dirs) {
+    const std::string name = dir.filename().string();
+    std::ifstream in(dir / "manifest.json");
+    const nlohmann::json manifest = nlohmann::json::parse(in);
+    const Scenario sc = scenario_from_json(manifest.at("scenario"));
+    const Table golden = read_csv((dir / "trace.csv").string());
+    cli::RunRequest req;
+    req.max_intervals = static_cast<int>(golden.rows.size()) - 1;
+    ASSERT_TRUE(testing::golden_limits().count(name)) << "no limit stated for golden/" << name;
+    const testing::GoldenLimit limit = testing::golden_limits().at(name);
+    const cli::RunOutcome fast = cli::run_engine("fast", "double", sc, req);
+    const Agreement af = compare_and_report(name + " | fast double", golden, fast.trace);
+    EXPECT_GE(af.min_digits, limit.fast_double_digits) << name << " fast: " << af.worst_channel;
+    const cli::RunOutcome ld = cli::run_engine("reference", "long-double", sc, req);
+    const Agreement al = compare_and_report(name + " | reference long double", golden, ld.trace);
+    EXPECT_GE(al.min_digits, limit.reference_long_double_digits) << name << " long double: " << al.worst_channel;
+  }
+}
+
+}  // namespace
+}  // namespace rcac
