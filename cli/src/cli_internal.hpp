@@ -38,11 +38,14 @@ void abandon_out_dir(const OutDir& dir);
 
 /// Progress "k/N" on stderr, only when stderr is a terminal (else an empty function).
 std::function<void(int, int)> progress_printer(const std::string& label);
+/// Ends a progress line left open by a run that stopped early.
+void progress_finish();
 
 /// The summary of a run: metrics (SPEC 6) and provenance; the --json object of `rcac run`.
 nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s);
 /// The same as a human-readable block.
-std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& summary);
+std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& summary,
+                         const std::string& command = "rcac run");
 
 /// trace.csv text: a provenance comment line, then table_to_csv.
 std::string trace_csv_text(const Scenario& s, const RunOutcome& o);

@@ -16,6 +16,12 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
     if (!(tol > 0) || !(tol < 1)) throw InputError("tolerance", "must be > 0 and < 1, got " + rq.tolerance);
     st.rtol = st.atol = tol;  // one number, as the scenario's integrator_tolerance
   }
+  // Below double's resolution Dormand-Prince cannot meet the tolerance (see run_reference).
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (st.rtol > 0 && st.rtol < eps)
+    throw InputError("tolerance", rq.tolerance + " is below the resolution of double (epsilon 2.2e-16); use --path reference");
+  if (!(st.rtol > 0) && sc.integrator_tolerance > 0 && sc.integrator_tolerance < eps)
+    throw InputError("integrator_tolerance", "is below the resolution of double (epsilon 2.2e-16); use --path reference");
   st.max_intervals = rq.max_intervals;
   st.theta_snapshot_steps = rq.theta_steps;
   st.progress = rq.progress;

@@ -104,6 +104,7 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
   rq.theta_steps = theta_steps;
   rq.progress = progress_printer("rcac golden certify " + a.certify_precision);
   const RunOutcome c = run_engine("reference", a.certify_precision, s, rq);
+  progress_finish();
   const double cap = golden.digits;  // no more digits than the golden file holds
   nlohmann::json j;
   j["precision"] = c.precision;
@@ -196,6 +197,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     rq.progress = progress_printer("rcac golden " + s.name);
     const auto t0 = std::chrono::steady_clock::now();
     const RunOutcome o = run_engine(path, precision, s, rq);
+    progress_finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     nlohmann::json summary = run_summary(s, o, wall);
     nlohmann::json cert = nullptr;
@@ -209,7 +211,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     m["theta_dim"] = o.theta_dim;
     m["certification"] = cert;
     write_outputs(out, {{"trace.csv", trace}, {"theta.csv", theta}, {"manifest.json", m.dump(2) + "\n"}});
-    std::cout << summary_text(s, o, summary);
+    std::cout << summary_text(s, o, summary, "rcac golden generate");
     if (!cert.is_null())
       std::cout << "  certified           " << cert["precision"].get<std::string>() << ": min digits "
                 << format_g(cert["min_digits"].get<double>(), 4) << " over all channels"
@@ -218,6 +220,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     std::cout << "  wrote               " << a.out << "/{trace.csv, theta.csv, manifest.json}\n";
     return o.diverged ? 3 : 0;
   } catch (...) {
+    progress_finish();
     abandon_out_dir(out);
     throw;
   }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
+
 namespace rcac::cli {
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
@@ -18,6 +20,17 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
     if (!(st.integrator_tolerance > T(0)) || !(st.integrator_tolerance < T(1)))
       throw InputError("tolerance", "must be > 0 and < 1, got " + rq.tolerance);
   }
+  // A tolerance below the working precision's resolution cannot be met: the integrator would grind
+  // through its step budget and the run would be reported as diverged. Say so instead.
+  const T eps = std::numeric_limits<T>::epsilon();
+  char eps_text[32];
+  std::snprintf(eps_text, sizeof eps_text, "%.3g", static_cast<double>(eps));
+  if (st.integrator_tolerance > T(0) && st.integrator_tolerance < eps)
+    throw InputError("tolerance", rq.tolerance + " is below the resolution of " + precision_name<T>() +
+                                      " (epsilon " + eps_text + "); use a larger one or a higher precision");
+  if (!(st.integrator_tolerance > T(0)) && sc.integrator_tolerance > 0 && T(sc.integrator_tolerance) < eps)
+    throw InputError("integrator_tolerance", "is below the resolution of " + precision_name<T>() + " (epsilon " +
+                                                 eps_text + "); use a larger one or a higher precision");
   st.max_intervals = rq.max_intervals;
   st.theta_snapshot_steps = rq.theta_steps;
   st.progress = rq.progress;

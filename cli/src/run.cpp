@@ -21,7 +21,9 @@ int cmd_run(const RunArgs& a) {
   RunOutcome o;
   try {
     o = run_engine(path, precision, s, rq);
+    progress_finish();
   } catch (...) {
+    progress_finish();
     abandon_out_dir(out);
     throw;
   }

@@ -113,18 +113,29 @@ void abandon_out_dir(const OutDir& dir) {
 
 // ------------------------------------------------------------------ progress
 
+namespace {
+bool progress_line_open = false;  // a progress line without its newline is on the terminal
+}  // namespace
+
 std::function<void(int, int)> progress_printer(const std::string& label) {
   if (!::isatty(STDERR_FILENO)) return {};
   using clock = std::chrono::steady_clock;
   auto last = std::make_shared<clock::time_point>(clock::now());
   return [label, last](int k, int N) {
     const auto now = clock::now();
-    if (k != N && now - *last < std::chrono::milliseconds(200)) return;
+    // Quiet for short runs: the first line after 200 ms, the final one only if a line is open.
+    if (k != N ? now - *last < std::chrono::milliseconds(200) : !progress_line_open) return;
     *last = now;
     std::fprintf(stderr, "\r%s: sample %d/%d (%3.0f%%)%s", label.c_str(), k, N, N > 0 ? 100.0 * k / N : 100.0,
                  k == N ? "\n" : "");
     std::fflush(stderr);
+    progress_line_open = k != N;
   };
+}
+
+void progress_finish() {
+  if (progress_line_open) std::fputc('\n', stderr);
+  progress_line_open = false;
 }
 
 // ------------------------------------------------------------------ summaries
@@ -169,12 +180,12 @@ nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_t
   return j;
 }
 
-std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& j) {
+std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& j, const std::string& command) {
   std::string t;
   auto line = [&](const std::string& k, const std::string& v) {
     t += "  " + k + std::string(k.size() < 20 ? 20 - k.size() : 1, ' ') + v + "\n";
   };
-  t += "rcac run: scenario " + s.name + ", " + o.path + " path, " + o.precision + "\n";
+  t += command + ": scenario " + s.name + ", " + o.path + " path, " + o.precision + "\n";
   if (!j["settling_time_s"].is_null())
     line("settling time", format_g(j["settling_time_s"].get<double>(), 10) + " s (phi_eig <= 3 deg at every sample from then on)");
   else

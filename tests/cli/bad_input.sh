@@ -46,6 +46,9 @@ bad precision --path fast --precision mp50
 bad tolerance --tolerance -1
 bad tolerance --tolerance abc
 bad tolerance --tolerance nan
+bad tolerance --tolerance 1e-25                       # below long double's epsilon: cannot be met
+bad tolerance --path fast --tolerance 1e-17
+bad integrator_tolerance --set integrator_tolerance=1e-20
 
 # Scenario files: wrong JSON type, non-finite number, malformed JSON, unknown key.
 printf '{"duration_s": "long"}\n' > "$TMP/type.json"
