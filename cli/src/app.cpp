@@ -13,10 +13,14 @@
 namespace rcac::cli {
 
 std::string exit_status_help() {
-  return "Exit status: 0 ok (compare: within tolerance; golden verify: verified); 1 compare: beyond tolerance, "
-         "missing column or row count mismatch; 2 bad usage or input (one line 'rcac: error: <field>: <reason>' on "
-         "stderr, no output file written); 3 the run diverged (non-finite state or |omega| above "
-         "omega_divergence_bound_rad_s; summary printed, trace kept); 4 golden verification failed; 5 internal error.\n"
+  return "Exit status:\n"
+         "  0 ok (compare: within tolerance; golden verify: verified)\n"
+         "  1 compare: a value beyond tolerance, a missing column, or a row count mismatch\n"
+         "  2 bad usage or input: one line 'rcac: error: <field>: <reason>' on stderr; no output file is left\n"
+         "  3 the run diverged (state not finite, integrator step budget spent, or |omega| above\n"
+         "    omega_divergence_bound_rad_s): summary printed, trace so far written with --out\n"
+         "  4 golden verify failed (checksum, size, missing key, malformed CSV, re-simulation)\n"
+         "  5 internal error (a bug)\n"
          "Documentation: docs/CLI.md (commands), docs/SCENARIO_FORMAT.md (scenario keys), docs/TRACE_FORMAT.md "
          "(trace columns).";
 }
@@ -65,12 +69,17 @@ int run_app(int argc, char** argv) {
 
   // ---- run ----
   RunArgs ra;
-  CLI::App* run = app.add_subcommand(
-      "run",
+  CLI::App* run = app.add_subcommand("run", "one closed-loop run: settling time, final error, min singular value of B_CMG");
+  const std::string run_details =
       "Run one closed-loop simulation (SPEC 5) and print a summary: settling time (first sample time after which "
       "phi_eig <= 3 deg at every sample), final error (mean phi_eig over the last 1 s, deg), minimum singular value "
       "of B_CMG (N m s/rad) and its time, steps (samples k = 0..N), wall time, and whether the run diverged. With "
-      "no options: the built-in nominal scenario, reference path, long double.");
+      "no options: the built-in nominal scenario, reference path, long double.\n"
+      "Examples:\n"
+      "  rcac run\n"
+      "  rcac run --scenario gimbal-lock --path fast --json\n"
+      "  rcac run --set duration_s=20 --set options.covariance_update=literal --out out/literal\n"
+      "  rcac run --scenario my.json --precision mp50 --out out/my";
   run->add_option("--scenario", ra.scenario,
                   "built-in scenario name (see 'rcac scenario list') or a scenario JSON file "
                   "(docs/SCENARIO_FORMAT.md). Default: nominal")
@@ -82,7 +91,8 @@ int run_app(int argc, char** argv) {
   run->add_option("--precision", ra.precision, kPrecisionHelp)->type_name("P");
   run->add_option("--set", ra.sets,
                   "override one scenario key, e.g. --set duration_s=20 --set options.covariance_update=literal "
-                  "--set wheels[0].spin_rad_s=500 (VALUE is JSON, or a bare string). Repeatable; all are applied "
+                  "--set wheels[0].spin_rad_s=500 (VALUE is JSON, or a bare string; keys, units and defaults: "
+                  "docs/SCENARIO_FORMAT.md or 'rcac scenario show nominal'). Repeatable; all are applied "
                   "together, then validated")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
@@ -100,27 +110,29 @@ int run_app(int argc, char** argv) {
                 "also print the summary as one JSON object on the last line of stdout: settling_time_s (null if it "
                 "never settles), final_error_deg, min_singular_value, min_singular_value_time_s, steps, diverged, "
                 "divergence_reason, path, precision, integrator, tolerance, wall_time_s, version, ...");
-  run->footer(exit_status_help());
+  run->footer(run_details + "\n\n" + exit_status_help());
 
   // ---- scenario ----
-  CLI::App* scen = app.add_subcommand("scenario", "Built-in scenarios (SPEC section 7) as JSON files.");
+  CLI::App* scen = app.add_subcommand("scenario", "built-in scenarios (SPEC section 7) as JSON files: list, show");
   scen->require_subcommand(1);
   std::string show_name;
   std::vector<std::string> show_sets;
   CLI::App* show = scen->add_subcommand(
-      "show", "Print a scenario as a complete JSON file (every key, docs/SCENARIO_FORMAT.md); edit it and pass it "
-              "to 'rcac run --scenario FILE'.");
+      "show", "print a scenario as a complete JSON file (every key, docs/SCENARIO_FORMAT.md); edit it and pass it "
+              "to 'rcac run --scenario FILE'");
+  show->footer("Example:\n  rcac scenario show slew > my.json && rcac run --scenario my.json\n\n" + exit_status_help());
   show->add_option("NAME", show_name, "built-in scenario name or scenario file")->required()->type_name("NAME|FILE");
   show->add_option("--set", show_sets, "override a key before printing (as for run)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
-  CLI::App* list = scen->add_subcommand("list", "List the built-in scenarios with a one-line description.");
+  CLI::App* list = scen->add_subcommand("list", "list the built-in scenarios with a one-line description");
+  list->footer(exit_status_help());
   scen->footer(exit_status_help());
 
   // ---- eval ----
   EvalArgs ea;
-  CLI::App* eval = app.add_subcommand(
-      "eval",
+  CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step): JSON in, JSON out");
+  const std::string eval_details =
       "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
       "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"theta\":[4]}, \"u\":[4]}\n"
       "     -> R_dot, omega_dot, theta_dot, J, B1, B2, B_cmg (thruster scenario: no theta, theta_dot, B1, B2, B_cmg)\n"
@@ -132,24 +144,29 @@ int run_app(int argc, char** argv) {
       "Optional in every request: \"scenario\" (built-in name, file, or scenario object; default nominal), \"id\" "
       "(echoed). Matrices are lists of rows. Numbers: JSON numbers or decimal strings (strings keep every digit in "
       "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double and mp50 -> decimal "
-      "strings with max_digits10 digits; non-finite -> \"nan\", \"inf\", \"-inf\".");
+      "strings with max_digits10 digits; non-finite -> \"nan\", \"inf\", \"-inf\".\n"
+      "Example:\n"
+      "  echo '{\"component\":\"performance\",\"R_B\":[[1,0,0],[0,1,0],[0,0,1]],\"omega\":[0,0,0],"
+      "\"R_C\":[[1,0,0],[0,0,-1],[0,1,0]],\"omega_C\":[0,0,0]}' | rcac eval --precision mp50";
   eval->add_option("--path", ea.path, "reference (default) or fast (double)")->type_name("fast|reference");
   eval->add_option("--precision", ea.precision,
                    "reference: long-double (default), mp50, double; fast: double")
       ->type_name("P");
   eval->add_option("--request", ea.request_file, "read the request from FILE instead of stdin")->type_name("FILE");
-  eval->footer(exit_status_help());
+  eval->footer(eval_details + "\n\n" + exit_status_help());
 
   // ---- golden ----
-  CLI::App* golden = app.add_subcommand("golden", "Golden datasets: generate (reference path) and verify.");
+  CLI::App* golden = app.add_subcommand("golden", "golden datasets: generate (reference path), verify");
   golden->require_subcommand(1);
   GoldenGenerateArgs ga;
-  CLI::App* gen = golden->add_subcommand(
-      "generate",
+  CLI::App* gen = golden->add_subcommand("generate", "run the reference path and write a golden dataset");
+  const std::string gen_details =
       "Run the reference path and write DIR/trace.csv, DIR/theta.csv (Theta_{k+1} after step k, columns k, "
       "theta_1..theta_lTheta) and DIR/manifest.json (as for run, plus SHA-256 of every data file and, with "
       "--certify-precision, per-channel certified digits: the run repeated in a higher precision with a tighter "
-      "tolerance, compared channel by channel, overall and per --certify-window seconds).");
+      "tolerance, compared channel by channel, overall and per --certify-window seconds).\n"
+      "Example:\n"
+      "  rcac golden generate --scenario nominal --certify-precision mp100 --out golden/nominal";
   gen->add_option("--scenario", ga.scenario, "built-in scenario name or scenario file (required)")
       ->required()
       ->type_name("NAME|FILE");
@@ -175,15 +192,17 @@ int run_app(int argc, char** argv) {
                   "seconds per window of the digits-over-time record (default 10)")
       ->type_name("S");
   gen->add_option("--out", ga.out, "output directory (required; created if missing)")->required()->type_name("DIR");
-  gen->footer(exit_status_help());
+  gen->footer(gen_details + "\n\n" + exit_status_help());
 
   GoldenVerifyArgs gv;
-  CLI::App* ver = golden->add_subcommand(
-      "verify",
+  CLI::App* ver = golden->add_subcommand("verify", "check a golden (or run --out) directory: checksums, completeness, re-simulation");
+  const std::string ver_details =
       "Verify a golden (or run --out) directory: manifest.json complete, every listed file present with its "
       "SHA-256 and size, CSV well-formed with the documented columns and row count, and a re-simulation of the "
       "first --samples sample intervals from the manifest's scenario agreeing with the stored trace (and Theta) to "
-      "the digits the check's precision and integrator tolerance allow. Exit 0 verified, 4 failed (one-line reason).");
+      "the digits the check's precision and integrator tolerance allow. Exit 0 verified, 4 failed (one-line reason).\n"
+      "Example:\n"
+      "  rcac golden verify golden/nominal";
   ver->add_option("DIR", gv.dir, "the directory")->required()->type_name("DIR");
   ver->add_option("--precision", gv.precision,
                   "precision of the re-simulation; default: the manifest's. A lower one (e.g. long-double for an "
@@ -191,16 +210,20 @@ int run_app(int argc, char** argv) {
       ->type_name("P");
   ver->add_option("--samples", gv.samples, "sample intervals to re-simulate (default 10)")->type_name("N");
   golden->footer(exit_status_help());
-  ver->footer(exit_status_help());
+  ver->footer(ver_details + "\n\n" + exit_status_help());
 
   // ---- compare ----
   CompareArgs ca;
-  CLI::App* cmp = app.add_subcommand(
-      "compare",
+  CLI::App* cmp = app.add_subcommand("compare", "compare a trace (yours) with a reference trace (e.g. golden), channel by channel");
+  const std::string cmp_details =
       "Compare CANDIDATE.csv against REFERENCE.csv (traces, docs/TRACE_FORMAT.md). Columns are matched by name in "
       "any order; extra candidate columns are ignored; rows by index. Per channel: max absolute and relative "
       "difference, digits of agreement (-log10 max_rel), first sample beyond tolerance (|c - r| > atol + rtol |r|). "
-      "Within tolerance only if no value is beyond it, no column is missing and the row counts are equal.");
+      "Within tolerance only if no value is beyond it, no column is missing and the row counts are equal. "
+      "Your trace: a header line with the documented column names, one row per sample k = 0..N; '#' lines are "
+      "comments; any decimal notation.\n"
+      "Example (your trace against a golden one):\n"
+      "  rcac compare golden/nominal/trace.csv my_trace.csv --rtol 1e-9 --atol 1e-12";
   cmp->add_option("REFERENCE", ca.reference, "reference trace, e.g. a golden trace.csv")->required()->type_name("REFERENCE.csv");
   cmp->add_option("CANDIDATE", ca.candidate, "trace to check (yours)")->required()->type_name("CANDIDATE.csv");
   cmp->add_option("--columns", ca.columns, "compare only these columns; default: every reference column except k")
@@ -208,7 +231,7 @@ int run_app(int argc, char** argv) {
   cmp->add_option("--rtol", ca.rtol, "relative tolerance (default 1e-6)")->type_name("R");
   cmp->add_option("--atol", ca.atol, "absolute tolerance (default 1e-9)")->type_name("A");
   cmp->add_flag("--json", ca.json, "print the report as JSON (compare_report_json) instead of text");
-  cmp->footer(exit_status_help());
+  cmp->footer(cmp_details + "\n\n" + exit_status_help());
 
   if (argc <= 1) {
     std::cout << app.help();

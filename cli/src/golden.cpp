@@ -1,5 +1,6 @@
 // `rcac golden generate` and `rcac golden verify`.
 #include "cli_internal.hpp"
+#include "numeric_io.hpp"
 
 #include "rcac/common/scenario_json.hpp"
 
@@ -176,6 +177,11 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     if (precision_rank(a.certify_precision) <= precision_rank(precision))
       throw InputError("certify-precision", "must be more precise than --precision " + precision);
   }
+  // Checked now, not after the (long) golden run.
+  if (!a.certify_tolerance.empty() && !is_decimal_literal(a.certify_tolerance))
+    throw InputError("certify-tolerance", "expected a decimal number, got \"" + a.certify_tolerance + "\"");
+  if (!a.tolerance.empty() && !is_decimal_literal(a.tolerance))
+    throw InputError("tolerance", "expected a decimal number, got \"" + a.tolerance + "\"");
   if (!std::isfinite(a.certify_window_s) || a.certify_window_s <= 0)
     throw InputError("certify-window", "must be > 0 seconds");
   std::vector<std::string> sets = a.sets;
