@@ -24,21 +24,11 @@ struct Agreement {
 
 long double value(const std::string& s) { return std::strtold(s.c_str(), nullptr); }
 
-/// The family of a channel: its name without the index (R_B_12 → R_B, omega_3_rad_s → omega_rad_s).
-/// Differences are measured against the largest value of the family, because some channels are
-/// zero in exact arithmetic by symmetry (e.g. R_B_12 in the slew about e₂): the golden holds their
-/// rounding noise (~1e-45), and relative to it any other path would show no digits at all.
-std::string family(const std::string& name) {
-  std::string f;
-  for (size_t i = 0; i < name.size(); ++i) {
-    if (name[i] == '_' && i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) {
-      while (i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) ++i;
-      continue;
-    }
-    f += name[i];
-  }
-  return f;
-}
+// Differences are measured against the largest value of the channel's family (channel_family),
+// because some channels are zero in exact arithmetic by symmetry (e.g. R_B_12 in the slew about
+// e₂): the golden holds their rounding noise (~1e-45), and relative to it any other path would show
+// no digits at all.
+std::string family(const std::string& name) { return channel_family(name); }
 
 /// Normwise digits per channel, per-window digits, and the first sample below 6 digits.
 Agreement compare_and_report(const std::string& label, const Table& golden, const Table& cand) {
@@ -66,7 +56,7 @@ Agreement compare_and_report(const std::string& label, const Table& golden, cons
     // Floor 1e-3 (in the channel's unit): in gimbal-lock the whole ω family is zero in exact
     // arithmetic (the bus never moves in 50 digits; docs/ERRATA.md A-13), so the comparison there is
     // absolute, in units of 1e-3 rad/s.
-    const long double max_g = std::max(family_max[family(name)], 1e-3L);
+    const long double max_g = std::max(family_max[family(name)], static_cast<long double>(kFamilyScaleFloor));
     if (!(max_g > 0)) continue;  // a family that is identically zero or NaN (thrusters' min_sv)
     std::vector<long double> window_max;
     double first_below = NAN;

@@ -86,14 +86,20 @@ nlohmann::json certify_channels(const Table& ref, const Table& cand, double cap,
   const CompareResult r = compare_tables(ref, cand, {}, 0, 0);
   nlohmann::json ch = nlohmann::json::object();
   min_digits = cap;
+  std::map<std::string, double> family_scale;  // largest |value| per family, at least the floor
+  for (size_t col = 0; col < ref.columns.size(); ++col) {
+    double& f = family_scale[channel_family(ref.columns[col])];
+    f = std::max({f, column_max_abs(ref, col), kFamilyScaleFloor});
+  }
   for (const ChannelDiff& d : r.channels) {
     const size_t col = static_cast<size_t>(std::find(ref.columns.begin(), ref.columns.end(), d.column) - ref.columns.begin());
     const double scale = column_max_abs(ref, col);
-    const double digits = digits_from_rel(d.max_rel, cap);
+    const double relative = digits_from_rel(d.max_rel, cap);
     const double scaled = scale > 0 ? digits_from_rel(d.max_abs / scale, cap) : digits_from_rel(d.max_abs, cap);
-    ch[d.column] = {{"min_digits", digits}, {"scaled_digits", scaled}, {"max_abs", number_or_null(d.max_abs)},
-                    {"max_rel", number_or_null(d.max_rel)}};
-    min_digits = std::min(min_digits, digits);
+    const double family = digits_from_rel(d.max_abs / family_scale[channel_family(d.column)], cap);
+    ch[d.column] = {{"family_digits", family}, {"relative_digits", relative}, {"scaled_digits", scaled},
+                    {"max_abs", number_or_null(d.max_abs)}, {"max_rel", number_or_null(d.max_rel)}};
+    if (d.column.rfind("omega_meas", 0) != 0) min_digits = std::min(min_digits, family);
   }
   return ch;
 }
@@ -112,9 +118,12 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
   j["tolerance"] = c.tolerance_text;
   j["integrator"] = c.integrator;
   j["method"] = "the same scenario re-run in " + c.precision + " with integrator tolerance " + rq.tolerance +
-                "; per channel, min_digits = -log10(max over samples of |golden - certified| / |certified|) "
-                "(compare_tables; near zeros the relative difference is large), scaled_digits = -log10(max |golden - "
-                "certified| / max |certified|); capped at the digits written (" + std::to_string(golden.digits) + ")";
+                "; per channel, family_digits = -log10(max |golden - certified| / S) with S the largest |certified| of "
+                "the channel's family (R_B, omega, theta, z, u, ...; at least 1e-3), the certified figure and the one "
+                "min_digits takes the minimum of (omega_meas excluded: it is omega plus exact noise); relative_digits = "
+                "-log10(max |golden - certified| / |certified|) per sample (large near zeros: channels that are zero "
+                "by symmetry hold rounding noise only); scaled_digits = -log10(max |golden - certified| / max "
+                "|certified| of the channel); all capped at the digits written (" + std::to_string(golden.digits) + ")";
   j["diverged"] = c.diverged;
   j["rows_certified"] = std::min(c.trace.rows.size(), golden.trace.rows.size());
   if (c.trace.rows.size() != golden.trace.rows.size())
@@ -140,7 +149,7 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
     const nlohmann::json chw = certify_channels(rows_subset(ref, begin, end), rows_subset(cand, begin, end), cap, md);
     t_end.push_back(golden.t_s[end - 1]);
     overall.push_back(md);
-    for (auto it = chw.begin(); it != chw.end(); ++it) per[it.key()].push_back(it.value()["min_digits"]);
+    for (auto it = chw.begin(); it != chw.end(); ++it) per[it.key()].push_back(it.value()["family_digits"]);
     begin = end;
   }
   ev["t_end_s"] = t_end;

@@ -530,3 +530,17 @@ nlohmann::json compare_report_json(const CompareResult& r) {
 }
 
 }  // namespace rcac
+
+namespace rcac {
+std::string channel_family(const std::string& name) {
+  std::string f;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '_' && i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) {
+      while (i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) ++i;
+      continue;
+    }
+    f += name[i];
+  }
+  return f;
+}
+}  // namespace rcac

@@ -41,6 +41,14 @@ Table read_csv(const std::string& path);
 /// SHA-256 (FIPS 180-4) of bytes, as 64 lowercase hex digits.
 std::string sha256_hex(const std::string& bytes);
 
+/// The family of a trace channel: its name without the index (R_B_12 → R_B, omega_3_rad_s →
+/// omega_rad_s, theta_17 → theta). Digits of channels that are zero in exact arithmetic by symmetry
+/// are measured against their family's scale, not against their own rounding noise.
+std::string channel_family(const std::string& column);
+
+/// Smallest scale a family is measured against, in the channel's unit (1e-3 rad/s, rad, …).
+constexpr double kFamilyScaleFloor = 1e-3;
+
 struct ChannelDiff {
   std::string column;
   double max_abs = 0;                ///< max |c − r|
