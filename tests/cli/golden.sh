@@ -22,7 +22,7 @@ c = m["certification"]
 assert c["precision"] == "mp50"
 assert 10 < c["min_digits"] <= 21, c["min_digits"]
 assert set(c["channels"]) >= {"R_B_11", "u_1", "z_7", "phi_eig_deg"}
-assert all(10 < v["min_digits"] <= 21 for v in c["channels"].values()), c["channels"]
+assert all(10 < v["family_digits"] <= 21 and v["relative_digits"] <= v["family_digits"] + 1e-9 for v in c["channels"].values()), c["channels"]
 ev = c["evolution"]
 assert ev["window_s"] == 0.5 and ev["t_end_s"] == [0.5, 1.0] and len(ev["min_digits"]) == 2, ev
 assert "theta" in c and c["theta"]["min_digits"] > 5
