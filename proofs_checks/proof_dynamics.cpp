@@ -5,7 +5,6 @@
 #include "proof_report.hpp"
 #include "rcac/reference/closed_loop.hpp"
 
-#include <random>
 
 namespace rcac {
 namespace {
@@ -14,11 +13,7 @@ using namespace rcac::reference;
 using std::abs;
 using std::sqrt;
 
-std::mt19937_64 engine(7);
-T uniform(double lo, double hi) {
-  const long n = 1L << 30;
-  return T(lo) + (T(hi) - T(lo)) * T(static_cast<long>(engine() % n)) / T(n);
-}
+proofs::ExactUniform<T> uniform(7);
 VecX<T> random_vec(int m, double scale) {
   VecX<T> v(m);
   for (int i = 0; i < m; ++i) v(i) = uniform(-scale, scale);

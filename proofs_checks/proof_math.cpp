@@ -5,7 +5,6 @@
 #include "rcac/reference/performance.hpp"
 #include "rcac/reference/rcac.hpp"
 
-#include <random>
 
 namespace rcac {
 namespace {
@@ -15,12 +14,7 @@ using std::abs;
 using std::cos;
 using std::sqrt;
 
-// Deterministic inputs: integers from a fixed-seed engine, mapped exactly into T.
-std::mt19937_64 engine(20261213);
-T uniform(double lo, double hi) {
-  const long n = 1L << 30;
-  return T(lo) + (T(hi) - T(lo)) * T(static_cast<long>(engine() % n)) / T(n);
-}
+proofs::ExactUniform<T> uniform(20261213);
 Vec3<T> random_vector(double scale) { return Vec3<T>(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale)); }
 Mat3<T> random_rotation() { return rodrigues(uniform(-3.14, 3.14), random_vector(1)); }
 const Vec3<T> a(T(1), T(2), T(3));  // nominal a (SPEC 4)

@@ -5,10 +5,26 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <cstdio>
 #include <string>
 
 namespace rcac::proofs {
+
+/// Deterministic inputs for proof checks: integers from a fixed-seed engine mapped exactly into T
+/// (k / 2^30 on [lo, hi]), so a check reads the same numbers whatever the precision.
+template <class T> class ExactUniform {
+ public:
+  explicit ExactUniform(std::uint64_t seed) : engine_(seed) {}
+  T operator()(double lo, double hi) {
+    const long n = 1L << 30;
+    return T(lo) + (T(hi) - T(lo)) * T(static_cast<long>(engine_() % n)) / T(n);
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
 
 class Report {
  public:
