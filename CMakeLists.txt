@@ -12,36 +12,38 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# ---- common: scenario, options, JSON, traces, noise, metrics (double, precision-independent) ----
+# The layers (docs/ARCHITECTURE.md): common → scenario → reference → fast → cli.
+
+# ---- common: precision-independent infrastructure (I/O, CSV, decimals, SHA-256, JSON, accuracy, noise) ----
 file(GLOB RCAC_COMMON_SOURCES CONFIGURE_DEPENDS common/src/*.cpp)
 add_library(rcac_common STATIC ${RCAC_COMMON_SOURCES})
 target_include_directories(rcac_common PUBLIC common/include)
 target_link_libraries(rcac_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(rcac_common PUBLIC RCAC_VERSION="${PROJECT_VERSION}")
 
+# ---- scenario: the inputs of a run, a common part plus one part per system (scenario/src/systems) ----
+file(GLOB RCAC_SCENARIO_SOURCES CONFIGURE_DEPENDS scenario/src/*.cpp scenario/src/systems/*.cpp)
+add_library(rcac_scenario STATIC ${RCAC_SCENARIO_SOURCES})
+target_include_directories(rcac_scenario PUBLIC scenario/include)
+target_link_libraries(rcac_scenario PUBLIC rcac_common)
+
 # ---- reference path: templates over the scalar type (headers), instantiated once per precision
 # in reference/src so that the slow multiprecision instantiation is compiled once. ----
 add_library(rcac_reference_headers INTERFACE)
 target_include_directories(rcac_reference_headers INTERFACE reference/include)
-target_link_libraries(rcac_reference_headers INTERFACE rcac_common Boost::boost)
-file(GLOB RCAC_REFERENCE_SOURCES CONFIGURE_DEPENDS reference/src/*.cpp)
+target_link_libraries(rcac_reference_headers INTERFACE rcac_scenario Boost::boost)
+file(GLOB_RECURSE RCAC_REFERENCE_SOURCES CONFIGURE_DEPENDS reference/src/*.cpp)
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
 
 # ---- fast path (double) ----
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast/CMakeLists.txt)
-  add_subdirectory(fast)
-endif()
+add_subdirectory(fast)
 
 # ---- command line ----
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
+add_subdirectory(cli)
 
 # ---- tests, proof checks, benchmarks ----
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(proofs_checks)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

@@ -2,11 +2,11 @@
 # unit tests can link it; main.cpp only calls rcac::cli::main.
 #
 # Translation units are split by working precision: every multiprecision instantiation the CLI
-# needs is in one file per precision (reference_mp50.cpp, closed_loop_mp100.cpp), because each takes
-# minutes to compile; the rest of the CLI never includes the multiprecision closed-loop bodies.
+# needs is in one file per precision (src/precisions/*.cpp), because each takes minutes to compile;
+# the rest of the CLI never includes the multiprecision closed-loop bodies.
 find_path(RCAC_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-file(GLOB RCAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE RCAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES})
 target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})

@@ -5,7 +5,7 @@
 
 #include "golden_limits.hpp"
 #include "rcac/cli/engine.hpp"
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 #include "rcac/common/trace.hpp"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // Scenario files (docs/SCENARIO_FORMAT.md): complete and bit-exact round trips, strict reading
 // (every bad input is an InputError naming its field), --set overrides, and no crash on any input.
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 #include "rcac/common/trace.hpp"
 
 #include <gtest/gtest.h>

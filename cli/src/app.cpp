@@ -134,13 +134,13 @@ int run_app(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step): JSON in, JSON out");
   const std::string eval_details =
       "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
-      "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"theta\":[4]}, \"u\":[4]}\n"
-      "     -> R_dot, omega_dot, theta_dot, J, B1, B2, B_cmg (thruster scenario: no theta, theta_dot, B1, B2, B_cmg)\n"
+      "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"gimbal_angle\":[4]}, \"u\":[4]}\n"
+      "     -> R_dot, omega_dot, gimbal_angle_dot, J, B1, B2, B_cmg (thrusters: no gimbal_angle, gimbal_angle_dot, B1, B2, B_cmg)\n"
       "  {\"component\":\"performance\", \"R_B\":3x3, \"omega\":[3], \"R_C\":3x3, \"omega_C\":[3]}\n"
       "     -> z, R_tilde, omega_tilde, S, s, eigenangle_deg\n"
-      "  {\"component\":\"rcac_step\", \"k\":k, \"theta\":[l_Theta], \"P\":l_Theta x l_Theta, \"phi_prev\":[..], "
+      "  {\"component\":\"rcac_step\", \"k\":k, \"Theta\":[l_Theta], \"P\":l_Theta x l_Theta, \"phi_prev\":[..], "
       "\"u_prev\":[l_u], \"z\":[7], \"phi\":[..]}\n"
-      "     -> theta_next, P_next, u   (Theta: column-major vec of A-5; options A-1..A-4 from the scenario)\n"
+      "     -> Theta_next, P_next, u   (Theta: column-major vec of A-5; options A-1..A-4 from the scenario)\n"
       "Optional in every request: \"scenario\" (built-in name, file, or scenario object; default nominal), \"id\" "
       "(echoed). Matrices are lists of rows. Numbers: JSON numbers or decimal strings (strings keep every digit in "
       "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double and mp50 -> decimal "
@@ -161,8 +161,8 @@ int run_app(int argc, char** argv) {
   GoldenGenerateArgs ga;
   CLI::App* gen = golden->add_subcommand("generate", "run the reference path and write a golden dataset");
   const std::string gen_details =
-      "Run the reference path and write DIR/trace.csv, DIR/theta.csv (Theta_{k+1} after step k, columns k, "
-      "theta_1..theta_lTheta) and DIR/manifest.json (as for run, plus SHA-256 of every data file and, with "
+      "Run the reference path and write DIR/trace.csv, DIR/Theta.csv (Theta_{k+1} after step k, columns k, "
+      "Theta_1..Theta_lTheta) and DIR/manifest.json (as for run, plus SHA-256 of every data file and, with "
       "--certify-precision, per-channel certified digits: the run repeated in a higher precision with a tighter "
       "tolerance, compared channel by channel, overall and per --certify-window seconds).\n"
       "Example:\n"
@@ -178,8 +178,8 @@ int run_app(int argc, char** argv) {
       ->type_name("TOL");
   gen->add_option("--duration", ga.duration, "run length in seconds (whole samples), i.e. --set duration_s=S")
       ->type_name("S");
-  gen->add_option("--theta-steps", ga.theta_steps,
-                  "steps k at which Theta_{k+1} is stored in theta.csv; default: every tenth of the run")
+  gen->add_option("--Theta-steps", ga.Theta_steps,
+                  "steps k at which Theta_{k+1} (the RCAC parameters) is stored in Theta.csv; default: every tenth of the run")
       ->type_name("k1,k2,...");
   gen->add_option("--certify-precision", ga.certify_precision,
                   "none (default), or a precision above --precision (long-double, mp50, mp100) to certify the "

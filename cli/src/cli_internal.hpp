@@ -94,7 +94,7 @@ struct GoldenGenerateArgs {
   std::string precision = "mp50";
   std::string tolerance;
   std::string duration;
-  std::string theta_steps;
+  std::string Theta_steps;  ///< --Theta-steps: steps k at which Θ_{k+1} is stored
   std::string certify_precision = "none";
   std::string certify_tolerance;
   double certify_window_s = 10;

@@ -1,7 +1,7 @@
 // `rcac compare` and `rcac scenario show|list`.
 #include "cli_internal.hpp"
 
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 
 #include <cmath>
 #include <iostream>

@@ -1,7 +1,7 @@
 // `rcac eval`: one JSON request on standard input → one JSON response on standard output.
 #include "cli_internal.hpp"
 
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 
 #include <iostream>
 #include <iterator>

@@ -2,7 +2,7 @@
 #include "cli_internal.hpp"
 #include "numeric_io.hpp"
 
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -33,9 +33,9 @@ std::vector<int> parse_steps(const std::string& text, int N) {
     errno = 0;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || errno != 0)
-      throw InputError("theta-steps", "expected a comma-separated list of step indices, got \"" + item + "\"");
+      throw InputError("Theta-steps", "expected a comma-separated list of step indices, got \"" + item + "\"");
     if (v < 0 || v > N)
-      throw InputError("theta-steps", "step " + item + " is outside 0.." + std::to_string(N) + " (the run's samples)");
+      throw InputError("Theta-steps", "step " + item + " is outside 0.." + std::to_string(N) + " (the run's samples)");
     steps.push_back(static_cast<int>(v));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -45,11 +45,11 @@ std::vector<int> parse_steps(const std::string& text, int N) {
   return steps;
 }
 
-Table theta_table(const RunOutcome& o) {
+Table Theta_table(const RunOutcome& o) {
   Table t;
   t.columns.push_back("k");
-  for (int i = 1; i <= o.theta_dim; ++i) t.columns.push_back("theta_" + std::to_string(i));
-  for (const auto& [k, v] : o.theta_snapshots) {
+  for (int i = 1; i <= o.Theta_dim; ++i) t.columns.push_back("Theta_" + std::to_string(i));
+  for (const auto& [k, v] : o.Theta_snapshots) {
     std::vector<std::string> row{std::to_string(k)};
     row.insert(row.end(), v.begin(), v.end());
     t.rows.push_back(std::move(row));
@@ -105,10 +105,10 @@ nlohmann::json certify_channels(const Table& ref, const Table& cand, double cap,
 }
 
 nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const GoldenGenerateArgs& a,
-                             const std::vector<int>& theta_steps) {
+                             const std::vector<int>& Theta_steps) {
   RunRequest rq;
   rq.tolerance = a.certify_tolerance.empty() ? format_g(golden.tolerance * 1e-6, 17) : a.certify_tolerance;
-  rq.theta_steps = theta_steps;
+  rq.Theta_steps = Theta_steps;
   rq.progress = progress_printer("rcac golden certify " + a.certify_precision);
   const RunOutcome c = run_engine("reference", a.certify_precision, s, rq);
   progress_finish();
@@ -119,7 +119,7 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
   j["integrator"] = c.integrator;
   j["method"] = "the same scenario re-run in " + c.precision + " with integrator tolerance " + rq.tolerance +
                 "; per channel, family_digits = -log10(max |golden - certified| / S) with S the largest |certified| of "
-                "the channel's family (R_B, omega, theta, z, u, ...; at least 1e-3), the certified figure and the one "
+                "the channel's family (R_B, omega, gimbal_angle, z, u, ...; at least 1e-3), the certified figure and the one "
                 "min_digits takes the minimum of (omega_meas excluded: it is omega plus exact noise); relative_digits = "
                 "-log10(max |golden - certified| / |certified|) per sample (large near zeros: channels that are zero "
                 "by symmetry hold rounding noise only); scaled_digits = -log10(max |golden - certified| / max "
@@ -156,8 +156,8 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
   ev["min_digits"] = overall;
   ev["channels"] = per;
   j["evolution"] = ev;
-  if (!theta_steps.empty()) {
-    const Table tr = theta_table(c), tc = theta_table(golden);
+  if (!Theta_steps.empty()) {
+    const Table tr = Theta_table(c), tc = Theta_table(golden);
     if (tr.rows.size() == tc.rows.size()) {
       double md = cap;
       nlohmann::json per_step = nlohmann::json::object();
@@ -167,7 +167,7 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
         per_step[tr.rows[i][0]] = mdi;
         md = std::min(md, mdi);
       }
-      j["theta"] = {{"min_digits", md}, {"per_step", per_step}};
+      j["Theta"] = {{"min_digits", md}, {"per_step", per_step}};
     }
   }
   return j;
@@ -198,8 +198,8 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
   const Scenario s = load_scenario_with_overrides(a.scenario, sets);
   const int N = sample_intervals(s);
   std::vector<int> steps;
-  if (!a.theta_steps.empty()) {
-    steps = parse_steps(a.theta_steps, N);
+  if (!a.Theta_steps.empty()) {
+    steps = parse_steps(a.Theta_steps, N);
   } else {  // default: every tenth of the run
     for (int i = 1; i <= 10; ++i) steps.push_back(static_cast<int>(std::lround(double(i) * N / 10)));
     steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
@@ -208,7 +208,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
   try {
     RunRequest rq;
     rq.tolerance = a.tolerance;
-    rq.theta_steps = steps;
+    rq.Theta_steps = steps;
     rq.progress = progress_printer("rcac golden " + s.name);
     const auto t0 = std::chrono::steady_clock::now();
     const RunOutcome o = run_engine(path, precision, s, rq);
@@ -218,21 +218,21 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     nlohmann::json cert = nullptr;
     if (a.certify_precision != "none") cert = certification(s, o, a, steps);
     const std::string trace = trace_csv_text(s, o);
-    const std::string theta = "# rcac " + std::string(RCAC_VERSION) + " golden, scenario " + s.name +
+    const std::string Theta = "# rcac " + std::string(RCAC_VERSION) + " golden, scenario " + s.name +
                               ": row k holds Theta_{k+1}, the RCAC parameters after the update at step k (A-5 order)\n" +
-                              table_to_csv(theta_table(o));
-    nlohmann::json m = make_manifest("golden", s, o, summary, {{"trace.csv", trace}, {"theta.csv", theta}});
-    m["theta_steps"] = steps;
-    m["theta_dim"] = o.theta_dim;
+                              table_to_csv(Theta_table(o));
+    nlohmann::json m = make_manifest("golden", s, o, summary, {{"trace.csv", trace}, {"Theta.csv", Theta}});
+    m["Theta_steps"] = steps;
+    m["Theta_dim"] = o.Theta_dim;
     m["certification"] = cert;
-    write_outputs(out, {{"trace.csv", trace}, {"theta.csv", theta}, {"manifest.json", m.dump(2) + "\n"}});
+    write_outputs(out, {{"trace.csv", trace}, {"Theta.csv", Theta}, {"manifest.json", m.dump(2) + "\n"}});
     std::cout << summary_text(s, o, summary, "rcac golden generate");
     if (!cert.is_null())
       std::cout << "  certified           " << cert["precision"].get<std::string>() << ": min digits "
                 << format_g(cert["min_digits"].get<double>(), 4) << " over all channels"
-                << (cert.contains("theta") ? ", theta " + format_g(cert["theta"]["min_digits"].get<double>(), 4) : "")
+                << (cert.contains("Theta") ? ", Theta " + format_g(cert["Theta"]["min_digits"].get<double>(), 4) : "")
                 << "\n";
-    std::cout << "  wrote               " << a.out << "/{trace.csv, theta.csv, manifest.json}\n";
+    std::cout << "  wrote               " << a.out << "/{trace.csv, Theta.csv, manifest.json}\n";
     return o.diverged ? 3 : 0;
   } catch (...) {
     progress_finish();
@@ -311,9 +311,9 @@ int cmd_golden_verify(const GoldenVerifyArgs& a) {
   const bool golden = m["kind"] == "golden";
   const nlohmann::json& files = m["files"];
   if (!files.contains("trace.csv")) throw VerifyError("manifest.json", "files: trace.csv is not listed");
-  if (golden && !files.contains("theta.csv")) throw VerifyError("manifest.json", "files: theta.csv is not listed");
-  if (golden && !(m.contains("theta_steps") && m["theta_steps"].is_array()))
-    throw VerifyError("manifest.json", "missing key \"theta_steps\"");
+  if (golden && !files.contains("Theta.csv")) throw VerifyError("manifest.json", "files: Theta.csv is not listed");
+  if (golden && !(m.contains("Theta_steps") && m["Theta_steps"].is_array()))
+    throw VerifyError("manifest.json", "missing key \"Theta_steps\"");
   std::map<std::string, Table> tables;
   for (auto it = files.begin(); it != files.end(); ++it) tables[it.key()] = checked_csv(a.dir, it.key(), it.value());
 
@@ -332,16 +332,16 @@ int cmd_golden_verify(const GoldenVerifyArgs& a) {
     throw VerifyError("trace.csv", std::to_string(trace.rows.size()) + " rows for " + std::to_string(N + 1) + " samples");
   for (size_t i = 0; i < trace.rows.size(); ++i)
     if (trace.rows[i][0] != std::to_string(i)) throw VerifyError("trace.csv", "row " + std::to_string(i) + ": k is not " + std::to_string(i));
-  std::vector<int> theta_steps;
+  std::vector<int> Theta_steps;
   if (golden) {
-    theta_steps = m["theta_steps"].get<std::vector<int>>();
-    const Table& th = tables["theta.csv"];
-    if (th.columns.empty() || th.columns[0] != "k") throw VerifyError("theta.csv", "first column must be k");
-    if (m.contains("theta_dim") && th.columns.size() != m["theta_dim"].get<size_t>() + 1)
-      throw VerifyError("theta.csv", "expected k and " + std::to_string(m["theta_dim"].get<size_t>()) + " theta columns");
+    Theta_steps = m["Theta_steps"].get<std::vector<int>>();
+    const Table& th = tables["Theta.csv"];
+    if (th.columns.empty() || th.columns[0] != "k") throw VerifyError("Theta.csv", "first column must be k");
+    if (m.contains("Theta_dim") && th.columns.size() != m["Theta_dim"].get<size_t>() + 1)
+      throw VerifyError("Theta.csv", "expected k and " + std::to_string(m["Theta_dim"].get<size_t>()) + " Theta columns");
     for (const auto& r : th.rows)
-      if (std::find(theta_steps.begin(), theta_steps.end(), std::atoi(r[0].c_str())) == theta_steps.end())
-        throw VerifyError("theta.csv", "row k = " + r[0] + " is not in theta_steps");
+      if (std::find(Theta_steps.begin(), Theta_steps.end(), std::atoi(r[0].c_str())) == Theta_steps.end())
+        throw VerifyError("Theta.csv", "row k = " + r[0] + " is not in Theta_steps");
   }
 
   // Re-simulation of the first samples.
@@ -362,8 +362,8 @@ int cmd_golden_verify(const GoldenVerifyArgs& a) {
     if (path == "reference") rq.tolerance = integ.value("tolerance", "");
     else if (integ.value("rtol", "") == integ.value("atol", "")) rq.tolerance = integ.value("rtol", "");
   }
-  for (int k : theta_steps)
-    if (k <= K) rq.theta_steps.push_back(k);
+  for (int k : Theta_steps)
+    if (k <= K) rq.Theta_steps.push_back(k);
   RunOutcome v;
   try {
     v = run_engine(path, precision, s, rq);
@@ -383,13 +383,13 @@ int cmd_golden_verify(const GoldenVerifyArgs& a) {
                                          " > tolerance " + format_g(tol, 3) + ")");
   }
   if (!r.within_tolerance) throw VerifyError("trace.csv", "re-simulation produced " + std::to_string(v.trace.rows.size()) + " rows, expected " + std::to_string(K + 1));
-  if (golden && !rq.theta_steps.empty()) {
-    Table stored_theta = tables["theta.csv"];
-    stored_theta.rows.erase(std::remove_if(stored_theta.rows.begin(), stored_theta.rows.end(),
+  if (golden && !rq.Theta_steps.empty()) {
+    Table stored_Theta = tables["Theta.csv"];
+    stored_Theta.rows.erase(std::remove_if(stored_Theta.rows.begin(), stored_Theta.rows.end(),
                                            [&](const std::vector<std::string>& row) { return std::atoi(row[0].c_str()) > K; }),
-                            stored_theta.rows.end());
-    const CompareResult rt = compare_tables(stored_theta, theta_table(v), {}, tol, tol);
-    if (!rt.within_tolerance) throw VerifyError("theta.csv", "re-simulated Theta disagrees at the stored steps <= " + std::to_string(K));
+                            stored_Theta.rows.end());
+    const CompareResult rt = compare_tables(stored_Theta, Theta_table(v), {}, tol, tol);
+    if (!rt.within_tolerance) throw VerifyError("Theta.csv", "re-simulated Theta disagrees at the stored steps <= " + std::to_string(K));
   }
   std::cout << "golden verify: OK: " << a.dir << "\n";
   std::cout << "  checksums           ";

@@ -6,7 +6,7 @@
 // keeps its 50 digits.
 #pragma once
 
-#include "rcac/common/scenario.hpp"
+#include "rcac/scenario/scenario.hpp"
 #include "rcac/reference/scalar.hpp"
 
 #include <nlohmann/json.hpp>

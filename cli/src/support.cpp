@@ -4,7 +4,7 @@
 
 #include "rcac/common/metrics.hpp"
 #include "rcac/common/noise.hpp"
-#include "rcac/common/scenario_json.hpp"
+#include "rcac/scenario/scenario_json.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -194,7 +194,8 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
                                                       : format_g(j["final_error_deg"].get<double>(), 6) +
                                                             " deg (mean phi_eig over the last 1 s)");
   if (j["min_singular_value"].is_null())
-    line("min sv of B_CMG", "n/a (" + std::string(s.plant == PlantKind::Thrusters ? "thruster plant" : "no sample") + ")");
+    line("min sv of B_CMG",
+         "n/a (" + std::string(s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant" : "no sample") + ")");
   else
     line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
                                 format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
@@ -234,31 +235,15 @@ nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const R
   m["command_line"] = command_line_text();
   m["argv"] = command_line();
   m["scenario"] = scenario_to_json(s);  // every parameter and option: reads back to the same scenario
-  const ErrataOptions& e = s.options;
-  m["errata"] = {
-      {"A-1", "options.covariance_update = " + to_string(e.covariance_update)},
-      {"A-2", "options.control_term = " + to_string(e.control_term)},
-      {"A-3", "options.theta_for_control = " + to_string(e.theta_for_control)},
-      {"A-4", std::string("options.adapt_during_wait = ") + (e.adapt_during_wait ? "true" : "false")},
-      {"A-5", "fixed: Theta = vec[P_1 ... P_nc Q_1 ... Q_nc], column-major, so Phi_k Theta_k = [P_1 ... Q_nc] phi_k"},
-      {"A-6", "fixed: (R_z + R_u)^-1 read as (eta_z + eta_u)^-1 I_{l_z}"},
-      {"A-7", "options.thruster_h_sign = " + to_string(e.thruster_h_sign) +
-                  (s.plant == PlantKind::Cmg ? " (not used: cmg plant)" : "")},
-      {"A-8", "fixed: the equations (A.32), (A.13-A.15) govern the torque directions, not the text of Fig. 5"},
-      {"A-10", "duration_s = " + format_g(s.duration_s, 17) + ", integrator tolerance " + o.tolerance_text +
-                   ", noise: see noise"},
-      {"A-11", "fixed: literal (A.39): O_i replaced by O_i' = R(theta', e')^T O_i in the plant; J_B and r_i "
-               "unchanged; the sensors measure the plant's state"},
-  };
+  m["system"] = system_name(s.system);
+  m["errata"] = std::visit([&](const auto& part) { return errata_json(s, part, o.tolerance_text); }, s.system);
   m["path"] = o.path;
   m["precision"] = o.precision;
   m["digits"] = o.digits;
   m["integrator"] = o.integrator;
   m["rcac_update"] = o.rcac_update;
-  m["noise"] = {{"algorithm", NoiseStream::algorithm()},
-                {"seed", s.noise_seed},
-                {"omega_noise_std_rad_s", s.omega_noise_std_rad_s},
-                {"samples", "in the trace: omega_meas_i_rad_s - omega_i_rad_s"}};
+  m["noise"] = {{"algorithm", NoiseStream::algorithm()}, {"seed", s.noise_seed}};
+  std::visit([&](const auto& part) { m["noise"].update(noise_json(part)); }, s.system);
   m["seed"] = s.noise_seed;
   m["results"] = summary;
   m["trace_columns"] = o.trace.columns;
@@ -273,60 +258,6 @@ Scenario load_scenario_with_overrides(const std::string& name_or_path, const std
   Scenario s = load_scenario(name_or_path);
   if (!sets.empty()) apply_overrides(s, sets);
   return s;
-}
-
-// ------------------------------------------------------------------ engine glue
-
-std::vector<std::string> trace_columns(const Scenario& s) {
-  std::vector<std::string> c = {"k", "t_s"};
-  for (int i = 1; i <= 3; ++i)
-    for (int j = 1; j <= 3; ++j) c.push_back("R_B_" + std::to_string(i) + std::to_string(j));
-  for (int i = 1; i <= 3; ++i) c.push_back("omega_" + std::to_string(i) + "_rad_s");
-  if (s.plant == PlantKind::Cmg)
-    for (size_t i = 1; i <= s.wheels.size(); ++i) c.push_back("theta_" + std::to_string(i) + "_rad");
-  for (int i = 1; i <= 3; ++i) c.push_back("omega_meas_" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= kPerformanceDim; ++i) c.push_back("z_" + std::to_string(i));
-  for (int i = 1; i <= control_dim(s); ++i) c.push_back("u_" + std::to_string(i));
-  c.push_back("phi_eig_deg");
-  c.push_back("min_sv_B_cmg");
-  return c;
-}
-
-void resolve_path_precision(std::string& path, std::string& precision, bool eval) {
-  if (path != "reference" && path != "fast")
-    throw InputError("path", "must be \"reference\" or \"fast\", got \"" + path + "\"");
-  if (precision.empty()) precision = path == "reference" ? "long-double" : "double";
-  if (path == "fast") {
-    if (precision != "double")
-      throw InputError("precision", "the fast path computes in double only, got \"" + precision +
-                                        "\" (use --path reference for long-double or mp50)");
-    return;
-  }
-  const std::vector<std::string> known = eval ? std::vector<std::string>{"double", "long-double", "mp50"}
-                                              : std::vector<std::string>{"double", "long-double", "mp50", "mp100"};
-  if (std::find(known.begin(), known.end(), precision) == known.end()) {
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw InputError("precision", "unknown precision \"" + precision + "\" for the reference path (known: " + list + ")");
-  }
-}
-
-RunOutcome run_engine(const std::string& path, const std::string& precision, const Scenario& s, const RunRequest& r) {
-  if (path == "fast") return run_fast(s, r);
-  if (precision == "double") return run_reference_double(s, r);
-  if (precision == "long-double") return run_reference_long_double(s, r);
-  if (precision == "mp50") return run_reference_mp50(s, r);
-  if (precision == "mp100") return run_reference_mp100(s, r);
-  throw InputError("precision", "unknown precision \"" + precision + "\"");
-}
-
-nlohmann::json eval_engine(const std::string& path, const std::string& precision, const nlohmann::json& request,
-                           const Scenario& s) {
-  if (path == "fast") return eval_fast(request, s);
-  if (precision == "double") return eval_reference_double(request, s);
-  if (precision == "long-double") return eval_reference_long_double(request, s);
-  if (precision == "mp50") return eval_reference_mp50(request, s);
-  throw InputError("precision", "unknown precision \"" + precision + "\" for eval");
 }
 
 // ------------------------------------------------------------------ request helpers

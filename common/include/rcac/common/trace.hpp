@@ -3,7 +3,7 @@
 // for golden-file checksums; and the comparison behind `rcac compare REFERENCE.csv CANDIDATE.csv`.
 #pragma once
 
-#include "rcac/common/scenario.hpp"  // InputError
+#include "rcac/common/errors.hpp"
 
 #include <nlohmann/json.hpp>
 

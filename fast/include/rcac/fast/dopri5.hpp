@@ -1,7 +1,7 @@
 // Dormand–Prince 5(4) with error control (Hairer, Nørsett, Wanner, Solving ODEs I, II.4–II.5;
 // the pair of MATLAB's ode45, which the paper used), fixed-size state, no allocation.
 //
-// Used once per sample interval: integrate() starts afresh from x(t_k) with a new right-hand side
+// Used once per sample interval (advance(), called by reference/sampled_data_loop.hpp): it starts afresh from x(t_k) with a new right-hand side
 // (u_k changed), so the FSAL stage is recomputed at the start of every interval; inside it the
 // last stage of an accepted step is reused as the first of the next (FSAL). The step is clamped so
 // that the last step ends exactly on the sample boundary; no interpolation is needed.
@@ -47,7 +47,12 @@ template <int N> class Dopri5 {
 
   /// x ← x(t + dt) for the autonomous ẋ = f(x) (f(x, xdot) writes xdot). Throws std::runtime_error
   /// when the step budget of one interval is spent or the step size underflows (never hangs).
-  template <class F> void integrate(const F& f, State& x, double dt) {
+  /// One sample interval of the sampled-data loop: from x(t0) over dt = T_s (exactly; steps are
+  /// taken in the time since the sample, so the step control is the same at every sample).
+  template <class F, class Interval> void advance(const F& f, State& x, const Interval& iv) { integrate(f, x, iv.t0, iv.dt); }
+
+  /// Integrates ẋ = f(t, x) over [t0, t0 + dt]; f(t, x, ẋ) writes ẋ.
+  template <class F> void integrate(const F& f, State& x, double t0, double dt) {
     // Butcher tableau of Dormand & Prince (1980).
     constexpr double a21 = 1.0 / 5;
     constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
@@ -61,7 +66,7 @@ template <int N> class Dopri5 {
                      e6 = 22.0 / 525, e7 = -1.0 / 40;
     if (!(dt > 0)) return;
     if (!(h_ > 0)) h_ = dt;  // the first interval starts with a whole interval and lets control cut it
-    f(x, k1_);                // FSAL reset: u changed at the sample
+    f(t0, x, k1_);            // FSAL reset: u changed at the sample
     ++stats_.rhs_evaluations;
     double t = 0;
     long steps = 0;
@@ -79,17 +84,17 @@ template <int N> class Dopri5 {
         last = true;
       }
       y_ = x + h * a21 * k1_;
-      f(y_, k2_);
+      f(t0 + t + h * (1.0 / 5), y_, k2_);
       y_ = x + h * (a31 * k1_ + a32 * k2_);
-      f(y_, k3_);
+      f(t0 + t + h * (3.0 / 10), y_, k3_);
       y_ = x + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-      f(y_, k4_);
+      f(t0 + t + h * (4.0 / 5), y_, k4_);
       y_ = x + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-      f(y_, k5_);
+      f(t0 + t + h * (8.0 / 9), y_, k5_);
       y_ = x + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-      f(y_, k6_);
+      f(t0 + t + h, y_, k6_);
       x_new_ = x + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-      f(x_new_, k7_);
+      f(t0 + t + h, x_new_, k7_);
       stats_.rhs_evaluations += 6;
       err_vec_ = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
       double err = 0;

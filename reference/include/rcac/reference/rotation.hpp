@@ -7,7 +7,7 @@
 
 namespace rcac::reference {
 
-/// x^×, so that x^× y = x × y (SPEC section 1).
+/// x^×, so that x^× y = x × y (docs/MODEL.md §1).
 template <class T> Mat3<T> cross_matrix(const Vec3<T>& x) {
   Mat3<T> m;
   m << T(0), -x(2), x(1),
@@ -21,7 +21,8 @@ template <class T> Vec3<T> vee(const Mat3<T>& m) {
   return Vec3<T>(m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)) / T(2);
 }
 
-/// Unit vector along `axis`; throws if the axis is zero or not finite (SPEC 1: non-unit axes are normalized).
+/// Unit vector along `axis`; throws if the axis is zero or not finite (non-unit axes are normalized,
+/// docs/MODEL.md §1).
 template <class T> Vec3<T> unit_axis(const Vec3<T>& axis) {
   using std::sqrt;
   if (!all_finite(axis)) throw std::invalid_argument("rotation axis is not finite");
@@ -40,7 +41,8 @@ template <class T> Mat3<T> rodrigues(const T& phi_rad, const Vec3<T>& axis) {
 }
 
 /// (A.36) eigenangle φ = acos((tr R − 1)/2), in radians, in [0, π].
-/// Evaluated as atan2(|vee(R − Rᵀ)|, (tr R − 1)/2), which equals (A.36) on SO(3) (sin φ = |vee(R)|)
+/// Evaluated as atan2(|vee(R)|, (tr R − 1)/2), vee(R) = ½ [R32 − R23, R13 − R31, R21 − R12], which
+/// equals (A.36) on SO(3) (sin φ = |vee(R)|)
 /// and keeps full relative accuracy near 0 and π, where acos loses half the digits.
 template <class T> T eigenangle_rad(const Mat3<T>& R) {
   using std::atan2;

@@ -1,0 +1,69 @@
+// What every engine does around a run, whatever the system and the precision: the tolerance
+// checks, the precision fields of the outcome, the trace rows and the Θ snapshots as decimal strings.
+#pragma once
+
+#include "numeric_io.hpp"
+#include "rcac/cli/engine.hpp"
+#include "rcac/reference/scalar.hpp"
+
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace rcac::cli {
+
+/// The integrator tolerance asked for by --tolerance (0 if none), checked: in (0, 1), and not below
+/// the working precision's resolution, which the integrator could not meet (it would grind through
+/// its step budget and report a false divergence). `remedy` says what to do instead.
+template <class T> T requested_tolerance(const RunRequest& rq, const Scenario& sc, const std::string& remedy) {
+  T tol = T(0);
+  if (!rq.tolerance.empty()) {
+    tol = parse_decimal<T>(rq.tolerance, "tolerance");
+    if (!(tol > T(0)) || !(tol < T(1))) throw InputError("tolerance", "must be > 0 and < 1, got " + rq.tolerance);
+  }
+  const T eps = std::numeric_limits<T>::epsilon();
+  char eps_text[32];
+  std::snprintf(eps_text, sizeof eps_text, "%.3g", static_cast<double>(eps));
+  const std::string why = " is below the resolution of " + precision_name<T>() + " (epsilon " + eps_text + "); " + remedy;
+  if (tol > T(0) && tol < eps) throw InputError("tolerance", rq.tolerance + why);
+  if (!(tol > T(0)) && sc.integrator_tolerance > 0 && T(sc.integrator_tolerance) < eps)
+    throw InputError("integrator_tolerance", "is" + why);
+  return tol;
+}
+
+/// path, precision and digit counts of T.
+template <class T> void set_precision(RunOutcome& o, const std::string& path) {
+  o.path = path;
+  o.precision = precision_name<T>();
+  o.digits = std::numeric_limits<T>::max_digits10;
+  o.digits10 = std::numeric_limits<T>::digits10;
+}
+
+/// Appends one trace row per sample (the system's trace_channels give the columns and values) and
+/// the metric series.
+template <class Sample, class Channels> void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&& channels) {
+  o.trace.rows.reserve(samples.size());
+  for (const Sample& s : samples) {
+    std::vector<std::string> row;
+    row.reserve(o.trace.columns.size());
+    channels(s, [&](const std::string& name, const auto& value) {
+      row.push_back(name == "k" ? std::to_string(s.k) : to_decimal(value));
+    });
+    o.trace.rows.push_back(std::move(row));
+    o.t_s.push_back(static_cast<double>(s.t_s));
+    o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
+    o.min_sv.push_back(static_cast<double>(s.min_singular_value));
+  }
+}
+
+/// k → Θ_{k+1} as decimal strings.
+template <class Vector> void add_Theta_snapshots(RunOutcome& o, const std::map<int, Vector>& snapshots) {
+  for (const auto& [k, Theta] : snapshots) {
+    std::vector<std::string> v;
+    for (Eigen::Index i = 0; i < Theta.size(); ++i) v.push_back(to_decimal(Theta(i)));
+    o.Theta_snapshots[k] = std::move(v);
+  }
+}
+
+}  // namespace rcac::cli

@@ -1,0 +1,131 @@
+#include "rcac/fast/systems/sgcmg/system.hpp"
+
+#include "rcac/common/noise.hpp"
+#include "rcac/fast/systems/sgcmg/controller.hpp"
+#include "rcac/fast/systems/sgcmg/plant.hpp"
+#include "rcac/reference/sampled_data_loop.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace rcac::fast::sgcmg {
+namespace {
+
+using rcac::sgcmg::Variant;
+
+/// The parts of the loop adaptor common to both variants: measurement, controller, divergence bound.
+template <class Derived, int N> class LoopSystemBase {
+ public:
+  using Scalar = double;
+  using State = Eigen::Matrix<double, N, 1>;  ///< [vec R_B (9, column-major); ω (3); θ (n)]
+  using Sample = Record;
+
+  LoopSystemBase(const Scenario& sc, bool allow_structured)
+      : sc_(sc), p_(sc.sgcmg()), controller_(reference::sgcmg::make_rcac_config<double>(sc), allow_structured),
+        command_(sc), noise_(sc.noise_seed) {}
+
+  Sample sample(int k, double t_s, const State& x) {
+    Sample smp = reference::sgcmg::measure<double>(k, t_s, Eigen::Map<const Mat3>(x.data()), x.template segment<3>(9),
+                                                   self().gimbal_angle(x), p_.omega_noise_std_rad_s, noise_, command_,
+                                                   sc_.a);
+    smp.min_singular_value = self().min_sv(x);
+    return smp;
+  }
+  void control(int k, Sample& smp) { controller_.step(k, smp.z, smp.u); }
+  double omega_norm(const State& x) const { return std::sqrt(x.template segment<3>(9).squaredNorm()); }
+  double omega_bound() const { return sc_.omega_divergence_bound_rad_s; }
+  const Controller& controller() const { return controller_; }
+
+ protected:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+  const Scenario& sc_;
+  const rcac::sgcmg::Parameters& p_;
+  Controller controller_;
+  reference::CommandSchedule<double> command_;
+  NoiseStream noise_;
+};
+
+class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
+ public:
+  CmgLoopSystem(const Scenario& sc, bool allow_structured)
+      : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)) {}
+  State initial_state() const {
+    State x;
+    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
+                                                      Vec3(sc_.initial_attitude.axis));
+    x.segment<3>(9) = sc_.initial_omega_rad_s;
+    for (int i = 0; i < kWheels; ++i) x(12 + i) = rcac::deg_to_rad(p_.initial_gimbal_deg[i]);
+    return x;
+  }
+  void rhs(double, const State& x, const Sample& held, State& xdot) const { cmg_rhs(plant_, x, held.u.head<4>(), xdot); }
+  SmallVec gimbal_angle(const State& x) const { return x.tail<4>(); }
+  double min_sv(const State& x) const {
+    CmgMatrices m;
+    cmg_matrices(plant_, x.tail<4>(), x.segment<3>(9), m);
+    return min_singular_value(m.B_cmg);
+  }
+
+ private:
+  CmgPlant plant_;
+};
+
+class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {
+ public:
+  ThrusterLoopSystem(const Scenario& sc, bool allow_structured)
+      : LoopSystemBase(sc, allow_structured), plant_(make_thruster_plant(p_)) {}
+  State initial_state() const {
+    State x;
+    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
+                                                      Vec3(sc_.initial_attitude.axis));
+    x.segment<3>(9) = sc_.initial_omega_rad_s;
+    return x;
+  }
+  void rhs(double, const State& x, const Sample& held, State& xdot) const {
+    thruster_rhs(plant_, x, held.u.head<3>(), xdot);
+  }
+  SmallVec gimbal_angle(const State&) const { return SmallVec(0); }
+  double min_sv(const State&) const { return std::numeric_limits<double>::quiet_NaN(); }
+
+ private:
+  ThrusterPlant plant_;
+};
+
+template <class System> FastRunResult run(const Scenario& sc, const FastSettings& settings) {
+  System system(sc, settings.allow_structured);
+  Dopri5Options opt;
+  opt.rtol = settings.rtol > 0 ? settings.rtol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultRtol;
+  opt.atol = settings.atol > 0 ? settings.atol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultAtol;
+  opt.max_steps_per_interval = settings.max_steps_per_interval;
+  Dopri5<System::State::RowsAtCompileTime> integrator(opt);
+  int n_int = sample_intervals(sc);
+  if (settings.max_intervals >= 0) n_int = std::min(n_int, settings.max_intervals);
+
+  FastRunResult result;
+  result.rtol = opt.rtol;
+  result.atol = opt.atol;
+  result.max_steps_per_interval = opt.max_steps_per_interval;
+  result.integrator_method = decltype(integrator)::method();
+  result.rcac_update = system.controller().update_name();
+  result.samples.reserve(static_cast<size_t>(n_int) + 1);
+  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, n_int, sc.sample_time_s, [&](const Record& r) {
+    for (int ks : settings.Theta_snapshot_steps)
+      if (ks == r.k) result.Theta_snapshots[r.k] = system.controller().Theta();
+    result.samples.push_back(r);
+    if (settings.progress) settings.progress(r.k, n_int);
+  });
+  result.diverged = outcome.diverged;
+  result.divergence_reason = outcome.divergence_reason;
+  result.integrator = integrator.stats();
+  result.Theta_final = system.controller().Theta();
+  result.P_final = system.controller().P();
+  return result;
+}
+
+}  // namespace
+
+FastRunResult simulate(const Scenario& s, const FastSettings& settings) {
+  validate(s);
+  return s.sgcmg().variant == Variant::Cmg ? run<CmgLoopSystem>(s, settings) : run<ThrusterLoopSystem>(s, settings);
+}
+
+}  // namespace rcac::fast::sgcmg

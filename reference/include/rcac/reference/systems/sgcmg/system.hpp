@@ -1,0 +1,216 @@
+// System A as one unit of the reference path (docs/ARCHITECTURE.md): its state layout, f(t, x, u),
+// measurement and performance variable, controller, and trace channels, behind the System
+// interface of the sampled-data loop (reference/sampled_data_loop.hpp).
+//
+// Sample<T>, z_of, the measurement (measure()) and the trace channels (trace_channels()) are
+// also the fast path's (instantiated at double), so that both paths record the same quantities in
+// the same order from one definition.
+#pragma once
+
+#include "rcac/common/noise.hpp"
+#include "rcac/reference/integrators/extrapolation.hpp"
+#include "rcac/reference/performance.hpp"
+#include "rcac/reference/sampled_data_loop.hpp"
+#include "rcac/reference/systems/sgcmg/plant.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rcac::reference::sgcmg {
+
+/// At most 4 entries, stored inline (no heap): u_k (4 gimbal rates or 3 torques), gimbal angles θ.
+template <class T> using SmallVec = Eigen::Matrix<T, Eigen::Dynamic, 1, 0, 4, 1>;
+template <class T> using Vec7 = Eigen::Matrix<T, 7, 1>;
+
+/// One sample of a run, in the working precision.
+template <class T> struct Sample {
+  int k = 0;
+  T t_s;
+  Mat3<T> R_B;
+  Vec3<T> omega_rad_s;
+  SmallVec<T> gimbal_angle_rad;  ///< θ (size 0 for thrusters)
+  Vec3<T> omega_meas_rad_s;      ///< ω + noise, what RCAC saw
+  Vec7<T> z;                     ///< (A.23)
+  SmallVec<T> u;                 ///< u_k: gimbal rates rad/s (CMG) or torque N·m (thrusters)
+  T phi_eig_deg;                 ///< (A.36), true state
+  T min_singular_value;          ///< of B_CMG (N·m·s/rad); NaN for thrusters
+};
+
+/// (A.23) z = [ω̃; S; s] ∈ R⁷.
+template <class T> Vec7<T> z_of(const Performance<T>& p) {
+  Vec7<T> z;
+  z << p.omega_tilde, p.S, p.s;
+  return z;
+}
+
+/// The measurement at sample k and everything computed from it and from the true state, except
+/// σ_min(B_CMG) and u_k: 3 normals drawn per sample when there is noise, z_k from the
+/// measured rate and the exact attitude, φ_eig from the true state.
+template <class T>
+Sample<T> measure(int k, const T& t_s, const Mat3<T>& R_B, const Vec3<T>& omega, const SmallVec<T>& gimbal_angle,
+                  double omega_noise_std_rad_s, NoiseStream& noise, const CommandSchedule<T>& command, const Vec3<T>& a) {
+  Sample<T> smp;
+  smp.k = k;
+  smp.t_s = t_s;
+  smp.R_B = R_B;
+  smp.omega_rad_s = omega;
+  smp.gimbal_angle_rad = gimbal_angle;
+  Vec3<T> noise_sample = Vec3<T>::Zero();
+  if (omega_noise_std_rad_s > 0)
+    for (int i = 0; i < 3; ++i) noise_sample(i) = T(omega_noise_std_rad_s * noise.next_gaussian());
+  smp.omega_meas_rad_s = smp.omega_rad_s + noise_sample;
+  const CommandAtSample<T> cmd = command.at(k);
+  smp.z = z_of(performance(smp.R_B, smp.omega_meas_rad_s, cmd.R_C, cmd.omega_C, a));
+  smp.phi_eig_deg = rad_to_deg(eigenangle_rad(Mat3<T>(cmd.R_C.transpose() * smp.R_B)));
+  return smp;
+}
+
+/// The trace channels of docs/TRACE_FORMAT.md, in order: emit(name, value) for each column.
+/// The one definition of the trace layout; trace_column_names() reads the names from it.
+template <class T, class Emit> void trace_channels(const Sample<T>& s, Emit&& emit) {
+  emit("k", T(s.k));
+  emit("t_s", s.t_s);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)  // R_B_ij = row i, column j
+      emit("R_B_" + std::to_string(i + 1) + std::to_string(j + 1), s.R_B(i, j));
+  for (int i = 0; i < 3; ++i) emit("omega_" + std::to_string(i + 1) + "_rad_s", s.omega_rad_s(i));
+  for (Eigen::Index i = 0; i < s.gimbal_angle_rad.size(); ++i)
+    emit("gimbal_angle_" + std::to_string(i + 1) + "_rad", s.gimbal_angle_rad(i));
+  for (int i = 0; i < 3; ++i) emit("omega_meas_" + std::to_string(i + 1) + "_rad_s", s.omega_meas_rad_s(i));
+  for (int i = 0; i < 7; ++i) emit("z_" + std::to_string(i + 1), s.z(i));
+  for (Eigen::Index i = 0; i < s.u.size(); ++i) emit("u_" + std::to_string(i + 1), s.u(i));
+  emit("phi_eig_deg", s.phi_eig_deg);
+  emit("min_sv_B_cmg", s.min_singular_value);
+}
+
+/// The column names for a scenario of System A (gimbal columns only for the CMG variant).
+inline std::vector<std::string> trace_column_names(const rcac::sgcmg::Parameters& p) {
+  Sample<double> s;
+  s.gimbal_angle_rad = SmallVec<double>::Zero(p.variant == Variant::Cmg ? static_cast<int>(p.wheels.size()) : 0);
+  s.u = SmallVec<double>::Zero(control_dim(p));
+  std::vector<std::string> names;
+  trace_channels(s, [&](const std::string& name, double) { names.push_back(name); });
+  return names;
+}
+
+template <class T> struct RunResult {
+  std::vector<Sample<T>> samples;
+  std::map<int, VecX<T>> Theta_snapshots;  ///< Θ_{k+1} after step k, at the requested k
+  bool diverged = false;
+  std::string divergence_reason;
+  IntegratorStats integrator;
+  T integrator_tolerance;
+  int integrator_max_rows = 0;
+};
+
+template <class T> struct RunSettings {
+  T integrator_tolerance = T(0);           ///< 0: default_tolerance<T>()
+  int max_intervals = -1;                  ///< stop early (e.g. first 60 s of a golden trace); −1: all
+  std::vector<int> Theta_snapshot_steps;   ///< steps k after which Θ_{k+1} is kept
+  std::function<void(int, int)> progress;  ///< (k, N), called once per sample
+  /// Called after the RCAC step at k with the controller's state (Θ_{k+1}, P_{k+1}); for checks.
+  std::function<void(int, const RcacState<T>&)> on_rcac_step;
+};
+
+/// Default tolerance: ε^(5/6), e.g. 1e-16 in long double, 1e-42 in mp50, 1e-84 in mp100.
+template <class T> T default_tolerance() {
+  using std::pow;
+  return pow(epsilon<T>(), T(5) / T(6));
+}
+
+/// σ_min(B_CMG) (3 × n).
+template <class T> T min_singular_value(const MatX<T>& B) {
+  Eigen::JacobiSVD<MatX<T>> svd(B);
+  return svd.singularValues().minCoeff();
+}
+
+/// System A for the sampled-data loop, reference path: plant (A.9–A.15), RCAC (A.24–A.31).
+template <class T> class LoopSystem {
+ public:
+  using Scalar = T;
+  using State = VecX<T>;  ///< [vec R_B (9); ω (3); θ (n)]
+  using Sample = sgcmg::Sample<T>;
+
+  explicit LoopSystem(const Scenario& sc)
+      : sc_(sc), p_(sc.sgcmg()), plant_(make_plant<T>(p_)), controller_(make_rcac_config<T>(sc)),
+        command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)) {}
+
+  State initial_state() const {
+    VecX<T> gimbal0(p_.variant == Variant::Cmg ? p_.initial_gimbal_deg.size() : 0);
+    for (Eigen::Index i = 0; i < gimbal0.size(); ++i) gimbal0(i) = deg_to_rad(T(p_.initial_gimbal_deg[i]));
+    return pack_state<T>(
+        rodrigues(deg_to_rad(T(sc_.initial_attitude.angle_deg)), exact_cast<T>(sc_.initial_attitude.axis)),
+        exact_cast<T>(sc_.initial_omega_rad_s), gimbal0);
+  }
+
+  Sample sample(int k, const T& t_s, const State& x) {
+    Sample smp = measure<T>(k, t_s, state_R(x), state_omega(x), state_gimbal_angle(x), p_.omega_noise_std_rad_s,
+                            noise_, command_, a_);
+    smp.min_singular_value =
+        p_.variant == Variant::Cmg
+            ? min_singular_value(cmg_matrices(plant_.cmg, state_gimbal_angle(x), state_omega(x)).B_cmg)
+            : std::numeric_limits<T>::quiet_NaN();
+    return smp;
+  }
+
+  void control(int k, Sample& smp) { smp.u = controller_.step(k, VecX<T>(smp.z)); }
+
+  /// f(t, x, u): System A is autonomous; u is the held u_k of the sample.
+  void rhs(const T&, const State& x, const Sample& held, State& xdot) const { xdot = plant_.rhs(x, VecX<T>(held.u)); }
+
+  T omega_norm(const State& x) const {
+    using std::sqrt;
+    return sqrt(state_omega(x).squaredNorm());
+  }
+  T omega_bound() const { return T(sc_.omega_divergence_bound_rad_s); }
+
+  const RcacController<T>& controller() const { return controller_; }
+
+ private:
+  const Scenario& sc_;
+  const rcac::sgcmg::Parameters& p_;
+  Plant<T> plant_;
+  RcacController<T> controller_;
+  CommandSchedule<T> command_;
+  NoiseStream noise_;
+  Vec3<T> a_;
+};
+
+template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T>& settings = {}) {
+  validate(sc);
+  LoopSystem<T> system(sc);
+  const T tol = settings.integrator_tolerance > T(0) ? settings.integrator_tolerance
+                : sc.integrator_tolerance > 0        ? T(sc.integrator_tolerance)
+                                                     : default_tolerance<T>();
+  ExtrapolationIntegrator<T> integrator(tol);
+  int N = sample_intervals(sc);
+  if (settings.max_intervals >= 0) N = std::min(N, settings.max_intervals);
+
+  RunResult<T> result;
+  result.integrator_tolerance = tol;
+  result.integrator_max_rows = integrator.max_rows();
+  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& smp) {
+    if (settings.on_rcac_step) settings.on_rcac_step(smp.k, system.controller().state());
+    for (int ks : settings.Theta_snapshot_steps)
+      if (ks == smp.k) result.Theta_snapshots[smp.k] = system.controller().state().Theta;
+    result.samples.push_back(smp);
+    if (settings.progress) settings.progress(smp.k, N);
+  });
+  result.diverged = outcome.diverged;
+  result.divergence_reason = outcome.divergence_reason;
+  result.integrator = integrator.stats();
+  return result;
+}
+
+}  // namespace rcac::reference::sgcmg
+
+// The closed loop is compiled once per precision in reference/src (multiprecision instantiations
+// take minutes); every other translation unit links those.
+namespace rcac::reference::sgcmg {
+extern template RunResult<long double> simulate<long double>(const Scenario&, const RunSettings<long double>&);
+extern template RunResult<mp50> simulate<mp50>(const Scenario&, const RunSettings<mp50>&);
+}  // namespace rcac::reference::sgcmg
