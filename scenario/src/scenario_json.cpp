@@ -70,8 +70,36 @@ const std::vector<schema::Field<Scenario>>& common_fields() {
 // *start if given (for --set, so that partial objects merge with the current values), else nominal.
 // Each key belongs to the common part or to the scenario's system part; a key in neither is an
 // error that names the nearest key of both.
-Scenario read_scenario(const json& j, const Scenario* start) {
-  if (!j.is_object()) fail("scenario", "expected a JSON object");
+// Keys renamed since format 1 (Θ, the RCAC parameters, is spelled Theta so that it cannot be read
+// as θ, the gimbal angles): files and manifests written before keep reading.
+const std::vector<std::pair<std::string, std::string>>& renamed_keys() {
+  static const std::vector<std::pair<std::string, std::string>> r = {{"eta_theta", "eta_Theta"},
+                                                                     {"options.theta_for_control", "options.Theta_for_control"}};
+  return r;
+}
+
+json with_current_keys(json j) {
+  for (const auto& [old_key, new_key] : renamed_keys()) {
+    const size_t dot = old_key.find('.');
+    json* obj = &j;
+    std::string o = old_key, n = new_key;
+    if (dot != std::string::npos) {
+      if (!j.contains(old_key.substr(0, dot)) || !j[old_key.substr(0, dot)].is_object()) continue;
+      obj = &j[old_key.substr(0, dot)];
+      o = old_key.substr(dot + 1);
+      n = new_key.substr(dot + 1);
+    }
+    if (!obj->contains(o)) continue;
+    if (obj->contains(n)) fail(new_key, "given twice: as \"" + new_key + "\" and under its old name \"" + old_key + "\"");
+    (*obj)[n] = (*obj)[o];
+    obj->erase(o);
+  }
+  return j;
+}
+
+Scenario read_scenario(const json& j_given, const Scenario* start) {
+  if (!j_given.is_object()) fail("scenario", "expected a JSON object");
+  const json j = with_current_keys(j_given);
   Scenario s;
   if (start && !j.contains("base")) {
     s = *start;
@@ -268,7 +296,9 @@ void apply_overrides(Scenario& s, const std::vector<std::string>& key_eq_values)
   for (const std::string& kv : key_eq_values) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos) fail("--set", "expected KEY=VALUE, got \"" + kv + "\"");
-    const std::string key = trim(kv.substr(0, eq));
+    std::string key = trim(kv.substr(0, eq));
+    for (const auto& [old_key, new_key] : renamed_keys())
+      if (key == old_key) key = new_key;
     const std::string text = kv.substr(eq + 1);
     json value;
     try {

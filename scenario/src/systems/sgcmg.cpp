@@ -61,11 +61,11 @@ const std::vector<Field<ErrataOptions>>& option_fields() {
          o.control_term = schema::enum_value(v, p, {ControlTerm::Filtered, ControlTerm::Unfiltered});
        },
        [](const ErrataOptions& o) { return json(to_string(o.control_term)); }},
-      {"theta_for_control",
+      {"Theta_for_control",
        [](const json& v, Path p, ErrataOptions& o) {
-         o.theta_for_control = schema::enum_value(v, p, {ThetaForControl::Printed, ThetaForControl::Updated});
+         o.Theta_for_control = schema::enum_value(v, p, {ThetaForControl::Printed, ThetaForControl::Updated});
        },
-       [](const ErrataOptions& o) { return json(to_string(o.theta_for_control)); }},
+       [](const ErrataOptions& o) { return json(to_string(o.Theta_for_control)); }},
       {"adapt_during_wait", [](const json& v, Path p, ErrataOptions& o) { o.adapt_during_wait = schema::bool_value(v, p); },
        [](const ErrataOptions& o) { return json(o.adapt_during_wait); }},
       {"thruster_h_sign",
@@ -112,8 +112,8 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
       {"n_c", [](const json& v, Path p, P& s) { s.n_c = schema::int_value(v, p); }, [](const P& s) { return json(s.n_c); }},
       {"eta_z", [](const json& v, Path p, P& s) { s.eta_z = schema::number(v, p); }, [](const P& s) { return json(s.eta_z); }},
       {"eta_u", [](const json& v, Path p, P& s) { s.eta_u = schema::number(v, p); }, [](const P& s) { return json(s.eta_u); }},
-      {"eta_theta", [](const json& v, Path p, P& s) { s.eta_theta = schema::number(v, p); },
-       [](const P& s) { return json(s.eta_theta); }},
+      {"eta_Theta", [](const json& v, Path p, P& s) { s.eta_Theta = schema::number(v, p); },
+       [](const P& s) { return json(s.eta_Theta); }},
       {"k_w", [](const json& v, Path p, P& s) { s.k_w = schema::int_value(v, p); }, [](const P& s) { return json(s.k_w); }},
       {"H",
        [](const json& v, Path p, P& s) {
@@ -189,7 +189,7 @@ void validate(const Scenario&, const Parameters& p) {
   require(finite(p.eta_z) && p.eta_z >= 0, "eta_z", "must be finite and >= 0");
   require(finite(p.eta_u) && p.eta_u >= 0, "eta_u", "must be finite and >= 0");
   require(p.eta_z + p.eta_u > 0, "eta_u", "eta_z + eta_u must be > 0");
-  require(finite(p.eta_theta) && p.eta_theta > 0, "eta_theta", "must be finite and > 0 (P_0 = 1/eta_theta I)");
+  require(finite(p.eta_Theta) && p.eta_Theta > 0, "eta_Theta", "must be finite and > 0 (P_0 = 1/eta_Theta I)");
   require(p.k_w >= 0, "k_w", "must be >= 0");
   if (p.H_override) {
     require(p.H_override->rows() == kPerformanceDim && p.H_override->cols() == control_dim(p), "H",
@@ -274,7 +274,7 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
   return {
       {"A-1", "options.covariance_update = " + to_string(e.covariance_update)},
       {"A-2", "options.control_term = " + to_string(e.control_term)},
-      {"A-3", "options.theta_for_control = " + to_string(e.theta_for_control)},
+      {"A-3", "options.Theta_for_control = " + to_string(e.Theta_for_control)},
       {"A-4", std::string("options.adapt_during_wait = ") + (e.adapt_during_wait ? "true" : "false")},
       {"A-5", "fixed: Theta = vec[P_1 ... P_nc Q_1 ... Q_nc], column-major, so Phi_k Theta_k = [P_1 ... Q_nc] phi_k"},
       {"A-6", "fixed: (R_z + R_u)^-1 read as (eta_z + eta_u)^-1 I_{l_z}"},

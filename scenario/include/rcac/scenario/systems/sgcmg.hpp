@@ -43,7 +43,7 @@ enum class ThrusterHSign {
 struct ErrataOptions {
   CovarianceUpdate covariance_update = CovarianceUpdate::Symmetric;
   ControlTerm control_term = ControlTerm::Filtered;
-  ThetaForControl theta_for_control = ThetaForControl::Printed;
+  ThetaForControl Theta_for_control = ThetaForControl::Printed;
   bool adapt_during_wait = true;                                     // update Θ for k < k_w
   ThrusterHSign thruster_h_sign = ThrusterHSign::Corrected;
   // A-5 (column-major vec), A-6 ((η_z + η_u)⁻¹ I_{l_z}), A-8 (equations govern), A-11 (literal
@@ -79,7 +79,7 @@ struct Parameters {
 
   // ---- RCAC (docs/MODEL.md §4) ----
   int n_c = 2;
-  double eta_z = 1, eta_u = 1, eta_theta = 0.01;  ///< R_z = η_z I, R_u = η_u I, R_Θ = η_Θ I
+  double eta_z = 1, eta_u = 1, eta_Theta = 0.01;  ///< R_z = η_z I, R_u = η_u I, R_Θ = η_Θ I
   int k_w = 5;
   std::optional<Eigen::MatrixXd> H_override;  ///< else (A.35) or the A-7 thruster H
 

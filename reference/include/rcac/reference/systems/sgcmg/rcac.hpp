@@ -39,7 +39,7 @@ template <class T> RcacConfig<T> make_rcac_config(const Scenario& s) {
   c.n_c = p.n_c;
   c.eta_z = T(p.eta_z);
   c.eta_u = T(p.eta_u);
-  c.eta_Theta = T(p.eta_theta);
+  c.eta_Theta = T(p.eta_Theta);
   c.k_w = p.k_w;
   c.H = target_model_H(p).cast<T>();
   c.options = p.options;
@@ -126,9 +126,9 @@ template <class T> bool updates_at(const RcacConfig<T>& c, int k) {
 /// The order of one step, written once for every update form: the control law with Θ_k
 /// (as printed), the update if updates_at(k), or the update first and the law with Θ_{k+1}.
 template <class T, class Law, class Update> void ordered_step(const RcacConfig<T>& c, int k, Law&& law, Update&& update) {
-  if (c.options.theta_for_control == ThetaForControl::Printed) law();
+  if (c.options.Theta_for_control == ThetaForControl::Printed) law();
   if (updates_at(c, k)) update();
-  if (c.options.theta_for_control == ThetaForControl::Updated) law();
+  if (c.options.Theta_for_control == ThetaForControl::Updated) law();
 }
 
 /// (A.24–A.25) u_k = 0 for k < k_w, else Φ_k Θ (Θ_k as printed, Θ_{k+1} with A-3 "updated").
