@@ -259,9 +259,12 @@ nlohmann::json read_manifest(const std::string& dir) {
     throw VerifyError("manifest.json", "not valid JSON (truncated or edited?) at byte " + std::to_string(e.byte));
   }
   if (!m.is_object()) throw VerifyError("manifest.json", "not a JSON object");
+  if (m.contains("format") && m["format"] == "rcac-manifest/1")
+    throw VerifyError("manifest.json", "format rcac-manifest/1 (theta names) is older than this rcac reads; convert it "
+                                       "with tools/migrate_golden_format2.py " + dir + " (names only, numbers unchanged)");
   for (const std::string& k : manifest_required_keys())
     if (!m.contains(k)) throw VerifyError("manifest.json", "missing key \"" + k + "\"");
-  if (m["format"] != "rcac-manifest/1") throw VerifyError("manifest.json", "format is not rcac-manifest/1");
+  if (m["format"] != "rcac-manifest/2") throw VerifyError("manifest.json", "format is not rcac-manifest/2");
   if (!m["files"].is_object()) throw VerifyError("manifest.json", "files: expected an object");
   if (!m["precision"].is_string()) throw VerifyError("manifest.json", "precision: expected a string");
   if (!m["path"].is_string()) throw VerifyError("manifest.json", "path: expected a string");

@@ -221,7 +221,7 @@ std::string trace_csv_text(const Scenario& s, const RunOutcome& o) {
 const std::vector<std::string>& manifest_required_keys() {
   static const std::vector<std::string> keys = {"format",    "kind",      "version", "command_line", "scenario",
                                                 "errata",    "path",      "precision", "integrator", "noise",
-                                                "seed",      "results",   "files",   "trace_columns"};
+                                                "seed",      "results",   "files",   "trace_columns", "system"};
   return keys;
 }
 
@@ -229,7 +229,7 @@ nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const R
                              const nlohmann::json& summary,
                              const std::vector<std::pair<std::string, std::string>>& files) {
   nlohmann::json m;
-  m["format"] = "rcac-manifest/1";
+  m["format"] = "rcac-manifest/2";  // 2: Theta / gimbal_angle names (tools/migrate_golden_format2.py)
   m["kind"] = kind;
   m["version"] = RCAC_VERSION;
   m["command_line"] = command_line_text();

@@ -283,7 +283,7 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
       {"A-8", "fixed: the equations (A.32), (A.13-A.15) govern the torque directions, not the text of Fig. 5"},
       {"A-10", "duration_s = " + std::string(duration) + ", integrator tolerance " + integrator_tolerance +
                    ", noise: see noise"},
-      {"A-11", "fixed: literal (A.39): O_i replaced by O_i' = R(theta', e')^T O_i in the plant; J_B and r_i "
+      {"A-11", "fixed: literal (A.39): O_i replaced by O_i' = R(delta, e')^T O_i in the plant; J_B and r_i "
                "unchanged; the sensors measure the plant's state"},
   };
 }
