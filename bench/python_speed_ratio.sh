@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Speed baseline and settling-time cross-check, nominal scenario (SPEC 7), in one run:
+# Speed baseline and settling-time cross-check, nominal scenario (docs/MODEL.md §7), in one run:
 #   - the independent Python/NumPy/SciPy closed loop (bench/python/rcac_closed_loop.py),
 #     PY_REPS runs (default 3), best wall time (time.perf_counter around the closed loop);
 #   - the C++ fast path, `./build/cli/rcac run --path fast --json`, CPP_REPS runs (default 20),

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Independent Python/NumPy/SciPy implementation of the System A RCAC closed loop.
 
-Written from /work/shared/SPEC.md (sections 2-7, defaults of section 9), not translated from
+Written from the specification of the equations (now docs/MODEL.md sections 2-7, with the defaults of
+docs/ERRATA.md), not translated from
 the C++ code of this repository.  It serves two purposes:
 
 1. a speed baseline for the C++ fast path (bench/python_speed_ratio.sh, docs/SPEED.md);
 2. an independent cross-check of the settling time and final error.
 
-Choices (SPEC section 9 defaults):
+Choices (docs/ERRATA.md defaults):
   A-1 covariance: U = P Phi_f^T, P <- P - U Gamma^-1 U^T, then P <- (P + P^T)/2
   A-2 control term: filtered, so (R_z + R_u)^-1 R_z = eta_z / (eta_z + eta_u) I_7   (A-6)
   A-3 u_k = Phi_k Theta_k with Theta_k before the update with z_k (as printed)
@@ -15,7 +16,7 @@ Choices (SPEC section 9 defaults):
   A-5 Theta = column-major vec [P_1 .. P_nc Q_1 .. Q_nc], Phi_k = phi_k^T kron I_lu
   A-7 thrusters: H = [I3; I3; 0]
 Plant integrated per sample interval with scipy.integrate.solve_ivp(method='RK45',
-rtol=1e-10, atol=1e-12), restarted at every sample (SPEC 5).  R_B is integrated as its nine
+rtol=1e-10, atol=1e-12), restarted at every sample (docs/MODEL.md §5).  R_B is integrated as its nine
 entries (no re-orthonormalization), as an ode45 simulation would.
 
 Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew]
@@ -34,7 +35,7 @@ RTOL = 1e-10
 ATOL = 1e-12
 
 
-# ---------------------------------------------------------------- conventions (SPEC 1)
+# ---------------------------------------------------------------- conventions (docs/MODEL.md §1)
 def hat(x):
     """Cross-product matrix x^x."""
     return np.array([[0.0, -x[2], x[1]],
@@ -53,7 +54,7 @@ def rodrigues(phi, xi):
 E1, E2, E3 = np.eye(3)
 
 
-# ---------------------------------------------------------------- System A plant (SPEC 2)
+# ---------------------------------------------------------------- System A plant (docs/MODEL.md §2)
 class CmgPlant:
     """Bus + four pyramid SGCMGs, nominal parameters of (A, VI.C)."""
 
@@ -155,7 +156,7 @@ class ThrusterPlant:
         return float('nan')
 
 
-# ---------------------------------------------------------------- performance (SPEC 3)
+# ---------------------------------------------------------------- performance (docs/MODEL.md §3)
 A_WEIGHTS = np.array([1.0, 2.0, 3.0])
 
 
@@ -177,7 +178,7 @@ def eigenangle_deg(Rt):
     return math.degrees(math.atan2(0.5 * np.linalg.norm(v), 0.5 * (np.trace(Rt) - 1.0)))
 
 
-# ---------------------------------------------------------------- RCAC (SPEC 4)
+# ---------------------------------------------------------------- RCAC (docs/MODEL.md §4)
 H_CMG = -np.array([[0, -1, 0, 1],
                    [1, 0, -1, 0],
                    [-1, -1, -1, -1],
@@ -243,7 +244,7 @@ class Rcac:
         return u
 
 
-# ---------------------------------------------------------------- scenarios (SPEC 7)
+# ---------------------------------------------------------------- scenarios (docs/MODEL.md §7)
 def scenario(name, duration):
     if name == 'nominal':
         sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0)
@@ -278,7 +279,7 @@ def command(sc, t):
     return Rc, wc
 
 
-# ---------------------------------------------------------------- closed loop (SPEC 5)
+# ---------------------------------------------------------------- closed loop (docs/MODEL.md §5)
 def run(sc, Ts=0.1):
     plant = CmgPlant() if sc['plant'] == 'cmg' else ThrusterPlant()
     ctrl = Rcac(H_CMG if sc['plant'] == 'cmg' else H_THR)
@@ -318,7 +319,7 @@ def run(sc, Ts=0.1):
 
     times = np.array(times)
     phis = np.array(phis)
-    # settling time (SPEC 6): smallest sample time T with phi(t_k) <= 3 deg for all t_k >= T
+    # settling time (docs/MODEL.md §6): smallest sample time T with phi(t_k) <= 3 deg for all t_k >= T
     if diverged_at is not None or phis[-1] > 3.0:
         settling = math.inf
     else:

@@ -12,17 +12,34 @@
 
 namespace rcac::cli {
 
+const std::vector<ExitStatusMeaning>& exit_status_meanings() {
+  static const std::vector<ExitStatusMeaning> m = {
+      {kExitOk, "success; `compare`: within tolerance; `golden verify`: verified"},
+      {kExitBeyondTolerance,
+       "`compare`: some value beyond tolerance, a reference column missing from the candidate, or different row counts"},
+      {kExitBadInput,
+       "bad usage or bad input: one line `rcac: error: <field>: <reason>` on standard error, nothing written"},
+      {kExitDiverged,
+       "`run`, `golden generate`: the closed loop diverged (state not finite, integrator step budget spent, or "
+       "\\|ω\\| above `omega_divergence_bound_rad_s`); the summary is printed and the trace so far is written"},
+      {kExitGoldenFailed,
+       "`golden verify`: a checksum, size, manifest key, CSV format or re-simulation check failed (one line naming "
+       "the file)"},
+      {kExitInternal, "internal error (a bug; please report the message)"},
+  };
+  return m;
+}
+
 std::string exit_status_help() {
-  return "Exit status:\n"
-         "  0 ok (compare: within tolerance; golden verify: verified)\n"
-         "  1 compare: a value beyond tolerance, a missing column, or a row count mismatch\n"
-         "  2 bad usage or input: one line 'rcac: error: <field>: <reason>' on stderr; no output file is left\n"
-         "  3 the run diverged (state not finite, integrator step budget spent, or |omega| above\n"
-         "    omega_divergence_bound_rad_s): summary printed, trace so far written with --out\n"
-         "  4 golden verify failed (checksum, size, missing key, malformed CSV, re-simulation)\n"
-         "  5 internal error (a bug)\n"
-         "Documentation: docs/CLI.md (commands), docs/SCENARIO_FORMAT.md (scenario keys), docs/TRACE_FORMAT.md "
-         "(trace columns).";
+  std::string t = "Exit status:\n";
+  for (const ExitStatusMeaning& e : exit_status_meanings()) {
+    std::string plain;  // the Markdown without its code quotes and escapes
+    for (const char* c = e.meaning; *c; ++c)
+      if (*c != '`' && *c != '\\') plain += *c;
+    t += "  " + std::to_string(static_cast<int>(e.status)) + " " + plain + "\n";
+  }
+  return t + "Documentation: docs/CLI.md (commands), docs/SCENARIO_FORMAT.md (scenario keys), docs/TRACE_FORMAT.md "
+             "(trace columns).";
 }
 
 namespace {
@@ -71,7 +88,7 @@ int run_app(int argc, char** argv) {
   RunArgs ra;
   CLI::App* run = app.add_subcommand("run", "one closed-loop run: settling time, final error, min singular value of B_CMG");
   const std::string run_details =
-      "Run one closed-loop simulation (SPEC 5) and print a summary: settling time (first sample time after which "
+      "Run one closed-loop simulation (docs/MODEL.md §5) and print a summary: settling time (first sample time after which "
       "phi_eig <= 3 deg at every sample), final error (mean phi_eig over the last 1 s, deg), minimum singular value "
       "of B_CMG (N m s/rad) and its time, steps (samples k = 0..N), wall time, and whether the run diverged. With "
       "no options: the built-in nominal scenario, reference path, long double.\n"
@@ -113,7 +130,7 @@ int run_app(int argc, char** argv) {
   run->footer(run_details + "\n\n" + exit_status_help());
 
   // ---- scenario ----
-  CLI::App* scen = app.add_subcommand("scenario", "built-in scenarios (SPEC section 7) as JSON files: list, show");
+  CLI::App* scen = app.add_subcommand("scenario", "built-in scenarios (docs/MODEL.md §7) as JSON files: list, show");
   scen->require_subcommand(1);
   std::string show_name;
   std::vector<std::string> show_sets;

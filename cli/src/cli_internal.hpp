@@ -41,7 +41,7 @@ std::function<void(int, int)> progress_printer(const std::string& label);
 /// Ends a progress line left open by a run that stopped early.
 void progress_finish();
 
-/// The summary of a run: metrics (SPEC 6) and provenance; the --json object of `rcac run`.
+/// The summary of a run: metrics (docs/MODEL.md §6) and provenance; the --json object of `rcac run`.
 nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s);
 /// The same as a human-readable block.
 std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& summary,

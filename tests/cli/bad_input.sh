@@ -36,7 +36,7 @@ bad a --set 'a=[1,1,3]'
 bad a --set 'a=[1,-2,3]'
 bad command_attitude.axis --set 'command_attitude.axis=[0,0,0]'
 bad initial_attitude.axis --set 'initial_attitude.axis=[0,0,0]'
-bad eta_theta --set eta_theta=0
+bad eta_Theta --set eta_Theta=0
 bad wheels[1].spin_rad_s --set 'wheels[1].spin_rad_s=-5'
 bad --set --set duration_s
 bad a --set 'a=[1,2,3'
@@ -82,9 +82,9 @@ expect_error 2 scenario "$RCAC" scenario show nope
 expect_error 2 n_c "$RCAC" scenario show nominal --set n_c=0
 
 # golden generate: bad options leave no directory.
-expect_error 2 theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --theta-steps 3,x --out "$TMP/g1"
+expect_error 2 Theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --Theta-steps 3,x --out "$TMP/g1"
 [ ! -e "$TMP/g1" ] || fail "golden left a directory"
-expect_error 2 theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --theta-steps 11 --out "$TMP/g2"
+expect_error 2 Theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --Theta-steps 11 --out "$TMP/g2"
 expect_error 2 certify-precision "$RCAC" golden generate --scenario nominal --precision mp50 --duration 1 --certify-precision long-double --out "$TMP/g3"
 expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --precision long-double --duration 0.55555 --out "$TMP/g4"
 for d in g2 g3 g4; do [ ! -e "$TMP/$d" ] || fail "golden left $d"; done

@@ -1,5 +1,5 @@
 # A diverging run reports diverged, exits 3 and keeps its trace so far.
-# Two real divergences of SPEC 9: the unfiltered control term (A-2 as printed) in the nominal scenario
+# Two real divergences of docs/ERRATA.md: the unfiltered control term (A-2 as printed) in the nominal scenario
 # blows up within about 4 s, and the printed thruster target-model sign drives |omega| past the
 # divergence bound.
 # Usage: bash diverge.sh RCAC SOURCE_DIR

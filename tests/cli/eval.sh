@@ -30,13 +30,13 @@ I = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
 c, s = math.cos(0.3), math.sin(0.3)
 Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
 
-# ---- plant: R_dot = R omega^x, theta_dot = u, J symmetric, B_cmg = omega^x B1 - B2
-plant = {"component": "plant", "state": {"R": Rz, "omega": [0.1, -0.2, 0.3], "theta": [0.1, 0.2, 0.3, 0.4]},
+# ---- plant: R_dot = R omega^x, gimbal_angle_dot = u, J symmetric, B_cmg = omega^x B1 - B2
+plant = {"component": "plant", "state": {"R": Rz, "omega": [0.1, -0.2, 0.3], "gimbal_angle": [0.1, 0.2, 0.3, 0.4]},
          "u": [0.01, 0.02, 0.03, 0.04]}
 out = {}
 for args in [(), ("--path", "fast"), ("--precision", "mp50"), ("--precision", "double")]:
     r = ev(plant, *args)
-    for k in ["R_dot", "omega_dot", "theta_dot", "J", "B1", "B2", "B_cmg"]:
+    for k in ["R_dot", "omega_dot", "gimbal_angle_dot", "J", "B1", "B2", "B_cmg"]:
         assert k in r, k
     out[args] = r
 ref = out[()]
@@ -44,7 +44,7 @@ w = [0.1, -0.2, 0.3]
 wx = [[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]]
 Rdot = [[sum(Rz[i][k] * wx[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
 close(ref["R_dot"], Rdot)
-close(ref["theta_dot"], plant["u"])
+close(ref["gimbal_angle_dot"], plant["u"])
 J = [[float(x) for x in row] for row in ref["J"]]
 assert all(abs(J[i][j] - J[j][i]) < 1e-15 for i in range(3) for j in range(3))
 B1 = [[float(x) for x in row] for row in ref["B1"]]
@@ -62,7 +62,7 @@ assert len(out[("--precision", "mp50")]["omega_dot"][0].lstrip("-0.")) >= 45  # 
 
 # Thruster scenario: no gimbals.
 r = ev({"component": "plant", "scenario": "thrusters", "state": {"R": I, "omega": [0.1, -0.2, 0.3]}, "u": [1, 2, 3]})
-assert "theta_dot" not in r and "B_cmg" not in r and "J" in r
+assert "gimbal_angle_dot" not in r and "B_cmg" not in r and "J" in r
 # J omega_dot + omega x J omega = tau with J = diag(10, 25/3, 5)
 Jd = [10, 25 / 3, 5]
 Jw = [Jd[i] * w[i] for i in range(3)]
@@ -81,14 +81,14 @@ for args in [(), ("--path", "fast"), ("--precision", "mp50")]:
     close(r["z"], [0.1, -0.2, 0.3 - 0.1, 0, 0, 3 * s, 3 * (1 - c)])
     close(r["R_tilde"], Rz)
 
-# ---- rcac_step, chained from Theta_0 = 0, P_0 = I / eta_theta over the z_k of the trace
+# ---- rcac_step, chained from Theta_0 = 0, P_0 = I / eta_Theta over the z_k of the trace
 rows = [l.strip().split(",") for l in open(trace) if l.strip() and not l.startswith("#")]
 cols, data = rows[0], rows[1:]
 zc = [cols.index("z_%d" % i) for i in range(1, 8)]
 uc = [cols.index("u_%d" % i) for i in range(1, 5)]
 n_th, n_phi = 88, 22
-theta = ["0"] * n_th
-# P_0 = I / eta_theta with eta_theta the double 0.01 (not exactly 1/100): 1/0.01 to 40 digits, which
+Theta = ["0"] * n_th
+# P_0 = I / eta_Theta with eta_Theta the double 0.01 (not exactly 1/100): 1/0.01 to 40 digits, which
 # strtold rounds to the long double the simulation computed.
 import decimal
 decimal.getcontext().prec = 40
@@ -101,18 +101,18 @@ u_prev = ["0"] * 4
 for k, row in enumerate(data):
     z = [row[i] for i in zc]
     phi = u_hist[0] + u_hist[1] + z_hist[0] + z_hist[1]
-    req = {"component": "rcac_step", "k": k, "theta": theta, "P": P, "phi_prev": phi_prev, "u_prev": u_prev,
+    req = {"component": "rcac_step", "k": k, "Theta": Theta, "P": P, "phi_prev": phi_prev, "u_prev": u_prev,
            "z": z, "phi": phi}
     r = ev(req)
     assert r["u"] == [row[i] for i in uc], (k, r["u"], [row[i] for i in uc])   # bit for bit
     if k == len(data) - 1:  # the fast path's dense update agrees to double precision
         f = ev(req, "--path", "fast")
         close(f["u"], r["u"], 1e-12, 1e-15)
-        close(f["theta_next"], r["theta_next"], 1e-9, 1e-12)
+        close(f["Theta_next"], r["Theta_next"], 1e-9, 1e-12)
         close(f["P_next"][3], r["P_next"][3], 1e-9, 1e-9)
         m = ev(req, "--precision", "mp50")
-        close(m["theta_next"], r["theta_next"], 1e-12, 1e-14)
-    theta, P = r["theta_next"], r["P_next"]
+        close(m["Theta_next"], r["Theta_next"], 1e-12, 1e-14)
+    Theta, P = r["Theta_next"], r["P_next"]
     u_prev = r["u"]
     phi_prev = phi
     u_hist = [r["u"], u_hist[0]]
@@ -134,7 +134,7 @@ ev_bad() {  # ev_bad FIELD REQUEST [ARGS...]
   expect_error 2 "$field" "$RCAC" eval --request "$TMP/req.json" "$@"
   [ -z "$OUT" ] || fail "stdout not empty for $req"
 }
-P='"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"theta":[0,0,0,0]}'
+P='"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]}'
 ev_bad request ''
 ev_bad request '{"component":"plant",'
 ev_bad request '[1,2]'
@@ -148,10 +148,10 @@ ev_bad 'u[1]' "{\"component\":\"plant\",$P,\"u\":[1,\"inf\",3,4]}"
 ev_bad 'u[1]' "{\"component\":\"plant\",$P,\"u\":[1,1e999,3,4]}"
 ev_bad 'u[0]' "{\"component\":\"plant\",$P,\"u\":[true,0,3,4]}"
 ev_bad 'u[0]' "{\"component\":\"plant\",$P,\"u\":[\"1e5000\",0,3,4]}" --precision long-double
-ev_bad 'state.R[2]' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0],[0,0]],"omega":[0,0,0],"theta":[0,0,0,0]},"u":[0,0,0,0]}'
-ev_bad 'state.R' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0]],"omega":[0,0,0],"theta":[0,0,0,0]},"u":[0,0,0,0]}'
-ev_bad 'state.theta' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"u":[0,0,0,0]}'
-ev_bad 'state.theta' '{"component":"plant","scenario":"thrusters","state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"theta":[0,0,0,0]},"u":[0,0,0]}'
+ev_bad 'state.R[2]' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0],[0,0]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]},"u":[0,0,0,0]}'
+ev_bad 'state.R' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]},"u":[0,0,0,0]}'
+ev_bad 'state.gimbal_angle' '{"component":"plant","state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"u":[0,0,0,0]}'
+ev_bad 'state.gimbal_angle' '{"component":"plant","scenario":"thrusters","state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]},"u":[0,0,0]}'
 ev_bad extra "{\"component\":\"plant\",$P,\"u\":[0,0,0,0],\"extra\":1}"
 ev_bad u "{\"component\":\"plant\",$P,\"u\":[0,0,0,0],\"u\":[0,0,0,0]}"
 ev_bad scenario "{\"component\":\"plant\",\"scenario\":\"nope\",$P,\"u\":[0,0,0,0]}"
@@ -161,7 +161,7 @@ ev_bad scenario "{\"component\":\"plant\",\"scenario\":5,$P,\"u\":[0,0,0,0]}"
 ev_bad R_C '{"component":"performance","R_B":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"R_C":"I","omega_C":[0,0,0]}'
 ev_bad k '{"component":"rcac_step","k":-1}'
 ev_bad k '{"component":"rcac_step","k":1.5}'
-ev_bad theta '{"component":"rcac_step","k":1,"theta":[0,0]}'
+ev_bad Theta '{"component":"rcac_step","k":1,"Theta":[0,0]}'
 ev_bad precision '{"component":"plant"}' --path fast --precision mp50
 ev_bad precision '{"component":"plant"}' --precision mp100
 echo "eval.sh: ok"

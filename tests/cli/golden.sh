@@ -6,17 +6,17 @@ source "$2/tests/cli/common.sh"
 
 # Long double, certified by mp50, over 1 s (11 samples).
 expect_status 0 "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 \
-  --theta-steps 0,5,10 --certify-precision mp50 --certify-window 0.5 --out "$TMP/ld"
+  --Theta-steps 0,5,10 --certify-precision mp50 --certify-window 0.5 --out "$TMP/ld"
 printf '%s\n' "$OUT" | grep -q "certified *mp50" || fail "no certification line: $OUT"
 python3 - "$TMP/ld" <<'PY' || fail "golden contents"
 import csv, hashlib, json, sys
 d = sys.argv[1]
 m = json.load(open(d + "/manifest.json"))
-assert m["kind"] == "golden" and m["precision"] == "long-double" and m["theta_steps"] == [0, 5, 10]
-for f in ["trace.csv", "theta.csv"]:
+assert m["kind"] == "golden" and m["precision"] == "long-double" and m["Theta_steps"] == [0, 5, 10]
+for f in ["trace.csv", "Theta.csv"]:
     assert m["files"][f]["sha256"] == hashlib.sha256(open(d + "/" + f, "rb").read()).hexdigest(), f
-rows = [r for r in csv.reader(l for l in open(d + "/theta.csv") if not l.startswith("#"))]
-assert rows[0] == ["k"] + ["theta_%d" % i for i in range(1, 89)], rows[0][:3]
+rows = [r for r in csv.reader(l for l in open(d + "/Theta.csv") if not l.startswith("#"))]
+assert rows[0] == ["k"] + ["Theta_%d" % i for i in range(1, 89)], rows[0][:3]
 assert [r[0] for r in rows[1:]] == ["0", "5", "10"]
 c = m["certification"]
 assert c["precision"] == "mp50"
@@ -25,7 +25,7 @@ assert set(c["channels"]) >= {"R_B_11", "u_1", "z_7", "phi_eig_deg"}
 assert all(10 < v["family_digits"] <= 21 and v["relative_digits"] <= v["family_digits"] + 1e-9 for v in c["channels"].values()), c["channels"]
 ev = c["evolution"]
 assert ev["window_s"] == 0.5 and ev["t_end_s"] == [0.5, 1.0] and len(ev["min_digits"]) == 2, ev
-assert "theta" in c and c["theta"]["min_digits"] > 5
+assert "Theta" in c and c["Theta"]["min_digits"] > 5
 PY
 expect_status 0 "$RCAC" golden verify "$TMP/ld"
 printf '%s\n' "$OUT" | grep -q "golden verify: OK" || fail "verify output: $OUT"
@@ -35,7 +35,7 @@ expect_status 0 "$RCAC" golden generate --scenario slew --duration 1 --out "$TMP
 expect_status 0 "$RCAC" golden verify "$TMP/mp50"
 expect_status 0 "$RCAC" golden verify "$TMP/mp50" --precision long-double --samples 10
 printf '%s\n' "$OUT" | grep -q "long-double agreement only" || fail "lower-precision verify not labelled: $OUT"
-# A run --out directory verifies too (no theta.csv).
+# A run --out directory verifies too (no Theta.csv).
 expect_status 0 "$RCAC" run --path fast --set duration_s=2 --out "$TMP/run"
 expect_status 0 "$RCAC" golden verify "$TMP/run"
 
@@ -47,8 +47,8 @@ printf '%s' "$ERR" | grep -q "SHA-256" || fail "tamper reason: $ERR"
 fresh; head -c 3000 "$TMP/ld/trace.csv" > "$TMP/t/trace.csv"
 expect_error 4 trace.csv "$RCAC" golden verify "$TMP/t"
 printf '%s' "$ERR" | grep -q "truncated" || fail "truncation reason: $ERR"
-fresh; rm "$TMP/t/theta.csv"
-expect_error 4 theta.csv "$RCAC" golden verify "$TMP/t"
+fresh; rm "$TMP/t/Theta.csv"
+expect_error 4 Theta.csv "$RCAC" golden verify "$TMP/t"
 fresh; python3 -c 'import json,sys; p=sys.argv[1]; m=json.load(open(p)); del m["integrator"]; json.dump(m, open(p, "w"))' "$TMP/t/manifest.json"
 expect_error 4 manifest.json "$RCAC" golden verify "$TMP/t"
 printf '%s' "$ERR" | grep -q 'missing key "integrator"' || fail "missing key reason: $ERR"
@@ -92,6 +92,6 @@ printf '%s' "$ERR" | grep -q "expected 34 fields" || fail "CSV reason: $ERR"
 
 # A diverging golden run is written, flagged, exits 3, and verifies.
 expect_status 3 "$RCAC" golden generate --scenario thrusters --precision long-double --set options.thruster_h_sign=printed \
-  --duration 100 --theta-steps 1,2 --out "$TMP/div"
+  --duration 100 --Theta-steps 1,2 --out "$TMP/div"
 expect_status 0 "$RCAC" golden verify "$TMP/div"
 echo "golden.sh: ok"

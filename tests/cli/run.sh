@@ -3,7 +3,7 @@
 set -u
 source "$2/tests/cli/common.sh"
 
-# No arguments: nominal, reference path, long double; it settles at 21.6 s (SPEC 6 metric).
+# No arguments: nominal, reference path, long double; it settles at 21.6 s (docs/MODEL.md §6 metric).
 expect_status 0 "$RCAC" run
 printf '%s\n' "$OUT" | grep -q "settling time *21.6 s" || fail "nominal settling time 21.6 s not printed: $OUT"
 printf '%s\n' "$OUT" | grep -q "reference path, long-double" || fail "default path/precision: $OUT"
@@ -53,7 +53,7 @@ lines = [l for l in raw.decode().splitlines() if l and not l.startswith("#")]
 rows = list(csv.reader(lines))
 cols = rows[0]
 want = ["k", "t_s"] + ["R_B_%d%d" % (i, j) for i in (1, 2, 3) for j in (1, 2, 3)] + \
-       ["omega_%d_rad_s" % i for i in (1, 2, 3)] + ["theta_%d_rad" % i for i in (1, 2, 3, 4)] + \
+       ["omega_%d_rad_s" % i for i in (1, 2, 3)] + ["gimbal_angle_%d_rad" % i for i in (1, 2, 3, 4)] + \
        ["omega_meas_%d_rad_s" % i for i in (1, 2, 3)] + ["z_%d" % i for i in range(1, 8)] + \
        ["u_%d" % i for i in (1, 2, 3, 4)] + ["phi_eig_deg", "min_sv_B_cmg"]
 assert cols == want, cols
@@ -78,7 +78,7 @@ V=$(grep -v '^#' "$TMP/mp50/trace.csv" | tail -n 1 | cut -d, -f4)
 # Thrusters: no gimbal columns, min singular value null.
 expect_status 0 "$RCAC" run --scenario thrusters --path fast --set duration_s=2 --json --out "$TMP/thr"
 pyjson "$(json_last_line "$OUT")" 'j["min_singular_value"] is None or sys.exit(1)' >/dev/null || fail "thrusters min sv"
-head -2 "$TMP/thr/trace.csv" | tail -1 | grep -q theta_1 && fail "thruster trace has gimbal columns"
+head -2 "$TMP/thr/trace.csv" | tail -1 | grep -q gimbal_angle_1 && fail "thruster trace has gimbal columns"
 head -2 "$TMP/thr/trace.csv" | tail -1 | grep -q ',u_3,phi_eig_deg' || fail "thruster trace columns"
 
 # Reference double is available too (the A-1 finding in the reference code itself).

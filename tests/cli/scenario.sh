@@ -14,10 +14,10 @@ for n in $NAMES; do
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["name"] == sys.argv[2], j["name"]
-for k in ["plant", "J_B_kgm2", "wheels", "command_attitude", "sample_time_s", "n_c", "eta_theta", "k_w", "a",
+for k in ["plant", "J_B_kgm2", "wheels", "command_attitude", "sample_time_s", "n_c", "eta_Theta", "k_w", "a",
           "duration_s", "options", "noise_seed", "omega_noise_std_rad_s", "integrator_tolerance"]:
     assert k in j, k
-for k in ["covariance_update", "control_term", "theta_for_control", "adapt_during_wait", "thruster_h_sign"]:
+for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign"]:
     assert k in j["options"], k
 ' "$TMP/$n.json" "$n" || fail "scenario show $n"
   # The printed file reads back to the same scenario.

@@ -1,12 +1,8 @@
-// The reference path in double. reference/src instantiates only long double and mp50; double is
+// Every double template of the reference path the CLI needs, in one translation unit. Double is
 // useful to reproduce the A-1 finding (literal covariance update in double) with the reference code
-// itself, and it compiles quickly, so the CLI instantiates it here.
+// itself; the closed loops themselves are instantiated in reference/src (extern template).
 #include "../systems/registry.hpp"
 #include "precision_units.hpp"
-
-namespace rcac::reference::sgcmg {
-template RunResult<double> simulate<double>(const Scenario&, const RunSettings<double>&);
-}  // namespace rcac::reference::sgcmg
 
 namespace rcac::cli::precision_units {
 RunOutcome run_reference_double(const Scenario& s, const RunRequest& r) { return run_reference<double>(s, r); }

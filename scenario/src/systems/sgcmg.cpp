@@ -240,7 +240,7 @@ std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
     s.description = "Singularity passthrough: J_B = diag(30, 22, 15), no noise, 50 s (A, VI.D.4).";
     p.J_B_kgm2 = Eigen::Vector3d(30, 22, 15).asDiagonal();
   } else if (name == "gimbal-lock") {
-    s.description = "gimbal angles theta(0) = [-90, 90, -90, 90] deg, R_C = R(-150 deg, e3), 400 s (A, VI.D.5).";
+    s.description = "Gimbal angles at t = 0: [-90, 90, -90, 90] deg, R_C = R(-150 deg, e3), 400 s (A, VI.D.5).";
     p.initial_gimbal_deg = {-90, 90, -90, 90};
     s.command_attitude = {Eigen::Vector3d(0, 0, 1), -150};
     s.duration_s = 400;
@@ -252,7 +252,7 @@ std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
     s.command_attitude = {Eigen::Vector3d(0, 0, 1), -150};
     s.duration_s = 400;
   } else if (name == "misalignment") {
-    s.description = "One point of the misalignment sweep: theta' = 10 deg about [1 1 1], noisy, 50 s (A.39).";
+    s.description = "One point of the misalignment sweep: delta = 10 deg about [1 1 1], noisy, 50 s (A.39).";
     p.misalignment = {Eigen::Vector3d(1, 1, 1), 10};
     p.omega_noise_std_rad_s = noise_std;
   } else {

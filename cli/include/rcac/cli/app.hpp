@@ -19,6 +19,14 @@ enum ExitStatus : int {
 /// Parses argv, runs the command, catches every exception. Returns the exit status.
 int main(int argc, char** argv);
 
+/// Each exit status with its meaning, in docs/CLI.md's Markdown: the one source of the --help footer
+/// and of the table in docs/CLI.md (tests/cli/help.sh checks that they agree).
+struct ExitStatusMeaning {
+  ExitStatus status;
+  const char* meaning;
+};
+const std::vector<ExitStatusMeaning>& exit_status_meanings();
+
 /// The text of the exit statuses, as printed in every --help footer.
 std::string exit_status_help();
 

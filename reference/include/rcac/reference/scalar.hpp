@@ -5,6 +5,8 @@
 // what Eigen and `auto` need). Tolerances derive from numeric_limits<T>, never from double.
 #pragma once
 
+#include "rcac/reference/notation.hpp"
+
 #include <Eigen/Dense>
 #include <boost/math/constants/constants.hpp>
 #include <boost/multiprecision/cpp_bin_float.hpp>

@@ -211,6 +211,8 @@ template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T
 // The closed loop is compiled once per precision in reference/src (multiprecision instantiations
 // take minutes); every other translation unit links those.
 namespace rcac::reference::sgcmg {
+extern template RunResult<double> simulate<double>(const Scenario&, const RunSettings<double>&);
 extern template RunResult<long double> simulate<long double>(const Scenario&, const RunSettings<long double>&);
 extern template RunResult<mp50> simulate<mp50>(const Scenario&, const RunSettings<mp50>&);
+extern template RunResult<mp100> simulate<mp100>(const Scenario&, const RunSettings<mp100>&);
 }  // namespace rcac::reference::sgcmg
