@@ -38,7 +38,7 @@ pyjson() {  # pyjson 'TEXT' 'python expression using j'
 
 if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
   expect_status 0 "$RCAC" --help
-  for word in run scenario eval golden compare "Exit status" "0 ok" "1 compare" "2 bad usage" "3 the run diverged" "4 golden"; do
+  for word in run scenario eval golden compare "Exit status" "0 success" "1 compare" "2 bad usage" "3 run, golden generate: the closed loop diverged" "4 golden verify" "5 internal"; do
     printf '%s' "$OUT" | grep -q -- "$word" || fail "rcac --help lacks '$word'"
   done
   expect_status 0 "$RCAC" run --help
