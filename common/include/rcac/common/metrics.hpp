@@ -1,4 +1,4 @@
-// Metrics of SPEC section 6 (A, VI.B), from a sampled eigenangle history (degrees).
+// Metrics of docs/MODEL.md §6 (A, VI.B), from a sampled eigenangle history (degrees).
 #pragma once
 
 #include <cmath>
