@@ -1,24 +1,20 @@
 // The common part of a scenario: checks, sample indexing, and the registry of built-in scenarios.
 #include "rcac/scenario/scenario.hpp"
 
+#include "rcac/scenario/schema.hpp"
+
 #include <cmath>
 #include <sstream>
 
 namespace rcac {
 namespace {
 
+using schema::require;
+
 bool finite(double x) { return std::isfinite(x); }
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw InputError(field, reason);
-}
 
-void validate_axis(const AxisAngle& r, const std::string& field) {
-  require(finite(r.angle_deg), field + ".angle_deg", "must be finite");
-  require(finite(r.axis), field + ".axis", "must be finite");
-  require(r.axis.norm() > 0, field + ".axis", "must be non-zero");
-}
 
 bool whole_samples(double t_s, double Ts) {
   const double k = t_s / Ts;
@@ -40,9 +36,9 @@ int sample_index(const Scenario& s, double t_s, const std::string& field) {
 void validate(const Scenario& s) {
   // The system's part first: its fields are the ones a user edits most.
   std::visit([&](const auto& part) { validate(s, part); }, s.system);
-  validate_axis(s.initial_attitude, "initial_attitude");
+  schema::check_axis_angle(s.initial_attitude, "initial_attitude");
   require(finite(s.initial_omega_rad_s), "initial_omega_rad_s", "must be finite");
-  validate_axis(s.command_attitude, "command_attitude");
+  schema::check_axis_angle(s.command_attitude, "command_attitude");
 
   require(finite(s.sample_time_s) && s.sample_time_s > 0, "sample_time_s", "must be finite and > 0");
   require(finite(s.duration_s) && s.duration_s > 0, "duration_s", "must be finite and > 0");

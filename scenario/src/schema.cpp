@@ -13,6 +13,12 @@ std::string index_path(const std::string& path, size_t i) { return path + "[" + 
 
 void fail(const std::string& path, const std::string& reason) { throw InputError(path, reason); }
 
+void check_axis_angle(const AxisAngle& r, const std::string& field) {
+  require(std::isfinite(r.angle_deg), field + ".angle_deg", "must be finite");
+  require(r.axis.allFinite(), field + ".axis", "must be finite");
+  require(r.axis.norm() > 0, field + ".axis", "must be non-zero");
+}
+
 namespace {
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);

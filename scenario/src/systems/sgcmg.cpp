@@ -9,6 +9,8 @@
 namespace rcac::sgcmg {
 namespace {
 
+using schema::require;
+
 using schema::Field;
 using json = nlohmann::json;
 using Path = const std::string&;
@@ -23,14 +25,6 @@ std::vector<Wheel> nominal_wheels() {
 
 bool finite(double x) { return std::isfinite(x); }
 bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
-void require(bool ok, const std::string& field, const std::string& reason) {
-  if (!ok) throw InputError(field, reason);
-}
-void validate_axis(const AxisAngle& r, const std::string& field) {
-  require(finite(r.angle_deg), field + ".angle_deg", "must be finite");
-  require(finite(Eigen::MatrixXd(r.axis)), field + ".axis", "must be finite");
-  require(r.axis.norm() > 0, field + ".axis", "must be non-zero");
-}
 
 const std::vector<Field<Wheel>>& wheel_fields() {
   static const std::vector<Field<Wheel>> f = {
@@ -162,7 +156,7 @@ void validate(const Scenario&, const Parameters& p) {
   require(lam(0) > 0, "J_B_kgm2", "is not positive definite");
   require(lam(0) + lam(1) >= lam(2) * (1 - 1e-12), "J_B_kgm2",
           "is not a physical inertia (principal moments violate the triangle inequality)");
-  validate_axis(p.inertia_rotation, "inertia_rotation");
+  schema::check_axis_angle(p.inertia_rotation, "inertia_rotation");
 
   if (p.variant == Variant::Cmg) {
     require(p.wheels.size() == 4, "wheels", "the pyramid (A.32) needs exactly 4 wheels");
@@ -180,7 +174,7 @@ void validate(const Scenario&, const Parameters& p) {
     require(p.initial_gimbal_deg.size() == p.wheels.size(), "initial_gimbal_deg", "needs one angle per wheel");
     for (double g : p.initial_gimbal_deg) require(finite(g), "initial_gimbal_deg", "must be finite");
     require(finite(p.face_angle_deg), "face_angle_deg", "must be finite");
-    validate_axis(p.misalignment, "misalignment");
+    schema::check_axis_angle(p.misalignment, "misalignment");
   }
   require(finite(Eigen::MatrixXd(p.disturbance_torque_Nm)), "disturbance_torque_Nm", "must be finite");
   require(finite(p.omega_noise_std_rad_s) && p.omega_noise_std_rad_s >= 0, "omega_noise_std_rad_s",

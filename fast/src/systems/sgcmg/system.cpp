@@ -37,6 +37,14 @@ template <class Derived, int N> class LoopSystemBase {
   const Controller& controller() const { return controller_; }
 
  protected:
+  /// x(0) with R_B(0) and ω(0) of the scenario; the gimbal angles are the CMG variant's.
+  State initial_attitude_and_rate() const {
+    State x = State::Zero();
+    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
+                                                      Vec3(sc_.initial_attitude.axis));
+    x.template segment<3>(9) = sc_.initial_omega_rad_s;
+    return x;
+  }
   const Derived& self() const { return static_cast<const Derived&>(*this); }
   const Scenario& sc_;
   const rcac::sgcmg::Parameters& p_;
@@ -50,10 +58,7 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
   CmgLoopSystem(const Scenario& sc, bool allow_structured)
       : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)) {}
   State initial_state() const {
-    State x;
-    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
-                                                      Vec3(sc_.initial_attitude.axis));
-    x.segment<3>(9) = sc_.initial_omega_rad_s;
+    State x = initial_attitude_and_rate();
     for (int i = 0; i < kWheels; ++i) x(12 + i) = rcac::deg_to_rad(p_.initial_gimbal_deg[i]);
     return x;
   }
@@ -73,13 +78,7 @@ class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {
  public:
   ThrusterLoopSystem(const Scenario& sc, bool allow_structured)
       : LoopSystemBase(sc, allow_structured), plant_(make_thruster_plant(p_)) {}
-  State initial_state() const {
-    State x;
-    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
-                                                      Vec3(sc_.initial_attitude.axis));
-    x.segment<3>(9) = sc_.initial_omega_rad_s;
-    return x;
-  }
+  State initial_state() const { return initial_attitude_and_rate(); }
   void rhs(double, const State& x, const Sample& held, State& xdot) const {
     thruster_rhs(plant_, x, held.u.head<3>(), xdot);
   }

@@ -31,6 +31,13 @@ std::string member_path(const std::string& path, const std::string& key);
 std::string index_path(const std::string& path, size_t i);
 [[noreturn]] void fail(const std::string& path, const std::string& reason);
 
+// ---- checks of values already read (validate()); each names `field` in its error ----
+inline void require(bool ok, const std::string& field, const std::string& reason) {
+  if (!ok) fail(field, reason);
+}
+/// A rotation input: finite angle, finite non-zero axis.
+void check_axis_angle(const AxisAngle& r, const std::string& field);
+
 // ---- typed readers; each names `path` in its error ----
 double number(const json& v, const std::string& path);
 Eigen::Vector3d vec3(const json& v, const std::string& path);
