@@ -1,44 +1,64 @@
-// Benchmarks of the fast path and, for scale, the reference path in long double.
+// Benchmarks of the fast path and, for scale, the reference path in double and long double.
 //   cmake --build build -j1 --target rcac_bench && ./build/bench/rcac_bench
+//
+// The pairs that justify keeping code of the fast path's own (docs/ARCHITECTURE.md):
+//   BM_FastCmgRhs              vs BM_ReferenceCmgRhsDouble              (fast/.../systems/sgcmg/plant.hpp)
+//   BM_FastRcacStepStructured  vs BM_ReferenceRcacUpdateDoubleSymmetric (fast/.../systems/sgcmg/controller.hpp)
+//   BM_FastNominal50s          vs BM_ReferenceNominal50sDouble          (the whole loop)
 #include <benchmark/benchmark.h>
 
 #include "rcac/common/noise.hpp"
-#include "rcac/fast/closed_loop.hpp"
-#include "rcac/fast/plant.hpp"
-#include "rcac/fast/rcac.hpp"
-#include "rcac/reference/closed_loop.hpp"
-#include "rcac/reference/plant.hpp"
-#include "rcac/reference/rcac.hpp"
+#include "rcac/fast/systems/sgcmg/controller.hpp"
+#include "rcac/fast/systems/sgcmg/plant.hpp"
+#include "rcac/fast/systems/sgcmg/system.hpp"
+#include "rcac/reference/systems/sgcmg/plant.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
+
+// reference/src instantiates the reference closed loop in long double and mp50 only (the CLI
+// instantiates double in cli/src/precisions/reference_double.cpp, which the bench does not link):
+// the double loop is instantiated here.
+namespace rcac::reference::sgcmg {
+template RunResult<double> simulate<double>(const Scenario&, const RunSettings<double>&);
+}  // namespace rcac::reference::sgcmg
 
 namespace {
 
 using namespace rcac;
 using LD = long double;
+namespace fsg = rcac::fast::sgcmg;
+namespace rsg = rcac::reference::sgcmg;
 
 // ---- closed loops ----
 void BM_FastNominal50s(benchmark::State& st) {
   const Scenario sc = builtin_scenario("nominal");
-  for (auto _ : st) benchmark::DoNotOptimize(fast::simulate(sc));
+  for (auto _ : st) benchmark::DoNotOptimize(fsg::simulate(sc));
 }
 BENCHMARK(BM_FastNominal50s)->Unit(benchmark::kMillisecond);
 
 void BM_FastGimbalLock400s(benchmark::State& st) {
   const Scenario sc = builtin_scenario("gimbal-lock");
-  for (auto _ : st) benchmark::DoNotOptimize(fast::simulate(sc));
+  for (auto _ : st) benchmark::DoNotOptimize(fsg::simulate(sc));
 }
 BENCHMARK(BM_FastGimbalLock400s)->Unit(benchmark::kMillisecond);
 
 void BM_FastNominal50sDenseSymmetric(benchmark::State& st) {
   const Scenario sc = builtin_scenario("nominal");
-  fast::FastSettings fs;
+  fsg::FastSettings fs;
   fs.allow_structured = false;
-  for (auto _ : st) benchmark::DoNotOptimize(fast::simulate(sc, fs));
+  for (auto _ : st) benchmark::DoNotOptimize(fsg::simulate(sc, fs));
 }
 BENCHMARK(BM_FastNominal50sDenseSymmetric)->Unit(benchmark::kMillisecond);
 
+void BM_ReferenceNominal50sDouble(benchmark::State& st) {
+  const Scenario sc = builtin_scenario("nominal");
+  for (auto _ : st) benchmark::DoNotOptimize(rsg::simulate<double>(sc));
+}
+BENCHMARK(BM_ReferenceNominal50sDouble)->Unit(benchmark::kMillisecond);
+
 void BM_ReferenceNominal50sLongDouble(benchmark::State& st) {
   const Scenario sc = builtin_scenario("nominal");
-  for (auto _ : st) benchmark::DoNotOptimize(reference::simulate<LD>(sc));
+  for (auto _ : st) benchmark::DoNotOptimize(rsg::simulate<LD>(sc));
 }
 BENCHMARK(BM_ReferenceNominal50sLongDouble)->Unit(benchmark::kMillisecond);
 
@@ -46,77 +66,63 @@ BENCHMARK(BM_ReferenceNominal50sLongDouble)->Unit(benchmark::kMillisecond);
 // Inputs: a fixed pool of closed-loop-shaped z; the state is restored periodically (untimed) so
 // the timing is that of a typical step, not of a covariance shrunk by millions of updates.
 struct StepData {
-  std::vector<fast::Vec7> z;
+  std::vector<fsg::Vec7> z;
   StepData() {
     NoiseStream n(3);
     for (int k = 0; k < 256; ++k) {
-      fast::Vec7 v;
+      fsg::Vec7 v;
       for (int i = 0; i < 7; ++i) v(i) = (i < 3 ? 0.1 : 1.0) * n.next_gaussian();
       z.push_back(v);
     }
   }
 };
 
-void BM_FastRcacStepStructured(benchmark::State& st) {
-  const fast::RcacConfig c = fast::make_rcac_config(builtin_scenario("nominal"));
+// fast::sgcmg::Controller; allow_structured = false runs its dense fallback, the reference
+// controller at double (reference::sgcmg::RcacController<double>).
+void fast_controller_step(benchmark::State& st, bool allow_structured) {
+  const fsg::RcacConfig c = rsg::make_rcac_config<double>(builtin_scenario("nominal"));
   const StepData d;
-  fast::SmallVec u;
-  fast::Controller ctl(c, true);
+  fsg::SmallVec u;
+  fsg::Controller ctl(c, allow_structured);
   int k = 0;
   for (auto _ : st) {
     ctl.step(k, d.z[k % 256], u);
     benchmark::DoNotOptimize(u.data());
     if (++k == 4096) {  // keep P typical
       st.PauseTiming();
-      ctl = fast::Controller(c, true);
+      ctl = fsg::Controller(c, allow_structured);
       k = 0;
       st.ResumeTiming();
     }
   }
 }
+void BM_FastRcacStepStructured(benchmark::State& st) { fast_controller_step(st, true); }
+void BM_FastRcacStepDenseSymmetric(benchmark::State& st) { fast_controller_step(st, false); }
 BENCHMARK(BM_FastRcacStepStructured);
-
-void BM_FastRcacStepDenseSymmetric(benchmark::State& st) {
-  const fast::RcacConfig c = fast::make_rcac_config(builtin_scenario("nominal"));
-  const StepData d;
-  fast::SmallVec u;
-  fast::Controller ctl(c, false);
-  int k = 0;
-  for (auto _ : st) {
-    ctl.step(k, d.z[k % 256], u);
-    benchmark::DoNotOptimize(u.data());
-    if (++k == 4096) {
-      st.PauseTiming();
-      ctl = fast::Controller(c, false);
-      k = 0;
-      st.ResumeTiming();
-    }
-  }
-}
 BENCHMARK(BM_FastRcacStepDenseSymmetric)->Unit(benchmark::kMicrosecond);
 
-// reference::rcac_update<T>, dense, with the given covariance form.
+// reference::sgcmg::rcac_update<T>, dense, with the given covariance form.
 template <class T> void reference_update(benchmark::State& st, CovarianceUpdate form) {
   Scenario sc = builtin_scenario("nominal");
-  sc.options.covariance_update = form;
-  const auto c = reference::make_rcac_config<T>(sc);
+  sc.sgcmg().options.covariance_update = form;
+  const auto c = rsg::make_rcac_config<T>(sc);
   const StepData d;
-  auto s0 = reference::initial_rcac_state(c);
+  const auto s0 = rsg::initial_rcac_state(c);
   const int p = c.phi_dim();
   VecX<T> phi_prev(p), phi(p), u_prev(c.l_u), z(c.l_z);
   NoiseStream n(9);
   for (int i = 0; i < p; ++i) phi_prev(i) = T(n.next_gaussian()), phi(i) = T(n.next_gaussian());
   for (int i = 0; i < c.l_u; ++i) u_prev(i) = T(0.1 * n.next_gaussian());
-  VecX<T> theta = s0.theta;
+  VecX<T> Theta = s0.Theta;
   MatX<T> P = s0.P;
   int k = 0;
   for (auto _ : st) {
     z = d.z[k % 256].cast<T>();
-    reference::rcac_update<T>(c, theta, P, phi_prev, u_prev, z, phi);
-    benchmark::DoNotOptimize(theta.data());
+    rsg::rcac_update<T>(c, Theta, P, phi_prev, u_prev, z, phi);
+    benchmark::DoNotOptimize(Theta.data());
     if (++k == 256) {
       st.PauseTiming();
-      theta = s0.theta;
+      Theta = s0.Theta;
       P = s0.P;
       k = 0;
       st.ResumeTiming();
@@ -130,29 +136,34 @@ BENCHMARK(BM_ReferenceRcacUpdateDoubleLiteral)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReferenceRcacUpdateDoubleSymmetric)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReferenceRcacUpdateLongDoubleSymmetric)->Unit(benchmark::kMicrosecond);
 
-// ---- one plant right-hand side ----
+// ---- one plant right-hand side, at the same state and control ----
 void BM_FastCmgRhs(benchmark::State& st) {
-  const fast::CmgPlant p = fast::make_cmg_plant(builtin_scenario("nominal"));
-  fast::CmgState x, xd;
-  Eigen::Map<fast::Mat3>(x.data()) = reference::rodrigues(0.7, fast::Vec3(1, 2, 3));
-  x.segment<3>(9) = fast::Vec3(0.1, -0.05, 0.02);
-  x.tail<4>() = fast::Vec4(0.3, -1.2, 2.0, 0.5);
-  const fast::Vec4 u(0.1, -0.2, 0.3, 0.05);
+  const fsg::CmgPlant p = fsg::make_cmg_plant(builtin_scenario("nominal").sgcmg());
+  fsg::CmgState x, xd;
+  Eigen::Map<fsg::Mat3>(x.data()) = reference::rodrigues(0.7, fsg::Vec3(1, 2, 3));
+  x.segment<3>(9) = fsg::Vec3(0.1, -0.05, 0.02);
+  x.tail<4>() = fsg::Vec4(0.3, -1.2, 2.0, 0.5);
+  const fsg::Vec4 u(0.1, -0.2, 0.3, 0.05);
   for (auto _ : st) {
     benchmark::DoNotOptimize(x.data());
-    fast::cmg_rhs(p, x, u, xd);
+    fsg::cmg_rhs(p, x, u, xd);
     benchmark::DoNotOptimize(xd.data());
   }
 }
 BENCHMARK(BM_FastCmgRhs);
 
-void BM_ReferenceCmgRhsLongDouble(benchmark::State& st) {
-  const auto p = reference::make_cmg_plant<LD>(builtin_scenario("nominal"));
-  VecX<LD> x(16), u(4);
-  x << 1, 0, 0, 0, 1, 0, 0, 0, 1, 0.1, -0.05, 0.02, 0.3, -1.2, 2.0, 0.5;
-  u << 0.1, -0.2, 0.3, 0.05;
-  for (auto _ : st) benchmark::DoNotOptimize(reference::cmg_rhs<LD>(p, x, u));
+// reference::sgcmg::cmg_rhs<T> at the state of BM_FastCmgRhs.
+template <class T> void reference_cmg_rhs(benchmark::State& st) {
+  const auto p = rsg::make_cmg_plant<T>(builtin_scenario("nominal").sgcmg());
+  const VecX<T> x = rsg::pack_state<T>(reference::rodrigues<T>(T(0.7), Vec3<T>(T(1), T(2), T(3))),
+                                       Vec3<T>(T(0.1), T(-0.05), T(0.02)),
+                                       (VecX<T>(4) << T(0.3), T(-1.2), T(2.0), T(0.5)).finished());
+  const VecX<T> u = (VecX<T>(4) << T(0.1), T(-0.2), T(0.3), T(0.05)).finished();
+  for (auto _ : st) benchmark::DoNotOptimize(rsg::cmg_rhs<T>(p, x, u));
 }
+void BM_ReferenceCmgRhsDouble(benchmark::State& st) { reference_cmg_rhs<double>(st); }
+void BM_ReferenceCmgRhsLongDouble(benchmark::State& st) { reference_cmg_rhs<LD>(st); }
+BENCHMARK(BM_ReferenceCmgRhsDouble);
 BENCHMARK(BM_ReferenceCmgRhsLongDouble);
 
 }  // namespace

@@ -3,13 +3,14 @@
 // within a sample interval with u held and τ_dist = 0, and the convergence of the extrapolation
 // integrator as its tolerance is tightened.
 #include "proof_report.hpp"
-#include "rcac/reference/closed_loop.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 
 namespace rcac {
 namespace {
 using T = mp50;
 using namespace rcac::reference;
+using namespace rcac::reference::sgcmg;
 using std::abs;
 using std::sqrt;
 
@@ -27,33 +28,33 @@ void b1_constant_along_trajectory(proofs::Report& rep) {
   RunSettings<T> st;
   st.max_intervals = 200;
   const RunResult<T> r = simulate<T>(sc, st);
-  const CmgPlant<T> p = make_cmg_plant<T>(sc);
-  const MatX<T> B1_0 = cmg_matrices(p, r.samples[0].theta_rad, r.samples[0].omega_rad_s).B1;
+  const CmgPlant<T> p = make_cmg_plant<T>(sc.sgcmg());
+  const MatX<T> B1_0 = cmg_matrices(p, VecX<T>(r.samples[0].gimbal_angle_rad), r.samples[0].omega_rad_s).B1;
   T worst = 0, max_gimbal = 0;
   for (const auto& s : r.samples) {
-    worst = std::max(worst, norm(cmg_matrices(p, s.theta_rad, s.omega_rad_s).B1 - B1_0));
-    max_gimbal = std::max(max_gimbal, T(s.theta_rad.cwiseAbs().maxCoeff()));
+    worst = std::max(worst, norm(cmg_matrices(p, VecX<T>(s.gimbal_angle_rad), s.omega_rad_s).B1 - B1_0));
+    max_gimbal = std::max(max_gimbal, T(s.gimbal_angle_rad.cwiseAbs().maxCoeff()));
   }
-  rep.note("B1 along 20 s of the nominal closed loop; largest |theta_i| = " + max_gimbal.str(4) + " rad");
-  rep.check("(A.B21) B1(theta(t)) = B1(theta(0)) along the trajectory", worst, norm(B1_0), T(1e-45));
+  rep.note("B1 along 20 s of the nominal closed loop; largest gimbal angle |theta_i| = " + max_gimbal.str(4) + " rad");
+  rep.check("(A.B21) B1(gimbal angles(t)) = B1(gimbal angles(0)) along the trajectory", worst, norm(B1_0), T(1e-45));
 }
 
 CmgPlant<T> random_plant() {
   Scenario sc = builtin_scenario("nominal");
-  sc.misalignment = {Eigen::Vector3d(1, 2, 3), 7};  // exercise (A.39) as well
-  return make_cmg_plant<T>(sc);
+  sc.sgcmg().misalignment = {Eigen::Vector3d(1, 2, 3), 7};  // exercise (A.39) as well
+  return make_cmg_plant<T>(sc.sgcmg());
 }
 
 void inertia_rate_vs_finite_difference(proofs::Report& rep) {
   const CmgPlant<T> p = random_plant();
   T worst = 0, scale = 0;
   for (int c = 0; c < 30; ++c) {
-    const VecX<T> theta = random_vec(4, 3), u = random_vec(4, 1);
+    const VecX<T> gimbal_angle = random_vec(4, 3), u = random_vec(4, 1);
     const Vec3<T> w = Vec3<T>::Zero();
     const T h = T(1e-10);  // 4th-order: truncation ~h⁴ = 1e-40, rounding ~ε/h = 1e-40
-    auto J_at = [&](const T& t) { return cmg_matrices(p, VecX<T>(theta + t * u), w).J; };
+    auto J_at = [&](const T& t) { return cmg_matrices(p, VecX<T>(gimbal_angle + t * u), w).J; };
     const Mat3<T> fd = (T(8) * (J_at(h) - J_at(-h)) - (J_at(T(2) * h) - J_at(T(-2) * h))) / (T(12) * h);
-    const Mat3<T> jdot = inertia_rate(p, cmg_matrices(p, theta, w), u);
+    const Mat3<T> jdot = inertia_rate(p, cmg_matrices(p, gimbal_angle, w), u);
     worst = std::max(worst, norm(fd - jdot));
     scale = std::max(scale, norm(jdot));
   }
@@ -67,11 +68,12 @@ void momentum_constant_within_interval(proofs::Report& rep) {
     const VecX<T> u = random_vec(4, 1);
     VecX<T> x = pack_state<T>(rodrigues(uniform(-3, 3), Vec3<T>(random_vec(3, 1))), Vec3<T>(random_vec(3, 1)), random_vec(4, 3));
     auto momentum = [&](const VecX<T>& xx) {
-      return inertial_momentum(state_R(xx), cmg_matrices(p, state_theta(xx), state_omega(xx)), state_omega(xx), u);
+      return inertial_momentum(state_R(xx), cmg_matrices(p, state_gimbal_angle(xx), state_omega(xx)), state_omega(xx), u);
     };
     const Vec3<T> h0 = momentum(x);
     ExtrapolationIntegrator<T> integ(T(1e-46));
-    x = integ.integrate([&](const VecX<T>& xx) { return cmg_rhs(p, xx, u); }, x, T(0), T(1) / T(10));
+    x = integ.integrate([&](const T&, const VecX<T>& xx, VecX<T>& xdot) { xdot = cmg_rhs(p, xx, u); }, x, T(0),
+                        T(1) / T(10));
     worst = std::max(worst, T(sqrt((momentum(x) - h0).squaredNorm())));
     scale = std::max(scale, T(sqrt(h0.squaredNorm())));
   }
@@ -84,7 +86,7 @@ void integrator_convergence(proofs::Report& rep) {
   const CmgPlant<T> p = random_plant();
   const VecX<T> u = random_vec(4, 1);
   const VecX<T> x0 = pack_state<T>(rodrigues(T(2), Vec3<T>(1, 2, 3)), Vec3<T>(T(0.5), T(-0.3), T(0.8)), random_vec(4, 3));
-  auto f = [&](const VecX<T>& xx) { return cmg_rhs(p, xx, u); };
+  auto f = [&](const T&, const VecX<T>& xx, VecX<T>& xdot) { xdot = cmg_rhs(p, xx, u); };
   ExtrapolationIntegrator<T> best(T(1e-49), 24);
   const VecX<T> x_ref = best.integrate(f, x0, T(0), T(1) / T(10));
   T worst_ratio = 0;

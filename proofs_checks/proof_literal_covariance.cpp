@@ -8,13 +8,14 @@
 // at every step, in every precision, and its double trace within 1e-6° of the 50-digit one.
 #include "proof_report.hpp"
 #include "rcac/common/metrics.hpp"
-#include "rcac/reference/closed_loop.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include <optional>
 
 namespace rcac {
 namespace {
 using namespace rcac::reference;
+using namespace rcac::reference::sgcmg;
 
 struct Stats {
   double max_asymmetry = 0;
@@ -26,7 +27,7 @@ struct Stats {
 
 template <class T> Stats run(CovarianceUpdate form) {
   Scenario sc = builtin_scenario("nominal");
-  sc.options.covariance_update = form;
+  sc.sgcmg().options.covariance_update = form;
   Stats st;
   RunSettings<T> settings;
   settings.on_rcac_step = [&](int k, const RcacState<T>& s) {

@@ -3,13 +3,15 @@
 // A-2, and the vec identity of A-5. Each prints its residual and the digits it certifies.
 #include "proof_report.hpp"
 #include "rcac/reference/performance.hpp"
-#include "rcac/reference/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 
 namespace rcac {
 namespace {
 using T = mp50;
 using namespace rcac::reference;
+using namespace rcac::reference::sgcmg;
 using std::abs;
 using std::cos;
 using std::sqrt;
@@ -116,24 +118,24 @@ void propositions(proofs::Report& rep) {
   for (int c = 0; c < 200; ++c) {
     const Mat3<T> R_C = random_rotation();
     const Vec3<T> w_C = random_vector(1);
-    worst_z = std::max(worst_z, T(sqrt(performance(R_C, w_C, R_C, w_C, a).z.squaredNorm())));
+    worst_z = std::max(worst_z, T(sqrt(z_of(performance(R_C, w_C, R_C, w_C, a)).squaredNorm())));
   }
   rep.check("Prop 2: z = 0 when R_B = R_C and omega = omega_C", worst_z, T(1), T(1e-45));
 }
 
 void rls_equals_batch(proofs::Report& rep, ControlTerm term, int steps) {
   Scenario s = builtin_scenario("nominal");  // l_u = 4, l_z = 7, n_c = 2, l_Θ = 88
-  s.options.control_term = term;
+  s.sgcmg().options.control_term = term;
   const RcacConfig<T> c = make_rcac_config<T>(s);
-  const int n = c.theta_dim(), per_step = c.l_z + (term == ControlTerm::Filtered ? c.l_z : c.l_u);
-  VecX<T> theta = VecX<T>::Zero(n);
-  MatX<T> P = MatX<T>::Identity(n, n) / c.eta_theta;
+  const int n = c.Theta_dim(), per_step = c.l_z + (term == ControlTerm::Filtered ? c.l_z : c.l_u);
+  VecX<T> Theta = VecX<T>::Zero(n);
+  MatX<T> P = MatX<T>::Identity(n, n) / c.eta_Theta;
   MatX<T> A = MatX<T>::Zero(steps * per_step + n, n);
   VecX<T> rhs = VecX<T>::Zero(A.rows());
   auto random_vec = [](int m) { VecX<T> v(m); for (int i = 0; i < m; ++i) v(i) = uniform(-1, 1); return v; };
   for (int i = 0; i < steps; ++i) {
     const VecX<T> phi_prev = random_vec(c.phi_dim()), u_prev = random_vec(c.l_u), z = random_vec(c.l_z), phi = random_vec(c.phi_dim());
-    rcac_update(c, theta, P, phi_prev, u_prev, z, phi);
+    rcac_update(c, Theta, P, phi_prev, u_prev, z, phi);
     // The batch least-squares rows of (A.29) for this step, written from the cost.
     const MatX<T> Phi_f = c.H * regressor_matrix(phi_prev, c.l_u);
     A.block(i * per_step, 0, c.l_z, n) = sqrt(c.eta_z) * Phi_f;
@@ -141,20 +143,20 @@ void rls_equals_batch(proofs::Report& rep, ControlTerm term, int steps) {
     if (term == ControlTerm::Filtered) A.block(i * per_step + c.l_z, 0, c.l_z, n) = sqrt(c.eta_u) * Phi_f;
     else A.block(i * per_step + c.l_z, 0, c.l_u, n) = sqrt(c.eta_u) * regressor_matrix(phi, c.l_u);
   }
-  A.bottomRows(n) = sqrt(c.eta_theta) * MatX<T>::Identity(n, n);
-  const VecX<T> theta_batch = A.householderQr().solve(rhs);
-  const T scale = sqrt(theta_batch.squaredNorm());
+  A.bottomRows(n) = sqrt(c.eta_Theta) * MatX<T>::Identity(n, n);
+  const VecX<T> Theta_batch = A.householderQr().solve(rhs);
+  const T scale = sqrt(Theta_batch.squaredNorm());
   rep.check("(A.30-A.31) = argmin (A.29), " + to_string(term) + ", " + std::to_string(steps) + " steps, l_Theta = 88 (relative)",
-            T(sqrt((theta - theta_batch).squaredNorm())), scale, T(1e-35) * scale);
+            T(sqrt((Theta - Theta_batch).squaredNorm())), scale, T(1e-35) * scale);
 }
 
 void vec_identity(proofs::Report& rep) {
   T worst = 0;
   for (int c = 0; c < 100; ++c) {
-    VecX<T> phi(22), theta(88);
+    VecX<T> phi(22), Theta(88);
     for (int i = 0; i < 22; ++i) phi(i) = uniform(-1, 1);
-    for (int i = 0; i < 88; ++i) theta(i) = uniform(-1, 1);
-    worst = std::max(worst, T(sqrt((regressor_matrix(phi, 4) * theta - controller_gains(theta, 4) * phi).squaredNorm())));
+    for (int i = 0; i < 88; ++i) Theta(i) = uniform(-1, 1);
+    worst = std::max(worst, T(sqrt((regressor_matrix(phi, 4) * Theta - controller_gains(Theta, 4) * phi).squaredNorm())));
   }
   rep.check("A-5: Phi_k Theta_k = [P_1 .. Q_nc] phi_k with column-major vec", worst, T(1), T(1e-45));
 }
@@ -168,8 +170,8 @@ int main() {
   rcac::lemma1(rep);
   rcac::lemma2_identity(rep);
   rcac::propositions(rep);
-  rcac::rls_equals_batch(rep, rcac::ControlTerm::Filtered, 120);
-  rcac::rls_equals_batch(rep, rcac::ControlTerm::Unfiltered, 120);
+  rcac::rls_equals_batch(rep, rcac::sgcmg::ControlTerm::Filtered, 120);
+  rcac::rls_equals_batch(rep, rcac::sgcmg::ControlTerm::Unfiltered, 120);
   rcac::vec_identity(rep);
   return rep.exit_code();
 }

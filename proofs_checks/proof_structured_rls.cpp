@@ -1,6 +1,6 @@
 // Proof check: the structured RCAC update of the fast path equals the dense update (A.30–A.31).
 //
-// Claim (fast/include/rcac/fast/structured_rls.hpp). With G_f = H/q (A.34), R_z = η_z I,
+// Claim (fast/include/rcac/fast/systems/sgcmg/structured_rls.hpp). With G_f = H/q (A.34), R_z = η_z I,
 // R_u = η_u I (filtered control term, A-2 default), R_Θ = η_Θ I and Θ₀ = 0:
 //  1. Θ = vec M, so Φ_{f,k} Θ = H M φ_{k−1}; with c_k = z_k − H u_{k−1},
 //     η_z |c + HMφ|² + η_u |HMφ|² = (η_z+η_u) |HMφ − y|² + const, y = −η_z/(η_z+η_u) c   (exact:
@@ -14,7 +14,7 @@
 // arithmetic. This program checks it on 300 steps of data shaped like the closed loop's.
 //
 // What is compared, per case:
-//  * dense: rcac::reference::rcac_update<long double> (A.30–A.31, the symmetric A-1 form) — the truth;
+//  * dense: rcac::reference::sgcmg::rcac_update<long double> (A.30–A.31, the symmetric A-1 form) — the truth;
 //  * structured<long double>: the same code as the fast path, in long double — tests the algebra
 //    (residual must be at the long-double rounding level);
 //  * structured<double>: the fast path itself — tests its arithmetic (residual at the double level).
@@ -27,10 +27,10 @@
 // relative to ‖Θ_k‖∞ or ‖P_k‖max must stay below C ε κ_max with κ_max = max_k κ(P_k) of the dense
 // long-double covariance; C = 1000 covers p = 22…33 term inner products and accumulation over the
 // steps with margin. A failure of the identity itself would show as an O(1) residual, far above it.
-#include "rcac/fast/structured_rls.hpp"
+#include "rcac/fast/systems/sgcmg/structured_rls.hpp"
 
 #include "rcac/common/noise.hpp"
-#include "rcac/reference/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
 
 #include <Eigen/Dense>
 
@@ -52,14 +52,14 @@ struct Case {
   std::string name;
   MatD H;
   int n_c;
-  double eta_z, eta_u, eta_theta;
+  double eta_z, eta_u, eta_Theta;
   rcac::CovarianceUpdate form;
 };
 
 struct Outcome {
   LD kappa_max = 0;
-  LD theta_res_d = 0, P_res_d = 0;    // structured<double> vs dense<long double>, relative
-  LD theta_res_ld = 0, P_res_ld = 0;  // structured<long double> vs dense<long double>, relative
+  LD Theta_res_d = 0, P_res_d = 0;    // structured<double> vs dense<long double>, relative
+  LD Theta_res_ld = 0, P_res_ld = 0;  // structured<long double> vs dense<long double>, relative
   LD null_rows_dense = 0;             // |v_jᵀ M| for σ_j = 0 in the dense run (should be rounding)
   int rank = 0;
   std::vector<double> sigma;
@@ -79,20 +79,20 @@ LD max_abs(const MatL& m) { return m.cwiseAbs().maxCoeff(); }
 Outcome run_case(const Case& cs, int steps) {
   const int l_u = static_cast<int>(cs.H.cols()), l_z = static_cast<int>(cs.H.rows());
   const int p = cs.n_c * (l_u + l_z);
-  rcac::reference::RcacConfig<LD> cfg;
+  rcac::reference::sgcmg::RcacConfig<LD> cfg;
   cfg.l_u = l_u;
   cfg.l_z = l_z;
   cfg.n_c = cs.n_c;
   cfg.eta_z = cs.eta_z;
   cfg.eta_u = cs.eta_u;
-  cfg.eta_theta = cs.eta_theta;
+  cfg.eta_Theta = cs.eta_Theta;
   cfg.H = cs.H.cast<LD>();
   cfg.options.covariance_update = rcac::CovarianceUpdate::Symmetric;  // the dense truth
-  VecL theta = VecL::Zero(cfg.theta_dim());
-  MatL P = MatL::Identity(cfg.theta_dim(), cfg.theta_dim()) / LD(cs.eta_theta);
+  VecL Theta = VecL::Zero(cfg.Theta_dim());
+  MatL P = MatL::Identity(cfg.Theta_dim(), cfg.Theta_dim()) / LD(cs.eta_Theta);
 
-  rcac::fast::StructuredRls<double> sd(cs.H, p, cs.eta_z, cs.eta_u, cs.eta_theta, cs.form);
-  rcac::fast::StructuredRls<LD> sl(cfg.H, p, cfg.eta_z, cfg.eta_u, cfg.eta_theta, cs.form);
+  rcac::fast::sgcmg::StructuredRls<double> sd(cs.H, p, cs.eta_z, cs.eta_u, cs.eta_Theta, cs.form);
+  rcac::fast::sgcmg::StructuredRls<LD> sl(cfg.H, p, cfg.eta_z, cfg.eta_u, cfg.eta_Theta, cs.form);
 
   Outcome out;
   out.rank = sl.rank();
@@ -114,21 +114,21 @@ Outcome run_case(const Case& cs, int steps) {
     for (int i = 0; i < l_z; ++i) z(i) = z_scale(i) * rng.next_gaussian() * std::exp(-k / 200.0);
     const VecD u_prev = us[0];
 
-    rcac::reference::rcac_update<LD>(cfg, theta, P, phi_prev.cast<LD>(), u_prev.cast<LD>(), z.cast<LD>(),
+    rcac::reference::sgcmg::rcac_update<LD>(cfg, Theta, P, phi_prev.cast<LD>(), u_prev.cast<LD>(), z.cast<LD>(),
                                      phi.cast<LD>());
     sd.update(phi_prev, u_prev, z);
     sl.update(phi_prev.cast<LD>(), u_prev.cast<LD>(), z.cast<LD>());
 
-    const VecL th_d = sd.theta_dense().cast<LD>(), th_l = sl.theta_dense();
+    const VecL th_d = sd.Theta_dense().cast<LD>(), th_l = sl.Theta_dense();
     const MatL P_d = sd.P_dense().cast<LD>(), P_l = sl.P_dense();
-    const LD th_scale = std::max(max_abs(theta), LD(1e-300)), P_scale = max_abs(P);
-    out.theta_res_d = std::max(out.theta_res_d, max_abs(th_d - theta) / th_scale);
-    out.theta_res_ld = std::max(out.theta_res_ld, max_abs(th_l - theta) / th_scale);
+    const LD th_scale = std::max(max_abs(Theta), LD(1e-300)), P_scale = max_abs(P);
+    out.Theta_res_d = std::max(out.Theta_res_d, max_abs(th_d - Theta) / th_scale);
+    out.Theta_res_ld = std::max(out.Theta_res_ld, max_abs(th_l - Theta) / th_scale);
     out.P_res_d = std::max(out.P_res_d, max_abs(P_d - P) / P_scale);
     out.P_res_ld = std::max(out.P_res_ld, max_abs(P_l - P) / P_scale);
     Eigen::SelfAdjointEigenSolver<MatL> es(P, Eigen::EigenvaluesOnly);
     out.kappa_max = std::max(out.kappa_max, es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff());
-    const MatL M = Eigen::Map<const MatL>(theta.data(), l_u, p);
+    const MatL M = Eigen::Map<const MatL>(Theta.data(), l_u, p);
     for (int j = sl.rank(); j < l_u; ++j)
       out.null_rows_dense = std::max(out.null_rows_dense, max_abs(sl.V().col(j).transpose() * M) / th_scale);
 
@@ -167,20 +167,20 @@ int main() {
   const LD eps_d = std::numeric_limits<double>::epsilon(), eps_ld = std::numeric_limits<LD>::epsilon();
   const LD C = 1000;
   bool ok = true;
-  std::printf("structured_rls_check: %d steps per case; truth = reference::rcac_update<long double> (symmetric)\n", steps);
+  std::printf("proof_structured_rls: %d steps per case; truth = reference::sgcmg::rcac_update<long double> (symmetric)\n", steps);
   for (const Case& cs : cases) {
     const Outcome o = run_case(cs, steps);
     const LD bound_d = C * eps_d * o.kappa_max, bound_ld = C * eps_ld * o.kappa_max;
-    const bool pass = o.theta_res_d <= bound_d && o.P_res_d <= bound_d && o.theta_res_ld <= bound_ld &&
+    const bool pass = o.Theta_res_d <= bound_d && o.P_res_d <= bound_d && o.Theta_res_ld <= bound_ld &&
                       o.P_res_ld <= bound_ld && o.null_rows_dense <= bound_ld;
     ok = ok && pass;
     std::printf("\n[%s] %s\n  singular values:", pass ? "PASS" : "FAIL", cs.name.c_str());
     for (double s : o.sigma) std::printf(" %.17g", s);
     std::printf("  (rank %d)\n  kappa_max(P_k) = %.3Le\n", o.rank, o.kappa_max);
     std::printf("  structured<double>      vs dense<long double>: Theta %.3Le, P %.3Le (bound %.3Le): %.1Lf digits certified\n",
-                o.theta_res_d, o.P_res_d, bound_d, -std::log10(std::max({o.theta_res_d, o.P_res_d, LD(1e-30)})));
+                o.Theta_res_d, o.P_res_d, bound_d, -std::log10(std::max({o.Theta_res_d, o.P_res_d, LD(1e-30)})));
     std::printf("  structured<long double> vs dense<long double>: Theta %.3Le, P %.3Le (bound %.3Le): %.1Lf digits certified\n",
-                o.theta_res_ld, o.P_res_ld, bound_ld, -std::log10(std::max({o.theta_res_ld, o.P_res_ld, LD(1e-30)})));
+                o.Theta_res_ld, o.P_res_ld, bound_ld, -std::log10(std::max({o.Theta_res_ld, o.P_res_ld, LD(1e-30)})));
     std::printf("  dense Theta along null directions of H (relative): %.3Le (structured: exactly 0)\n", o.null_rows_dense);
   }
   std::printf("\n%s\n", ok ? "structured update == dense (A.30-A.31) within the bounds" : "FAILED");

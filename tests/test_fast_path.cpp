@@ -4,9 +4,11 @@
 // Tolerances, and why:
 //  * single evaluations (plant, z): 1e-13 relative to the magnitude of the terms — a few hundred
 //    ulps of double for expressions of a few dozen operations, rearranged but mathematically equal;
-//  * fast dense RCAC step vs reference<double>: the same operations in the same order, so agreement
-//    to the last bits (16 ε relative, for kernel-level differences in summation order);
-//  * structured vs dense RLS: 1000 ε κ(P), the bound of proofs_checks/structured_rls_check;
+//  * dense RCAC update in double (reference::sgcmg::rcac_update<double>, which the fast path runs
+//    whenever the structured update does not apply) vs (A.30–A.31) evaluated here from the cost:
+//    the same operations in the same order, so agreement to the last bits (16 ε relative, for
+//    kernel-level differences in summation order);
+//  * structured vs dense RLS: 1000 ε κ(P), the bound of proofs_checks/proof_structured_rls;
 //  * closed loop vs reference<long double>: the fast integrator's local error is ≤ rtol per
 //    interval and the settling loop does not amplify it exponentially, so after N intervals the
 //    trajectories agree to N · rtol (rad, rad/s, rotation-matrix entries).
@@ -14,16 +16,15 @@
 
 #include "rcac/common/metrics.hpp"
 #include "rcac/common/noise.hpp"
-#include "rcac/fast/closed_loop.hpp"
 #include "rcac/fast/dopri5.hpp"
-#include "rcac/fast/performance.hpp"
-#include "rcac/fast/plant.hpp"
-#include "rcac/fast/rcac.hpp"
-#include "rcac/fast/structured_rls.hpp"
-#include "rcac/reference/closed_loop.hpp"
+#include "rcac/fast/systems/sgcmg/controller.hpp"
+#include "rcac/fast/systems/sgcmg/plant.hpp"
+#include "rcac/fast/systems/sgcmg/structured_rls.hpp"
+#include "rcac/fast/systems/sgcmg/system.hpp"
 #include "rcac/reference/performance.hpp"
-#include "rcac/reference/plant.hpp"
-#include "rcac/reference/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/plant.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -47,9 +48,13 @@ namespace {
 
 using namespace rcac;
 using LD = long double;
-using fast::Mat3;
-using fast::Vec3;
-using fast::Vec4;
+using fast::sgcmg::Mat3;
+using fast::sgcmg::SmallVec;
+using fast::sgcmg::Vec3;
+using fast::sgcmg::Vec4;
+using fast::sgcmg::Vec7;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
@@ -70,12 +75,13 @@ std::vector<Scenario> plant_scenarios() {
   std::vector<Scenario> v = {builtin_scenario("nominal"), builtin_scenario("misalignment"),
                              builtin_scenario("rotated-inertia"), builtin_scenario("passthrough")};
   Scenario odd = builtin_scenario("nominal");  // non-nominal wheels and face angle, a disturbance
-  odd.face_angle_deg = 61.5;
-  odd.wheels[2].alpha_kgm2 = 0.021;
-  odd.wheels[1].beta_kgm2 = 0.0125;
-  odd.wheels[3].mass_kg = 0.25;
-  odd.wheels[0].spin_rad_s = 450;
-  odd.disturbance_torque_Nm = Vec3(1e-3, -2e-3, 5e-4);
+  sgcmg::Parameters& p = odd.sgcmg();
+  p.face_angle_deg = 61.5;
+  p.wheels[2].alpha_kgm2 = 0.021;
+  p.wheels[1].beta_kgm2 = 0.0125;
+  p.wheels[3].mass_kg = 0.25;
+  p.wheels[0].spin_rad_s = 450;
+  p.disturbance_torque_Nm = Vec3(1e-3, -2e-3, 5e-4);
   v.push_back(odd);
   return v;
 }
@@ -85,18 +91,19 @@ std::vector<Scenario> plant_scenarios() {
 TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
   Rng rng;
   for (const Scenario& sc : plant_scenarios()) {
-    const fast::CmgPlant fp = fast::make_cmg_plant(sc);
-    const auto rl = reference::make_cmg_plant<LD>(sc);
-    const auto rd = reference::make_cmg_plant<double>(sc);
+    const sgcmg::Parameters& sp = sc.sgcmg();
+    const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(sp);
+    const auto rl = reference::sgcmg::make_cmg_plant<LD>(sp);
+    const auto rd = reference::sgcmg::make_cmg_plant<double>(sp);
     for (int trial = 0; trial < 200; ++trial) {
-      Vec4 theta, u;
-      for (int i = 0; i < 4; ++i) theta(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
+      Vec4 gimbal_angle, u;
+      for (int i = 0; i < 4; ++i) gimbal_angle(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
       const Vec3 omega = rng.vec3(trial % 2 ? 1.0 : 0.05);
       const Mat3 R = rng.rotation();
-      fast::CmgMatrices fm;
-      fast::cmg_matrices(fp, theta, omega, fm);
-      const auto ml = reference::cmg_matrices<LD>(rl, theta.cast<LD>(), omega.cast<LD>());
-      const auto md = reference::cmg_matrices<double>(rd, theta, omega);
+      fast::sgcmg::CmgMatrices fm;
+      fast::sgcmg::cmg_matrices(fp, gimbal_angle, omega, fm);
+      const auto ml = reference::sgcmg::cmg_matrices<LD>(rl, gimbal_angle.cast<LD>(), omega.cast<LD>());
+      const auto md = reference::sgcmg::cmg_matrices<double>(rd, gimbal_angle, omega);
       const double sJ = ml.J.cast<double>().norm(), sB = ml.B_cmg.cast<double>().norm();
       EXPECT_LE(max_abs_diff(fm.J, ml.J), 1e-13 * sJ) << sc.name;
       EXPECT_LE(max_abs_diff(fm.B1, ml.B1), 1e-13 * ml.B1.cast<double>().norm()) << sc.name;
@@ -105,21 +112,21 @@ TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
       EXPECT_LE(max_abs_diff(fm.B_cmg, md.B_cmg), 1e-13 * sB) << sc.name;
       EXPECT_LE(max_abs_diff(fm.wheel_momentum, ml.wheel_momentum), 1e-13 * ml.wheel_momentum.cast<double>().norm());
       for (int i = 0; i < 4; ++i)
-        EXPECT_LE(max_abs_diff(fast::gimbal_orientation(fp, i, theta(i)), ml.O[i]), 1e-15);
-      // (A.B21) B₁ does not depend on θ or ω.
+        EXPECT_LE(max_abs_diff(fast::sgcmg::gimbal_orientation(fp, i, gimbal_angle(i)), ml.O[i]), 1e-15);
+      // (A.B21) B₁ does not depend on the gimbal angles or ω.
       EXPECT_EQ(fm.B1, fp.B1);
 
       // ω̇ (A.11) and the full right-hand side, scaled by the size of the terms of (A.11).
-      const Vec3 wd_ref = reference::cmg_omega_dot<LD>(rl, ml, omega.cast<LD>(), u.cast<LD>()).cast<double>();
+      const Vec3 wd_ref = reference::sgcmg::cmg_omega_dot<LD>(rl, ml, omega.cast<LD>(), u.cast<LD>()).cast<double>();
       const double terms = (omega.norm() * (sJ * omega.norm() + fm.wheel_momentum.norm()) + sB * u.norm()) /
                            Eigen::SelfAdjointEigenSolver<Mat3>(fm.J).eigenvalues()(0);
-      EXPECT_LE((fast::cmg_omega_dot(fp, fm, omega, u) - wd_ref).cwiseAbs().maxCoeff(), 1e-13 * terms) << sc.name;
-      fast::CmgState x, xd;
+      EXPECT_LE((fast::sgcmg::cmg_omega_dot(fp, fm, omega, u) - wd_ref).cwiseAbs().maxCoeff(), 1e-13 * terms) << sc.name;
+      fast::sgcmg::CmgState x, xd;
       Eigen::Map<Mat3>(x.data()) = R;
       x.segment<3>(9) = omega;
-      x.tail<4>() = theta;
-      fast::cmg_rhs(fp, x, u, xd);
-      const auto xd_ref = reference::cmg_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
+      x.tail<4>() = gimbal_angle;
+      fast::sgcmg::cmg_rhs(fp, x, u, xd);
+      const auto xd_ref = reference::sgcmg::cmg_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
       EXPECT_LE(max_abs_diff(xd.head<9>(), xd_ref.head(9)), 1e-13 * omega.norm()) << sc.name;
       EXPECT_LE((xd.segment<3>(9) - xd_ref.segment(9, 3).cast<double>()).cwiseAbs().maxCoeff(), 1e-13 * terms);
       EXPECT_EQ(Vec4(xd.tail<4>()), u);
@@ -130,39 +137,40 @@ TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
 TEST(FastPlant, ThrusterRhsMatchesReference) {
   Rng rng;
   Scenario sc = builtin_scenario("thrusters");
-  sc.inertia_rotation = {Vec3(1, 1, 1), 30};
-  sc.disturbance_torque_Nm = Vec3(1e-3, 0, -1e-3);
-  const fast::ThrusterPlant fp = fast::make_thruster_plant(sc);
-  const auto rl = reference::make_thruster_plant<LD>(sc);
+  sc.sgcmg().inertia_rotation = {Vec3(1, 1, 1), 30};
+  sc.sgcmg().disturbance_torque_Nm = Vec3(1e-3, 0, -1e-3);
+  const fast::sgcmg::ThrusterPlant fp = fast::sgcmg::make_thruster_plant(sc.sgcmg());
+  const auto rl = reference::sgcmg::make_thruster_plant<LD>(sc.sgcmg());
   for (int trial = 0; trial < 200; ++trial) {
-    fast::ThrusterState x, xd;
+    fast::sgcmg::ThrusterState x, xd;
     Eigen::Map<Mat3>(x.data()) = rng.rotation();
     const Vec3 omega = rng.vec3(0.5), u = rng.vec3(1);
     x.segment<3>(9) = omega;
-    fast::thruster_rhs(fp, x, u, xd);
-    const auto ref = reference::thruster_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
+    fast::sgcmg::thruster_rhs(fp, x, u, xd);
+    const auto ref = reference::sgcmg::thruster_rhs<LD>(rl, x.cast<LD>(), u.cast<LD>());
     const double terms = (10 * omega.squaredNorm() + u.norm() + 2e-3) / 5.0;  // |J| ω² + |τ|, over λ_min(J)
     EXPECT_LE(max_abs_diff(xd.head<9>(), ref.head(9)), 1e-13 * omega.norm());
     EXPECT_LE(max_abs_diff(xd.tail<3>(), ref.tail(3)), 1e-13 * terms);
   }
 }
 
-// (A.C2) J̇ = Σ u_i O_i (e₂^× J_i − J_i e₂^×) O_iᵀ, checked by differentiating the fast J along θ̇ = u.
+// (A.C2) J̇ = Σ u_i O_i (e₂^× J_i − J_i e₂^×) O_iᵀ, checked by differentiating the fast J along the
+// gimbal angles' rate u.
 TEST(FastPlant, InertiaRateMatchesAC2) {
   Rng rng;
   const Scenario sc = builtin_scenario("nominal");
-  const fast::CmgPlant fp = fast::make_cmg_plant(sc);
-  const auto rl = reference::make_cmg_plant<LD>(sc);
+  const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(sc.sgcmg());
+  const auto rl = reference::sgcmg::make_cmg_plant<LD>(sc.sgcmg());
   for (int trial = 0; trial < 20; ++trial) {
-    Vec4 theta, u;
-    for (int i = 0; i < 4; ++i) theta(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
+    Vec4 gimbal_angle, u;
+    for (int i = 0; i < 4; ++i) gimbal_angle(i) = rng.uniform(-M_PI, M_PI), u(i) = rng.uniform(-1, 1);
     const double h = 1e-5;
-    fast::CmgMatrices mp, mm;
-    fast::cmg_matrices(fp, theta + h * u, Vec3::Zero(), mp);
-    fast::cmg_matrices(fp, theta - h * u, Vec3::Zero(), mm);
+    fast::sgcmg::CmgMatrices mp, mm;
+    fast::sgcmg::cmg_matrices(fp, gimbal_angle + h * u, Vec3::Zero(), mp);
+    fast::sgcmg::cmg_matrices(fp, gimbal_angle - h * u, Vec3::Zero(), mm);
     const Mat3 Jdot_fd = (mp.J - mm.J) / (2 * h);
-    const auto ml = reference::cmg_matrices<LD>(rl, theta.cast<LD>(), Eigen::Matrix<LD, 3, 1>::Zero());
-    const Mat3 Jdot = reference::inertia_rate<LD>(rl, ml, u.cast<LD>()).cast<double>();
+    const auto ml = reference::sgcmg::cmg_matrices<LD>(rl, gimbal_angle.cast<LD>(), Eigen::Matrix<LD, 3, 1>::Zero());
+    const Mat3 Jdot = reference::sgcmg::inertia_rate<LD>(rl, ml, u.cast<LD>()).cast<double>();
     // Central difference: truncation h² |J'''| ~ 1e-10 · 0.02, rounding ε |J| / h ~ 2e-11 · 10.
     EXPECT_LE((Jdot_fd - Jdot).cwiseAbs().maxCoeff(), 1e-9);
   }
@@ -170,135 +178,234 @@ TEST(FastPlant, InertiaRateMatchesAC2) {
 
 // ---------------------------------------------------------------- performance (A.18–A.23, A.36)
 
+// The fast path has no performance code of its own any more: its z and φ_eig are those of
+// reference::sgcmg::measure at double (z_of(reference::performance<double>), eigenangle_rad<double>).
+// What is checked is what was checked of the former fast performance_z / eigenangle_deg: that in
+// double they agree with the long-double evaluation to a few hundred ulps.
 TEST(FastPerformance, ZAndEigenangleMatchReference) {
   Rng rng;
   const Vec3 a(1, 2, 3);
   for (int trial = 0; trial < 500; ++trial) {
     const Mat3 RB = rng.rotation(), RC = rng.rotation();
     const Vec3 w = rng.vec3(0.3), wC = rng.vec3(0.2);
-    const fast::Vec7 z = fast::performance_z(RB, w, RC, wC, a);
-    const auto ref = reference::performance<LD>(RB.cast<LD>(), w.cast<LD>(), RC.cast<LD>(), wC.cast<LD>(), a.cast<LD>());
-    EXPECT_LE(max_abs_diff(z, ref.z), 1e-13 * 6);  // |S|, |s| ≤ Σ a_i = 6
+    const Vec7 z = reference::sgcmg::z_of(reference::performance<double>(RB, w, RC, wC, a));
+    const auto ref = reference::sgcmg::z_of(
+        reference::performance<LD>(RB.cast<LD>(), w.cast<LD>(), RC.cast<LD>(), wC.cast<LD>(), a.cast<LD>()));
+    EXPECT_LE(max_abs_diff(z, ref), 1e-13 * 6);  // |S|, |s| ≤ Σ a_i = 6
     const Mat3 Rt = RC.transpose() * RB;
     const double phi_ref = double(rad_to_deg(reference::eigenangle_rad<LD>(Rt.cast<LD>())));
-    EXPECT_LE(std::abs(fast::eigenangle_deg(Rt) - phi_ref), 1e-13 * 180);
+    EXPECT_LE(std::abs(rad_to_deg(reference::eigenangle_rad<double>(Rt)) - phi_ref), 1e-13 * 180);
   }
   // Near 0 and π the atan2 form keeps its relative accuracy.
   for (double ang : {1e-9, 1e-6, M_PI - 1e-6}) {
     const Mat3 R = reference::rodrigues(ang, Vec3(1, 2, 3));
     const double ref = double(rad_to_deg(reference::eigenangle_rad<LD>(R.cast<LD>())));
-    EXPECT_LE(std::abs(fast::eigenangle_deg(R) - ref), 1e-12 * ref) << ang;
+    EXPECT_LE(std::abs(rad_to_deg(reference::eigenangle_rad<double>(R)) - ref), 1e-12 * ref) << ang;
   }
 }
 
+// The command frame of (A.16) evaluated per sample, as reference::command_at_sample did before the
+// schedule was read once at construction (reference::CommandSchedule, now used by both paths).
+reference::CommandAtSample<double> command_per_sample(const Scenario& sc, int k) {
+  reference::CommandAtSample<double> c;
+  c.R_C = reference::rodrigues(deg_to_rad(sc.command_attitude.angle_deg), Vec3(sc.command_attitude.axis));
+  c.omega_C.setZero();
+  const double Ts = sc.sample_time_s;
+  for (const RateSegment& seg : sc.command_rate) {
+    const int k0 = sample_index(sc, seg.t_start_s, "command_rate.t_start_s");
+    const int k1 = sample_index(sc, seg.t_end_s, "command_rate.t_end_s");
+    const Vec3 w = seg.omega_rad_s;
+    if (k >= k0 && k < k1) c.omega_C = w;
+    const int samples_inside = std::max(0, std::min(k, k1) - k0);
+    const double rate = std::sqrt(w.squaredNorm());
+    if (samples_inside > 0 && rate > 0) c.R_C = (c.R_C * reference::rodrigues(rate * double(samples_inside) * Ts, w)).eval();
+  }
+  return c;
+}
+
+// Formerly: the fast path's CommandSchedule against reference::command_at_sample<double>. Both are
+// now reference::CommandSchedule<double>, so the schedule the fast loop uses (read once) is checked
+// bit for bit against the per-sample evaluation it replaced, written out above.
 TEST(FastPerformance, CommandScheduleIsReferenceCommandBitForBit) {
   Scenario sc = builtin_scenario("slew");
   sc.command_rate.push_back(RateSegment{20.0, 23.5, Vec3(-0.05, 0.02, 0.1)});
-  const fast::CommandSchedule cmd(sc);
+  const reference::CommandSchedule<double> cmd(sc);
   for (int k = 0; k <= sample_intervals(sc); ++k) {
-    const auto ref = reference::command_at_sample<double>(sc, k);
-    const fast::Command c = cmd.at(k);
+    const auto ref = command_per_sample(sc, k);
+    const reference::CommandAtSample<double> c = cmd.at(k);
     ASSERT_EQ(c.R_C, ref.R_C) << k;
     ASSERT_EQ(c.omega_C, ref.omega_C) << k;
+    const auto once = reference::command_at_sample<double>(sc, k);
+    ASSERT_EQ(once.R_C, ref.R_C) << k;
+    ASSERT_EQ(once.omega_C, ref.omega_C) << k;
   }
 }
 
 // ---------------------------------------------------------------- RCAC updates (A.24–A.31)
 
-reference::RcacConfig<double> to_reference(const fast::RcacConfig& c) {
-  reference::RcacConfig<double> r;
-  r.l_u = c.l_u;
-  r.l_z = c.l_z;
-  r.n_c = c.n_c;
-  r.eta_z = c.eta_z;
-  r.eta_u = c.eta_u;
-  r.eta_theta = c.eta_theta;
-  r.k_w = c.k_w;
-  r.H = c.H;
-  r.options = c.options;
-  return r;
+// (A.30–A.31) in double, written here from the cost and independently of reference::sgcmg::rcac_update
+// (this is the arithmetic of the fast path's former DenseRcacUpdate): Ψ column by column
+// (Φ_{f,k} = H Φ_{k−1}: column c·l_u + a is φ_c H e_a; A-2 unfiltered stacks Φ_k below), W⁻¹ and y
+// of the weighted problem, and the three A-1 forms in the order of reference::weighted_rls_step.
+void dense_update_from_the_cost(const fast::sgcmg::RcacConfig& c, VectorXd& Theta, MatrixXd& P,
+                                const VectorXd& phi_prev, const VectorXd& u_prev, const VectorXd& z,
+                                const VectorXd& phi) {
+  const bool filtered = c.options.control_term == sgcmg::ControlTerm::Filtered;
+  const int l_u = c.l_u, l_z = c.l_z, p = c.phi_dim(), m = filtered ? l_z : l_z + l_u;
+  MatrixXd Psi = MatrixXd::Zero(m, c.Theta_dim());
+  for (int col = 0; col < p; ++col)
+    for (int a = 0; a < l_u; ++a) Psi.block(0, col * l_u + a, l_z, 1) = c.H.col(a) * phi_prev(col);
+  const VectorXd u_f = c.H * u_prev;  // u_{f,k} = H u_{k−1}
+  MatrixXd W_inv = MatrixXd::Zero(m, m);
+  VectorXd y = VectorXd::Zero(m);
+  if (filtered) {
+    W_inv.diagonal().setConstant(1 / (c.eta_z + c.eta_u));  // (R_z + R_u)⁻¹
+    y = -(c.eta_z / (c.eta_z + c.eta_u)) * (z - u_f);        // (A.30)
+  } else {
+    W_inv.diagonal().head(l_z).setConstant(1 / c.eta_z);  // diag(η_z I, η_u I)⁻¹
+    W_inv.diagonal().tail(l_u).setConstant(1 / c.eta_u);
+    for (int col = 0; col < p; ++col)
+      for (int a = 0; a < l_u; ++a) Psi(l_z + a, col * l_u + a) = phi(col);
+    y.head(l_z) = u_f - z;
+  }
+  const MatrixXd Gamma = W_inv + (Psi * P) * Psi.transpose();
+  const VectorXd innovation = Psi * Theta - y;
+  switch (c.options.covariance_update) {
+    case CovarianceUpdate::Literal: {  // left to right with an explicit Γ⁻¹, no symmetrization
+      const MatrixXd K = (P * Psi.transpose()) * Eigen::PartialPivLU<MatrixXd>(Gamma).inverse();
+      Theta -= K * innovation;
+      P -= (K * Psi) * P;
+      return;
+    }
+    case CovarianceUpdate::Symmetric: {
+      const MatrixXd U = P * Psi.transpose();
+      const Eigen::LDLT<MatrixXd> G(Gamma);
+      Theta -= U * G.solve(innovation);
+      P -= U * G.solve(MatrixXd(U.transpose()));
+      for (Eigen::Index col = 0; col < P.cols(); ++col)  // P ← ½ (P + Pᵀ)
+        for (Eigen::Index row = 0; row < col; ++row) P(row, col) = P(col, row) = (P(row, col) + P(col, row)) / 2;
+      return;
+    }
+    case CovarianceUpdate::Joseph: {
+      const MatrixXd U = P * Psi.transpose();
+      const Eigen::LDLT<MatrixXd> G(Gamma);
+      const MatrixXd K = G.solve(MatrixXd(U.transpose())).transpose();  // K = U Γ⁻¹
+      Theta -= K * innovation;
+      const MatrixXd A = MatrixXd::Identity(P.rows(), P.cols()) - K * Psi;
+      P = A * P * A.transpose() + K * W_inv * K.transpose();
+      return;
+    }
+  }
 }
 
+// Formerly: the fast path's DenseRcacUpdate against reference::rcac_update<double>. The fast path now
+// runs reference::sgcmg::rcac_update<double> itself (in the loop when the structured update does not
+// apply, and in `rcac eval`), so that update is checked against the evaluation from the cost above,
+// for every A-1 form and both A-2 control terms, at an arbitrary Θ and SPD P; and the fast
+// controller's dense update is checked to be the reference controller at double, step by step.
 TEST(FastRcac, DenseStepEqualsReferenceDoubleForEveryForm) {
   Rng rng;
   for (auto form : {CovarianceUpdate::Literal, CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
-    for (auto term : {ControlTerm::Filtered, ControlTerm::Unfiltered})
+    for (auto term : {sgcmg::ControlTerm::Filtered, sgcmg::ControlTerm::Unfiltered})
       for (const char* name : {"nominal", "thrusters"}) {
         Scenario sc = builtin_scenario(name);
-        sc.options.covariance_update = form;
-        sc.options.control_term = term;
-        sc.eta_u = 0.5;  // unequal weights, so the two control terms differ
-        const fast::RcacConfig fc = fast::make_rcac_config(sc);
-        const auto rc = to_reference(fc);
-        const int n = fc.theta_dim(), p = fc.phi_dim();
+        sc.sgcmg().options.covariance_update = form;
+        sc.sgcmg().options.control_term = term;
+        sc.sgcmg().eta_u = 0.5;  // unequal weights, so the two control terms differ
+        const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(sc);
+        const int n = fc.Theta_dim(), p = fc.phi_dim();
         // An arbitrary SPD P (an `eval` request may carry any), arbitrary Θ.
-        Eigen::MatrixXd A(n, n);
+        MatrixXd A(n, n);
         for (int j = 0; j < n; ++j)
           for (int i = 0; i < n; ++i) A(i, j) = rng.normal();
-        Eigen::MatrixXd P = A * A.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
-        Eigen::VectorXd theta(n), phi_prev(p), phi(p), u_prev(fc.l_u), z(fc.l_z);
-        for (auto* v : {&theta, &phi_prev, &phi, &u_prev, &z})
+        MatrixXd P = A * A.transpose() / n + 0.1 * MatrixXd::Identity(n, n);
+        VectorXd Theta(n), phi_prev(p), phi(p), u_prev(fc.l_u), z(fc.l_z);
+        for (auto* v : {&Theta, &phi_prev, &phi, &u_prev, &z})
           for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = rng.normal();
-        Eigen::VectorXd th_f = theta, th_r = theta;
-        Eigen::MatrixXd P_f = P, P_r = P;
-        fast::DenseRcacUpdate upd(fc);
-        upd.update(th_f, P_f, phi_prev, u_prev, z, phi);
-        reference::rcac_update<double>(rc, th_r, P_r, phi_prev, u_prev, z, phi);
-        const double tol_th = 16 * kEps * th_r.cwiseAbs().maxCoeff(), tol_P = 16 * kEps * P_r.cwiseAbs().maxCoeff();
-        EXPECT_LE((th_f - th_r).cwiseAbs().maxCoeff(), tol_th) << to_string(form) << " " << to_string(term) << " " << name;
-        EXPECT_LE((P_f - P_r).cwiseAbs().maxCoeff(), tol_P) << to_string(form) << " " << to_string(term) << " " << name;
-        EXPECT_NE(th_f, theta);  // it did update
+        VectorXd Th_c = Theta, Th_r = Theta;
+        MatrixXd P_c = P, P_r = P;
+        dense_update_from_the_cost(fc, Th_c, P_c, phi_prev, u_prev, z, phi);
+        reference::sgcmg::rcac_update<double>(fc, Th_r, P_r, phi_prev, u_prev, z, phi);
+        const double tol_Th = 16 * kEps * Th_r.cwiseAbs().maxCoeff(), tol_P = 16 * kEps * P_r.cwiseAbs().maxCoeff();
+        EXPECT_LE((Th_c - Th_r).cwiseAbs().maxCoeff(), tol_Th) << to_string(form) << " " << to_string(term) << " " << name;
+        EXPECT_LE((P_c - P_r).cwiseAbs().maxCoeff(), tol_P) << to_string(form) << " " << to_string(term) << " " << name;
+        EXPECT_NE(Th_r, Theta);  // it did update
+
+        // The controller in the loop: dense unless the structured update applies (filtered, not literal).
+        fast::sgcmg::Controller dense(fc, false), chosen(fc, true);
+        EXPECT_FALSE(dense.structured());
+        EXPECT_EQ(chosen.structured(), term == sgcmg::ControlTerm::Filtered && form != CovarianceUpdate::Literal)
+            << chosen.update_name();
+        reference::sgcmg::RcacController<double> ref(fc);
+        double max_du = 0, max_u = 0;
+        for (int k = 0; k < 40; ++k) {
+          Vec7 zk;
+          for (int i = 0; i < 7; ++i) zk(i) = (i < 3 ? 0.1 : 1.0) * rng.normal();
+          SmallVec u;
+          dense.step(k, zk, u);
+          const VectorXd u_ref = ref.step(k, zk);
+          max_u = std::max(max_u, u_ref.cwiseAbs().maxCoeff());
+          max_du = std::max(max_du, (VectorXd(u) - u_ref).cwiseAbs().maxCoeff());
+        }
+        ASSERT_GT(max_u, 0.0);
+        EXPECT_LE(max_du, 16 * kEps * max_u) << to_string(form) << " " << to_string(term) << " " << name;
+        EXPECT_LE((dense.Theta() - ref.state().Theta).cwiseAbs().maxCoeff(),
+                  16 * kEps * ref.state().Theta.cwiseAbs().maxCoeff());
+        EXPECT_LE((dense.P() - ref.state().P).cwiseAbs().maxCoeff(), 16 * kEps * ref.state().P.cwiseAbs().maxCoeff());
       }
 }
 
-// A-3 × A-4: fast::rcac_step (the eval component) and fast::Controller (dense and structured)
-// follow reference::rcac_step / RcacController<double> on the same z sequence.
+// A-3 × A-4: the eval component (reference::sgcmg::rcac_step<double>, what `rcac eval` runs for both
+// paths; formerly also a fast::rcac_step of its own) from the controller's state before each step
+// agrees with what the reference controller RcacController<double> then does; and fast::Controller
+// (dense and structured) follows RcacController<double> on the same z sequence.
 TEST(FastRcac, ControllerFollowsReferenceSemanticsForA3AndA4) {
-  for (auto tfc : {ThetaForControl::Printed, ThetaForControl::Updated})
+  for (auto tfc : {sgcmg::ThetaForControl::Printed, sgcmg::ThetaForControl::Updated})
     for (bool adapt : {true, false}) {
       Scenario sc = builtin_scenario("nominal");
-      sc.options.theta_for_control = tfc;
-      sc.options.adapt_during_wait = adapt;
-      const fast::RcacConfig fc = fast::make_rcac_config(sc);
-      reference::RcacController<double> ref(to_reference(fc));
-      fast::Controller dense(fc, false), structured(fc, true);
+      sc.sgcmg().options.Theta_for_control = tfc;
+      sc.sgcmg().options.adapt_during_wait = adapt;
+      const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(sc);
+      reference::sgcmg::RcacController<double> ref(fc);
+      fast::sgcmg::Controller dense(fc, false), structured(fc, true);
       ASSERT_FALSE(dense.structured());
       ASSERT_TRUE(structured.structured());
       Rng rng;
       double max_du_dense = 0, max_du_struct = 0, max_u = 0;
       for (int k = 0; k < 120; ++k) {
-        fast::Vec7 z;
+        Vec7 z;
         for (int i = 0; i < 7; ++i) z(i) = (i < 3 ? 0.1 : 1.0) * rng.normal() * std::exp(-k / 60.0);
-        // The eval component, from the reference controller's state before the step.
-        const auto& st = ref.state();
-        const Eigen::VectorXd phi = reference::regressor(ref.config(), st);
-        const fast::RcacStepResult ev = fast::rcac_step(fc, k, st.theta, st.P, st.phi_prev, st.u.front(), z, phi);
-        const auto ev_ref = reference::rcac_step<double>(ref.config(), k, st.theta, st.P, st.phi_prev, st.u.front(), z, phi);
-        ASSERT_LE((ev.u - ev_ref.u).cwiseAbs().maxCoeff(), 16 * kEps * (1 + ev_ref.u.cwiseAbs().maxCoeff())) << k;
-        ASSERT_LE((ev.theta_next - ev_ref.theta_next).cwiseAbs().maxCoeff(),
-                  16 * kEps * (1e-300 + ev_ref.theta_next.cwiseAbs().maxCoeff())) << k;
-        if (!reference::updates_at(ref.config(), k)) ASSERT_EQ(ev.theta_next, st.theta) << k;
+        // The eval component, from the reference controller's state before the step (a copy: the
+        // step changes it).
+        const reference::sgcmg::RcacState<double> st = ref.state();
+        const VectorXd phi = reference::sgcmg::regressor(ref.config(), st);
+        const auto ev = reference::sgcmg::rcac_step<double>(ref.config(), k, st.Theta, st.P, st.phi_prev, st.u.front(),
+                                                            VectorXd(z), phi);
+        if (!reference::sgcmg::updates_at(ref.config(), k)) ASSERT_EQ(ev.Theta_next, st.Theta) << k;
 
-        const Eigen::VectorXd u_ref = ref.step(k, z);
-        fast::SmallVec ud, us;
+        const VectorXd u_ref = ref.step(k, z);
+        ASSERT_LE((ev.u - u_ref).cwiseAbs().maxCoeff(), 16 * kEps * (1 + u_ref.cwiseAbs().maxCoeff())) << k;
+        ASSERT_LE((ev.Theta_next - ref.state().Theta).cwiseAbs().maxCoeff(),
+                  16 * kEps * (1e-300 + ref.state().Theta.cwiseAbs().maxCoeff())) << k;
+        SmallVec ud, us;
         dense.step(k, z, ud);
         structured.step(k, z, us);
         if (k < fc.k_w) {
           ASSERT_TRUE(ud.isZero(0.0) && us.isZero(0.0)) << k;  // (A.24)
         }
         max_u = std::max(max_u, u_ref.cwiseAbs().maxCoeff());
-        max_du_dense = std::max(max_du_dense, (Eigen::VectorXd(ud) - u_ref).cwiseAbs().maxCoeff());
-        max_du_struct = std::max(max_du_struct, (Eigen::VectorXd(us) - u_ref).cwiseAbs().maxCoeff());
+        max_du_dense = std::max(max_du_dense, (VectorXd(ud) - u_ref).cwiseAbs().maxCoeff());
+        max_du_struct = std::max(max_du_struct, (VectorXd(us) - u_ref).cwiseAbs().maxCoeff());
       }
       ASSERT_GT(max_u, 0.01);
       // The dense controller repeats the reference arithmetic; the structured one agrees to its
-      // rounding bound 1000 ε κ(P) (proofs_checks/structured_rls_check).
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(dense.P(), Eigen::EigenvaluesOnly);
+      // rounding bound 1000 ε κ(P) (proofs_checks/proof_structured_rls).
+      Eigen::SelfAdjointEigenSolver<MatrixXd> es(dense.P(), Eigen::EigenvaluesOnly);
       const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
       EXPECT_LE(max_du_dense, 1e-12 * max_u) << to_string(tfc) << " adapt " << adapt;
       EXPECT_LE(max_du_struct, 1000 * kEps * kappa * max_u) << to_string(tfc) << " adapt " << adapt;
-      EXPECT_LE((dense.theta() - ref.state().theta).cwiseAbs().maxCoeff(),
-                1e-12 * ref.state().theta.cwiseAbs().maxCoeff());
+      EXPECT_LE((dense.Theta() - ref.state().Theta).cwiseAbs().maxCoeff(),
+                1e-12 * ref.state().Theta.cwiseAbs().maxCoeff());
     }
 }
 
@@ -306,40 +413,40 @@ TEST(FastRcac, StructuredEqualsDenseAndKeepsItsStructure) {
   for (auto form : {CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
     for (const char* name : {"nominal", "thrusters"}) {
       Scenario sc = builtin_scenario(name);
-      sc.options.covariance_update = form;
-      sc.eta_z = 1.5;
-      sc.eta_u = 0.5;
-      const fast::RcacConfig fc = fast::make_rcac_config(sc);
-      fast::Controller dense(fc, false), structured(fc, true);
+      sc.sgcmg().options.covariance_update = form;
+      sc.sgcmg().eta_z = 1.5;
+      sc.sgcmg().eta_u = 0.5;
+      const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(sc);
+      fast::sgcmg::Controller dense(fc, false), structured(fc, true);
       Rng rng;
       for (int k = 0; k < 200; ++k) {
-        fast::Vec7 z;
+        Vec7 z;
         for (int i = 0; i < 7; ++i) z(i) = (i < 3 ? 0.1 : 1.0) * rng.normal();
-        fast::SmallVec u1, u2;
+        SmallVec u1, u2;
         dense.step(k, z, u1);
         structured.step(k, z, u2);
       }
-      const Eigen::MatrixXd Pd = dense.P(), Ps = structured.P();
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Pd, Eigen::EigenvaluesOnly);
+      const MatrixXd Pd = dense.P(), Ps = structured.P();
+      Eigen::SelfAdjointEigenSolver<MatrixXd> es(Pd, Eigen::EigenvaluesOnly);
       const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
       ASSERT_GT(kappa, 10.0);  // the data did shape P
       const double bound = 1000 * kEps * kappa;
       EXPECT_LE((Ps - Pd).cwiseAbs().maxCoeff(), bound * Pd.cwiseAbs().maxCoeff()) << name << " " << to_string(form);
-      EXPECT_LE((structured.theta() - dense.theta()).cwiseAbs().maxCoeff(),
-                bound * dense.theta().cwiseAbs().maxCoeff()) << name << " " << to_string(form);
+      EXPECT_LE((structured.Theta() - dense.Theta()).cwiseAbs().maxCoeff(),
+                bound * dense.Theta().cwiseAbs().maxCoeff()) << name << " " << to_string(form);
       EXPECT_EQ(Ps, Ps.transpose());  // exactly symmetric
     }
   // The (A.35) H has rank 3: the row of M' along its null direction never changes, and each P_j
   // stays exactly symmetric.
-  const fast::RcacConfig fc = fast::make_rcac_config(builtin_scenario("nominal"));
-  fast::StructuredRls<double> s(fc.H, fc.phi_dim(), 1, 1, 0.01, CovarianceUpdate::Symmetric);
+  const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(builtin_scenario("nominal"));
+  fast::sgcmg::StructuredRls<double> s(fc.H, fc.phi_dim(), 1, 1, 0.01, CovarianceUpdate::Symmetric);
   ASSERT_EQ(s.rank(), 3);
   EXPECT_NEAR(s.sigma()(0), 2 * std::sqrt(2.0), 8 * kEps);
   EXPECT_NEAR(s.sigma()(1), 2, 8 * kEps);
   EXPECT_NEAR(s.sigma()(2), 2, 8 * kEps);
   EXPECT_LE((fc.H * s.V().col(3)).norm(), 8 * kEps);
   Rng rng;
-  Eigen::VectorXd phi(fc.phi_dim()), u(4), z(7);
+  VectorXd phi(fc.phi_dim()), u(4), z(7);
   for (int k = 0; k < 50; ++k) {
     for (auto* v : {&phi, &u, &z})
       for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = rng.normal();
@@ -377,7 +484,7 @@ TEST(FastDopri5, ConvergesToExactSolutionAndLandsOnTheBoundary) {
   for (double tol : {1e-6, 1e-8, 1e-10, 1e-12}) {
     fast::Dopri5<12> ig({tol, tol, 100000});
     S x = x0;
-    for (int k = 0; k < intervals; ++k) ig.integrate([&](const S& y, S& yd) { yd = A * y; }, x, dt);
+    for (int k = 0; k < intervals; ++k) ig.integrate([&](double, const S& y, S& yd) { yd = A * y; }, x, k * dt, dt);
     const double err = (x - exact).cwiseAbs().maxCoeff();
     // Local errors ≤ tol per step, 5th-order propagation: global error within a small multiple
     // of tol times the number of steps.
@@ -391,10 +498,32 @@ TEST(FastDopri5, ConvergesToExactSolutionAndLandsOnTheBoundary) {
   S1 y = S1::Zero();
   double t = 0;
   for (int k = 0; k < 7; ++k) {
-    ig1.integrate([](const S1&, S1& yd) { yd(0) = 1; }, y, 0.1);
+    ig1.integrate([](double, const S1&, S1& yd) { yd(0) = 1; }, y, t, 0.1);
     t += 0.1;
     EXPECT_NEAR(y(0), t, 4 * kEps * t);
   }
+}
+
+// f(t, x, ẋ) is called with the time of each stage, from the interval's start t0.
+TEST(FastDopri5, PassesTheStageTimesToTheRightHandSide) {
+  using S1 = Eigen::Matrix<double, 1, 1>;
+  const double tol = 1e-10;
+  fast::Dopri5<1> ig({tol, tol, 100000});
+  S1 y = S1::Zero();  // ẏ = cos t, y(0) = 0: y = sin t
+  double t_min = INFINITY, t_max = -INFINITY;
+  for (int k = 0; k < 30; ++k) {
+    const double t0 = 0.1 * k;
+    ig.integrate(
+        [&](double t, const S1&, S1& yd) {
+          t_min = std::min(t_min, t - t0);
+          t_max = std::max(t_max, t - t0);
+          yd(0) = std::cos(t);
+        },
+        y, t0, 0.1);
+    EXPECT_LE(std::abs(y(0) - std::sin(t0 + 0.1)), 10 * tol * ig.stats().accepted_steps) << k;
+  }
+  EXPECT_EQ(t_min, 0.0);  // the first stage of every interval is at t0
+  EXPECT_LE(t_max, 0.1 * (1 + 4 * kEps));
 }
 
 TEST(FastDopri5, GuardThrowsInsteadOfHanging) {
@@ -402,11 +531,12 @@ TEST(FastDopri5, GuardThrowsInsteadOfHanging) {
   // ẏ = y², y(0) = 1 blows up at t = 1: an interval across it must throw.
   fast::Dopri5<1> ig({1e-10, 1e-12, 100000});
   S1 y = S1::Ones();
-  EXPECT_THROW(ig.integrate([](const S1& v, S1& vd) { vd(0) = v(0) * v(0); }, y, 2.0), std::runtime_error);
+  EXPECT_THROW(ig.integrate([](double, const S1& v, S1& vd) { vd(0) = v(0) * v(0); }, y, 0.0, 2.0), std::runtime_error);
   // A step budget of 3 is spent at once by a tight tolerance.
   fast::Dopri5<1> ig2({1e-12, 1e-14, 3});
   S1 w = S1::Ones();
-  EXPECT_THROW(ig2.integrate([](const S1& v, S1& vd) { vd(0) = std::cos(50 * v(0)); }, w, 1.0), std::runtime_error);
+  EXPECT_THROW(ig2.integrate([](double, const S1& v, S1& vd) { vd(0) = std::cos(50 * v(0)); }, w, 0.0, 1.0),
+               std::runtime_error);
   EXPECT_THROW(fast::Dopri5<1>({0, 0, 10}), std::invalid_argument);
 }
 
@@ -414,22 +544,23 @@ TEST(FastDopri5, GuardThrowsInsteadOfHanging) {
 // a physics check of fast RHS and integrator together.
 TEST(FastDopri5, InertialMomentumIsConservedOverAnInterval) {
   const Scenario sc = builtin_scenario("nominal");
-  const fast::CmgPlant p = fast::make_cmg_plant(sc);
+  const fast::sgcmg::CmgPlant p = fast::sgcmg::make_cmg_plant(sc.sgcmg());
   Rng rng;
-  const auto momentum = [&](const fast::CmgState& x, const Vec4& u) {
-    fast::CmgMatrices m;
-    fast::cmg_matrices(p, x.tail<4>(), x.segment<3>(9), m);
-    return Vec3(fast::state_R(x) * (m.J * x.segment<3>(9) + m.wheel_momentum - m.B1 * u));
+  const auto momentum = [&](const fast::sgcmg::CmgState& x, const Vec4& u) {
+    fast::sgcmg::CmgMatrices m;
+    fast::sgcmg::cmg_matrices(p, fast::sgcmg::state_gimbal_angle(x), fast::sgcmg::state_omega(x), m);
+    return Vec3(fast::sgcmg::state_R(x) * (m.J * x.segment<3>(9) + m.wheel_momentum - m.B1 * u));
   };
   fast::Dopri5<16> ig;
   for (int trial = 0; trial < 10; ++trial) {
-    fast::CmgState x;
+    fast::sgcmg::CmgState x;
     Eigen::Map<Mat3>(x.data()) = rng.rotation();
     x.segment<3>(9) = rng.vec3(0.1);
     for (int i = 0; i < 4; ++i) x(12 + i) = rng.uniform(-M_PI, M_PI);
     const Vec4 u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     const Vec3 h0 = momentum(x, u);
-    ig.integrate([&](const fast::CmgState& y, fast::CmgState& yd) { fast::cmg_rhs(p, y, u, yd); }, x, 0.1);
+    ig.integrate([&](double, const fast::sgcmg::CmgState& y, fast::sgcmg::CmgState& yd) { fast::sgcmg::cmg_rhs(p, y, u, yd); },
+                 x, 0.0, 0.1);
     // |h| ~ 24 N·m·s; local errors ≤ 1e-10 relative over ~10 steps.
     EXPECT_LE((momentum(x, u) - h0).norm(), 1e-8 * h0.norm());
   }
@@ -440,7 +571,7 @@ TEST(FastDopri5, InertialMomentumIsConservedOverAnInterval) {
 struct Trace {
   std::vector<double> t, phi;
 };
-Trace trace_of(const fast::FastRunResult& r) {
+Trace trace_of(const fast::sgcmg::FastRunResult& r) {
   Trace tr;
   for (const auto& s : r.samples) tr.t.push_back(s.t_s), tr.phi.push_back(s.phi_eig_deg);
   return tr;
@@ -448,12 +579,12 @@ Trace trace_of(const fast::FastRunResult& r) {
 
 // Fast vs reference<long double> sample by sample, to N · rtol.
 void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
-  reference::RunSettings<LD> rs;
+  reference::sgcmg::RunSettings<LD> rs;
   rs.max_intervals = max_intervals;
-  const auto ref = reference::simulate<LD>(sc, rs);
-  fast::FastSettings fs;
+  const auto ref = reference::sgcmg::simulate<LD>(sc, rs);
+  fast::sgcmg::FastSettings fs;
   fs.max_intervals = max_intervals;
-  const auto f = fast::simulate(sc, fs);
+  const auto f = fast::sgcmg::simulate(sc, fs);
   ASSERT_FALSE(ref.diverged);
   ASSERT_FALSE(f.diverged) << f.divergence_reason;
   ASSERT_EQ(f.samples.size(), ref.samples.size());
@@ -466,14 +597,14 @@ void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
     ASSERT_EQ(a.t_s, double(b.t_s));
     dR = std::max(dR, max_abs_diff(a.R_B, b.R_B));
     dw = std::max(dw, max_abs_diff(a.omega_rad_s, b.omega_rad_s));
-    du = std::max(du, max_abs_diff(Eigen::VectorXd(a.u), b.u));
+    du = std::max(du, max_abs_diff(VectorXd(a.u), b.u));
     dphi = std::max(dphi, std::abs(a.phi_eig_deg - double(b.phi_eig_deg)) * M_PI / 180);
-    if (sc.plant == PlantKind::Cmg) {
-      ASSERT_LE(max_abs_diff(Eigen::VectorXd(a.theta_rad), b.theta_rad), bound);
+    if (sc.sgcmg().variant == sgcmg::Variant::Cmg) {
+      ASSERT_LE(max_abs_diff(VectorXd(a.gimbal_angle_rad), b.gimbal_angle_rad), bound);
       ASSERT_LE(std::abs(a.min_singular_value - double(b.min_singular_value)), 20 * bound) << i;  // |∂σ/∂x| ≲ 20 N·m·s
     } else {
       ASSERT_TRUE(std::isnan(a.min_singular_value));
-      ASSERT_EQ(a.theta_rad.size(), 0);
+      ASSERT_EQ(a.gimbal_angle_rad.size(), 0);
     }
   }
   EXPECT_LE(dR, bound) << sc.name;
@@ -489,7 +620,7 @@ void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
 
 TEST(FastClosedLoop, NominalSettlesAtTheReferenceSettlingTime) {
   const Scenario sc = builtin_scenario("nominal");
-  const auto f = fast::simulate(sc);
+  const auto f = fast::sgcmg::simulate(sc);
   ASSERT_FALSE(f.diverged);
   EXPECT_EQ(f.rcac_update, "structured-svd/symmetric/filtered");
   EXPECT_EQ(f.samples.size(), 501u);
@@ -513,15 +644,15 @@ TEST(FastClosedLoop, SlewAgreesWithReference) { expect_agrees_with_reference(bui
 TEST(FastClosedLoop, GimbalLockFirst60sAgreesWithReference) {
   const Scenario sc = builtin_scenario("gimbal-lock");
   expect_agrees_with_reference(sc, 600);
-  fast::FastSettings fs;
+  fast::sgcmg::FastSettings fs;
   fs.max_intervals = 600;
-  const auto f = fast::simulate(sc, fs);
+  const auto f = fast::sgcmg::simulate(sc, fs);
   EXPECT_LT(f.samples.front().min_singular_value, 1e-12);
 }
 
 TEST(FastClosedLoop, ThrustersSettleAndAgreeWithReference) {
   const Scenario sc = builtin_scenario("thrusters");
-  const auto f = fast::simulate(sc);
+  const auto f = fast::sgcmg::simulate(sc);
   ASSERT_FALSE(f.diverged) << f.divergence_reason;
   const Trace tr = trace_of(f);
   const auto settled = settling_time_s(tr.t, tr.phi);
@@ -533,13 +664,13 @@ TEST(FastClosedLoop, ThrustersSettleAndAgreeWithReference) {
 
 TEST(FastClosedLoop, LiteralCovarianceRunsThroughTheDenseLiteralUpdate) {
   Scenario sc = builtin_scenario("nominal");
-  sc.options.covariance_update = CovarianceUpdate::Literal;
-  const auto lit = fast::simulate(sc);
+  sc.sgcmg().options.covariance_update = CovarianceUpdate::Literal;
+  const auto lit = fast::sgcmg::simulate(sc);
   EXPECT_EQ(lit.rcac_update, "dense/literal/filtered");
-  sc.options.covariance_update = CovarianceUpdate::Symmetric;
-  fast::FastSettings dense_only;
+  sc.sgcmg().options.covariance_update = CovarianceUpdate::Symmetric;
+  fast::sgcmg::FastSettings dense_only;
   dense_only.allow_structured = false;
-  const auto sym = fast::simulate(sc, dense_only);
+  const auto sym = fast::sgcmg::simulate(sc, dense_only);
   EXPECT_EQ(sym.rcac_update, "dense/symmetric/filtered");
   // A-1's mechanism: nothing keeps the literal P symmetric; the symmetric form is symmetric exactly.
   const double asym_lit = (lit.P_final - lit.P_final.transpose()).cwiseAbs().maxCoeff();
@@ -550,16 +681,16 @@ TEST(FastClosedLoop, LiteralCovarianceRunsThroughTheDenseLiteralUpdate) {
 
 TEST(FastClosedLoop, StructuredAndDenseClosedLoopsAgree) {
   const Scenario sc = builtin_scenario("nominal");
-  fast::FastSettings dense_only;
+  fast::sgcmg::FastSettings dense_only;
   dense_only.allow_structured = false;
-  const auto d = fast::simulate(sc, dense_only);
-  const auto s = fast::simulate(sc);
+  const auto d = fast::sgcmg::simulate(sc, dense_only);
+  const auto s = fast::sgcmg::simulate(sc);
   ASSERT_EQ(d.samples.size(), s.samples.size());
   const double bound = double(s.samples.size()) * s.rtol;
   double dR = 0, du = 0;
   for (size_t i = 0; i < s.samples.size(); ++i) {
     dR = std::max(dR, max_abs_diff(s.samples[i].R_B, d.samples[i].R_B));
-    du = std::max(du, max_abs_diff(Eigen::VectorXd(s.samples[i].u), Eigen::VectorXd(d.samples[i].u)));
+    du = std::max(du, max_abs_diff(VectorXd(s.samples[i].u), VectorXd(d.samples[i].u)));
   }
   EXPECT_LE(dR, bound);
   EXPECT_LE(du, bound);
@@ -567,55 +698,76 @@ TEST(FastClosedLoop, StructuredAndDenseClosedLoopsAgree) {
 
 TEST(FastClosedLoop, NoiseIsTheReferenceStream) {
   const Scenario sc = builtin_scenario("angle-sweep");
-  fast::FastSettings fs;
+  fast::sgcmg::FastSettings fs;
   fs.max_intervals = 30;
-  const auto f = fast::simulate(sc, fs);
+  const auto f = fast::sgcmg::simulate(sc, fs);
   NoiseStream n(sc.noise_seed);
   for (const auto& s : f.samples)
     for (int i = 0; i < 3; ++i)
-      ASSERT_EQ(s.omega_meas_rad_s(i), s.omega_rad_s(i) + sc.omega_noise_std_rad_s * n.next_gaussian());
+      ASSERT_EQ(s.omega_meas_rad_s(i), s.omega_rad_s(i) + sc.sgcmg().omega_noise_std_rad_s * n.next_gaussian());
   // Without noise nothing is drawn and ω is measured exactly.
-  const auto g = fast::simulate(builtin_scenario("nominal"), fs);
+  const auto g = fast::sgcmg::simulate(builtin_scenario("nominal"), fs);
   for (const auto& s : g.samples) ASSERT_EQ(s.omega_meas_rad_s, s.omega_rad_s);
+}
+
+// The fast loop records z_k and φ_eig as the reference path computes them, from the recorded state
+// (z_7 = s of (A.22) evaluated as tr(A − A R̃)), bit for bit.
+TEST(FastClosedLoop, RecordedZAndEigenangleAreThoseOfTheRecordedState) {
+  for (const char* name : {"slew", "angle-sweep", "thrusters"}) {
+    const Scenario sc = builtin_scenario(name);
+    fast::sgcmg::FastSettings fs;
+    fs.max_intervals = 200;
+    const auto f = fast::sgcmg::simulate(sc, fs);
+    const reference::CommandSchedule<double> cmd(sc);
+    for (const auto& s : f.samples) {
+      const reference::CommandAtSample<double> c = cmd.at(s.k);
+      const Vec7 z = reference::sgcmg::z_of(reference::performance<double>(s.R_B, s.omega_meas_rad_s, c.R_C, c.omega_C, sc.a));
+      ASSERT_EQ(s.z, z) << name << " k = " << s.k;
+      const Mat3 A = sc.a.asDiagonal();
+      ASSERT_EQ(s.z(6), (A - A * Mat3(c.R_C.transpose() * s.R_B)).trace()) << name << " k = " << s.k;
+      ASSERT_EQ(s.phi_eig_deg, rad_to_deg(reference::eigenangle_rad<double>(Mat3(c.R_C.transpose() * s.R_B))))
+          << name << " k = " << s.k;
+    }
+  }
 }
 
 TEST(FastClosedLoop, SampleSemanticsProgressAndSnapshots) {
   const Scenario sc = builtin_scenario("nominal");
-  fast::FastSettings fs;
+  fast::sgcmg::FastSettings fs;
   fs.max_intervals = 40;
-  fs.theta_snapshot_steps = {3, 40};
+  fs.Theta_snapshot_steps = {3, 40};
   std::vector<std::pair<int, int>> calls;
   fs.progress = [&](int k, int N) { calls.emplace_back(k, N); };
-  const auto f = fast::simulate(sc, fs);
+  const auto f = fast::sgcmg::simulate(sc, fs);
   ASSERT_EQ(f.samples.size(), 41u);  // k = 0..N inclusive
   ASSERT_EQ(calls.size(), 41u);
   for (int k = 0; k <= 40; ++k) {
     EXPECT_EQ(calls[k], std::make_pair(k, 40));
     EXPECT_EQ(f.samples[k].k, k);
     EXPECT_DOUBLE_EQ(f.samples[k].t_s, 0.1 * k);
-    if (k < sc.k_w) EXPECT_TRUE(f.samples[k].u.isZero(0.0));
+    if (k < sc.sgcmg().k_w) EXPECT_TRUE(f.samples[k].u.isZero(0.0));
   }
   EXPECT_FALSE(f.samples[40].u.isZero(0.0));  // u_N is computed (and not integrated)
-  ASSERT_EQ(f.theta_snapshots.size(), 2u);
-  EXPECT_EQ(f.theta_snapshots.at(40), f.theta_final);
-  EXPECT_NE(f.theta_snapshots.at(3), f.theta_final);
+  ASSERT_EQ(f.Theta_snapshots.size(), 2u);
+  EXPECT_EQ(f.Theta_snapshots.at(40), f.Theta_final);
+  EXPECT_NE(f.Theta_snapshots.at(3), f.Theta_final);
   EXPECT_GT(f.integrator.accepted_steps, 40);
 }
 
 TEST(FastClosedLoop, DivergenceIsReportedAndTheTraceKept) {
   Scenario sc = builtin_scenario("nominal");
   sc.omega_divergence_bound_rad_s = 0.05;
-  const auto f = fast::simulate(sc);
+  const auto f = fast::sgcmg::simulate(sc);
   ASSERT_TRUE(f.diverged);
   EXPECT_NE(f.divergence_reason.find("omega_divergence_bound_rad_s"), std::string::npos) << f.divergence_reason;
   ASSERT_GT(f.samples.size(), 5u);
   EXPECT_LT(f.samples.size(), 501u);
   EXPECT_LE(f.samples.back().omega_rad_s.norm(), 0.05);  // the state that exceeded it is not sampled
 
-  fast::FastSettings tight;
+  fast::sgcmg::FastSettings tight;
   tight.rtol = tight.atol = 1e-14;
   tight.max_steps_per_interval = 2;
-  const auto g = fast::simulate(builtin_scenario("nominal"), tight);
+  const auto g = fast::sgcmg::simulate(builtin_scenario("nominal"), tight);
   ASSERT_TRUE(g.diverged);
   EXPECT_NE(g.divergence_reason.find("dopri5"), std::string::npos) << g.divergence_reason;
   EXPECT_LT(g.samples.size(), 501u);
@@ -624,14 +776,14 @@ TEST(FastClosedLoop, DivergenceIsReportedAndTheTraceKept) {
 TEST(FastClosedLoop, ScenarioToleranceIsUsedAndRecorded) {
   Scenario sc = builtin_scenario("nominal");
   sc.integrator_tolerance = 1e-8;
-  fast::FastSettings fs;
+  fast::sgcmg::FastSettings fs;
   fs.max_intervals = 10;
-  const auto f = fast::simulate(sc, fs);
+  const auto f = fast::sgcmg::simulate(sc, fs);
   EXPECT_EQ(f.rtol, 1e-8);
   EXPECT_EQ(f.atol, 1e-8);
   fs.rtol = 1e-9;
   fs.atol = 1e-11;
-  const auto g = fast::simulate(sc, fs);
+  const auto g = fast::sgcmg::simulate(sc, fs);
   EXPECT_EQ(g.rtol, 1e-9);
   EXPECT_EQ(g.atol, 1e-11);
   EXPECT_FALSE(f.integrator_method.empty());
@@ -640,21 +792,40 @@ TEST(FastClosedLoop, ScenarioToleranceIsUsedAndRecorded) {
 #ifdef RCAC_COUNT_MALLOC
 // Allocations happen before and after the per-sample loop, never inside it: the count does not
 // grow with the number of samples (structured and dense updates, CMG and thrusters).
+// The dense update is now the reference controller at double (reference::sgcmg::RcacController,
+// fast/.../controller.hpp), which allocates inside its step; for it the growth must be exactly that
+// of the extra controller steps counted on their own, i.e. nothing else in the loop allocates.
 TEST(FastClosedLoop, PerSampleLoopDoesNotAllocate) {
   for (const char* name : {"nominal", "thrusters", "angle-sweep", "slew"})
     for (bool structured : {true, false}) {
       const Scenario sc = builtin_scenario(name);
-      fast::FastSettings fs;
+      fast::sgcmg::FastSettings fs;
       fs.allow_structured = structured;
+      const int intervals[2] = {20, 200};
       long counts[2];
       for (int j = 0; j < 2; ++j) {
-        fs.max_intervals = j == 0 ? 20 : 200;
+        fs.max_intervals = intervals[j];
         const long before = g_malloc_calls;
-        const auto r = fast::simulate(sc, fs);
+        const auto r = fast::sgcmg::simulate(sc, fs);
         counts[j] = g_malloc_calls - before;
         ASSERT_FALSE(r.diverged);
       }
-      EXPECT_EQ(counts[0], counts[1]) << name << (structured ? " structured" : " dense");
+      // The controller steps k = intervals[0] + 1 .. intervals[1] alone (allocation counts do not
+      // depend on the values of z).
+      fast::sgcmg::Controller ctl(reference::sgcmg::make_rcac_config<double>(sc), structured);
+      ASSERT_EQ(ctl.structured(), structured);
+      Rng rng;
+      SmallVec u;
+      long steps_alone = 0;
+      for (int k = 0; k <= intervals[1]; ++k) {
+        Vec7 z;
+        for (int i = 0; i < 7; ++i) z(i) = (i < 3 ? 0.1 : 1.0) * rng.normal() * std::exp(-k / 60.0);
+        const long before = g_malloc_calls;
+        ctl.step(k, z, u);
+        if (k > intervals[0]) steps_alone += g_malloc_calls - before;
+      }
+      if (structured) EXPECT_EQ(steps_alone, 0) << name;
+      EXPECT_EQ(counts[1] - counts[0], steps_alone) << name << (structured ? " structured" : " dense");
       EXPECT_GT(counts[0], 0);  // the counter works
     }
 }

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "rcac/common/metrics.hpp"
-#include "rcac/reference/closed_loop.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 namespace rcac {
 namespace {
-using reference::simulate;
+using reference::sgcmg::simulate;
+using sgcmg::ControlTerm;
+using sgcmg::ThetaForControl;
+using sgcmg::ThrusterHSign;
 using LD = long double;
 
 struct Outcome {
@@ -46,15 +49,15 @@ TEST(ReferenceClosedLoop, SlewIsTracked) {
 }
 
 TEST(ReferenceClosedLoop, EveryCombinationOfA3AndA4SettlesTheNominalScenario) {
-  for (auto theta_for_control : {ThetaForControl::Printed, ThetaForControl::Updated})
+  for (auto Theta_for_control : {ThetaForControl::Printed, ThetaForControl::Updated})
     for (bool adapt : {true, false}) {
       Scenario sc = builtin_scenario("nominal");
-      sc.options.theta_for_control = theta_for_control;
-      sc.options.adapt_during_wait = adapt;
+      sc.sgcmg().options.Theta_for_control = Theta_for_control;
+      sc.sgcmg().options.adapt_during_wait = adapt;
       const Outcome o = run(sc);
       EXPECT_FALSE(o.diverged);
-      EXPECT_TRUE(o.settling_time_s.has_value()) << to_string(theta_for_control) << " adapt=" << adapt;
-      std::cout << "A-3 " << to_string(theta_for_control) << ", A-4 adapt_during_wait=" << adapt
+      EXPECT_TRUE(o.settling_time_s.has_value()) << to_string(Theta_for_control) << " adapt=" << adapt;
+      std::cout << "A-3 " << to_string(Theta_for_control) << ", A-4 adapt_during_wait=" << adapt
                 << ": settling " << o.settling_time_s.value_or(-1) << " s\n";
     }
 }
@@ -62,11 +65,11 @@ TEST(ReferenceClosedLoop, EveryCombinationOfA3AndA4SettlesTheNominalScenario) {
 TEST(ReferenceClosedLoop, TheUnfilteredControlTermAsPrintedDivergesTheNominalScenario) {
   // A-2 as printed, with A-3 as printed: the gimbal rates blow up within seconds (docs/ERRATA.md).
   Scenario sc = builtin_scenario("nominal");
-  sc.options.control_term = ControlTerm::Unfiltered;
+  sc.sgcmg().options.control_term = ControlTerm::Unfiltered;
   const Outcome o = run(sc);
   EXPECT_TRUE(o.diverged);
   // ... while with Θ_{k+1} in the control law (A-3 updated) the same cost settles.
-  sc.options.theta_for_control = ThetaForControl::Updated;
+  sc.sgcmg().options.Theta_for_control = ThetaForControl::Updated;
   const Outcome updated = run(sc);
   EXPECT_FALSE(updated.diverged);
   EXPECT_TRUE(updated.settling_time_s.has_value());
@@ -85,7 +88,7 @@ TEST(ReferenceClosedLoop, ThrustersWithTheCorrectedTargetModelSettle) {
 TEST(ReferenceClosedLoop, ThrustersWithThePrintedTargetModelSignDoNotSettle) {
   // H = [−I₃; −I₃; 0] has the opposite sign of the plant's Markov parameter.
   Scenario sc = builtin_scenario("thrusters");
-  sc.options.thruster_h_sign = ThrusterHSign::Printed;
+  sc.sgcmg().options.thruster_h_sign = ThrusterHSign::Printed;
   sc.duration_s = 60;
   const Outcome o = run(sc);
   EXPECT_TRUE(o.diverged || !o.settling_time_s.has_value());

@@ -2,12 +2,14 @@
 // update (A.30–A.31 = exact minimizer of (A.29), both readings of A-2), in long double and 50 digits.
 #include "property_support.hpp"
 #include "rcac/reference/performance.hpp"
-#include "rcac/reference/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/rcac.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 #include "rcac/testing/generators.hpp"
 
 namespace rcac {
 namespace {
 using namespace rcac::reference;
+using namespace rcac::reference::sgcmg;
 using rcac::testing::ulps;
 using std::abs;
 using std::sqrt;
@@ -80,7 +82,7 @@ TYPED_TEST(PerformanceAndRcac, Proposition2_zVanishesExactlyAtTheCommand) {
     const Mat3<T> R_C = *rcac::testing::rotation<T>();
     const Vec3<T> w_C = *rcac::testing::vector<T>(3, 1);
     const Vec3<T> a = random_a<T>();
-    RC_ASSERT(performance(R_C, w_C, R_C, w_C, a).z.norm() <= ulps<T>(100, a.sum()));
+    RC_ASSERT(z_of(performance(R_C, w_C, R_C, w_C, a)).norm() <= ulps<T>(100, a.sum()));
     // Perturb attitude or rate: z ≠ 0, and its parts say which (ω̃ = ω − R̃ᵀ ω_C, s > 0 for R̃ ≠ I).
     const Mat3<T> R_B = *rcac::testing::rotation<T>();
     const Vec3<T> w = *rcac::testing::vector<T>(3, 1);
@@ -89,7 +91,7 @@ TYPED_TEST(PerformanceAndRcac, Proposition2_zVanishesExactlyAtTheCommand) {
     const T phi = eigenangle_rad(p.R_tilde);
     using std::cos;
     RC_ASSERT(p.s >= T(2) * a.minCoeff() * (T(1) - cos(phi)) - ulps<T>(100, a.sum()));
-    if (phi > T(1e-3) || (w - w_C).norm() > T(1e-3)) RC_ASSERT(p.z.norm() > T(0));
+    if (phi > T(1e-3) || (w - w_C).norm() > T(1e-3)) RC_ASSERT(z_of(p).norm() > T(0));
   }));
 }
 
@@ -102,10 +104,10 @@ template <class T> struct BatchProblem {
 
 template <class T> BatchProblem<T> random_problem(ControlTerm term, int steps) {
   Scenario s = builtin_scenario("nominal");
-  s.n_c = 1;  // l_Θ = 44: the same structure as n_c = 2 at half the cost
-  s.options.control_term = term;
-  s.eta_u = *rc::gen::element(0.5, 1.0, 2.0);
-  s.eta_theta = *rc::gen::element(0.01, 0.1, 1.0);
+  s.sgcmg().n_c = 1;  // l_Θ = 44: the same structure as n_c = 2 at half the cost
+  s.sgcmg().options.control_term = term;
+  s.sgcmg().eta_u = *rc::gen::element(0.5, 1.0, 2.0);
+  s.sgcmg().eta_Theta = *rc::gen::element(0.01, 0.1, 1.0);
   BatchProblem<T> b{make_rcac_config<T>(s), {}, {}, {}, {}};
   for (int i = 0; i < steps; ++i) {
     b.phi_prev.push_back(*rcac::testing::vector<T>(b.config.phi_dim(), 1));
@@ -123,7 +125,7 @@ template <class T> BatchProblem<T> random_problem(ControlTerm term, int steps) {
 template <class T> std::pair<VecX<T>, T> batch_minimizer(const BatchProblem<T>& b) {
   const RcacConfig<T>& c = b.config;
   const bool filtered = c.options.control_term == ControlTerm::Filtered;
-  const int n = c.theta_dim(), per_step = c.l_z + (filtered ? c.l_z : c.l_u);
+  const int n = c.Theta_dim(), per_step = c.l_z + (filtered ? c.l_z : c.l_u);
   const int m = static_cast<int>(b.z.size()) * per_step + n;
   MatX<T> A = MatX<T>::Zero(m, n);
   VecX<T> rhs = VecX<T>::Zero(m);
@@ -135,7 +137,7 @@ template <class T> std::pair<VecX<T>, T> batch_minimizer(const BatchProblem<T>& 
     if (filtered) A.block(r + c.l_z, 0, c.l_z, n) = sqrt(c.eta_u) * Phi_f;
     else A.block(r + c.l_z, 0, c.l_u, n) = sqrt(c.eta_u) * regressor_matrix(b.phi[i], c.l_u);
   }
-  A.bottomRows(n) = sqrt(c.eta_theta) * MatX<T>::Identity(n, n);
+  A.bottomRows(n) = sqrt(c.eta_Theta) * MatX<T>::Identity(n, n);
   // (Eigen's SelfAdjointEigenSolver needs NumTraits that Boost 1.74 lacks for cpp_bin_float; SVD works.)
   const Eigen::JacobiSVD<MatX<T>> normal(MatX<T>(A.transpose() * A));
   const T cond = sqrt(normal.singularValues()(0) / normal.singularValues()(n - 1));
@@ -147,13 +149,13 @@ template <class T> void check_recursive_equals_batch(ControlTerm term, Covarianc
     const int steps = *rc::gen::inRange(1, 11);
     BatchProblem<T> b = random_problem<T>(term, steps);
     b.config.options.covariance_update = form;
-    VecX<T> theta = VecX<T>::Zero(b.config.theta_dim());
-    MatX<T> P = MatX<T>::Identity(b.config.theta_dim(), b.config.theta_dim()) / b.config.eta_theta;
-    for (int i = 0; i < steps; ++i) rcac_update(b.config, theta, P, b.phi_prev[i], b.u_prev[i], b.z[i], b.phi[i]);
-    const auto [theta_batch, cond] = batch_minimizer(b);
+    VecX<T> Theta = VecX<T>::Zero(b.config.Theta_dim());
+    MatX<T> P = MatX<T>::Identity(b.config.Theta_dim(), b.config.Theta_dim()) / b.config.eta_Theta;
+    for (int i = 0; i < steps; ++i) rcac_update(b.config, Theta, P, b.phi_prev[i], b.u_prev[i], b.z[i], b.phi[i]);
+    const auto [Theta_batch, cond] = batch_minimizer(b);
     // Backward-stable QR and RLS both err by about cond · ε relative; allow 100× that.
-    const T tol = T(100) * cond * epsilon<T>() * (T(1) + sqrt(theta_batch.squaredNorm()));
-    RC_ASSERT(sqrt((theta - theta_batch).squaredNorm()) <= tol);
+    const T tol = T(100) * cond * epsilon<T>() * (T(1) + sqrt(Theta_batch.squaredNorm()));
+    RC_ASSERT(sqrt((Theta - Theta_batch).squaredNorm()) <= tol);
   }));
 }
 
@@ -176,19 +178,19 @@ TYPED_TEST(PerformanceAndRcac, CovarianceStaysSymmetricPositiveDefiniteAndEquals
     const int steps = *rc::gen::inRange(1, 8);
     BatchProblem<T> b = random_problem<T>(ControlTerm::Filtered, steps);
     const RcacConfig<T>& c = b.config;
-    VecX<T> theta = VecX<T>::Zero(c.theta_dim());
-    MatX<T> P = MatX<T>::Identity(c.theta_dim(), c.theta_dim()) / c.eta_theta;
-    MatX<T> hessian = c.eta_theta * MatX<T>::Identity(c.theta_dim(), c.theta_dim());
+    VecX<T> Theta = VecX<T>::Zero(c.Theta_dim());
+    MatX<T> P = MatX<T>::Identity(c.Theta_dim(), c.Theta_dim()) / c.eta_Theta;
+    MatX<T> hessian = c.eta_Theta * MatX<T>::Identity(c.Theta_dim(), c.Theta_dim());
     for (int i = 0; i < steps; ++i) {
-      rcac_update(c, theta, P, b.phi_prev[i], b.u_prev[i], b.z[i], b.phi[i]);
+      rcac_update(c, Theta, P, b.phi_prev[i], b.u_prev[i], b.z[i], b.phi[i]);
       const MatX<T> Phi_f = c.H * regressor_matrix(b.phi_prev[i], c.l_u);
       hessian += (c.eta_z + c.eta_u) * Phi_f.transpose() * Phi_f;
     }
     RC_ASSERT((P - P.transpose()).norm() <= ulps<T>(10, P.norm()));
     const MatX<T> product = P * hessian;
     const Eigen::JacobiSVD<MatX<T>> svd(hessian);
-    const T cond = svd.singularValues()(0) / svd.singularValues()(c.theta_dim() - 1);
-    RC_ASSERT((product - MatX<T>::Identity(c.theta_dim(), c.theta_dim())).norm() <= T(100) * cond * epsilon<T>());
+    const T cond = svd.singularValues()(0) / svd.singularValues()(c.Theta_dim() - 1);
+    RC_ASSERT((product - MatX<T>::Identity(c.Theta_dim(), c.Theta_dim())).norm() <= T(100) * cond * epsilon<T>());
   }));
 }
 
@@ -197,9 +199,9 @@ TYPED_TEST(PerformanceAndRcac, ThetaVecIsColumnMajorSoPhiThetaIsTheGainMatrixTim
   // Φ_k Θ_k = [P_1 … Q_{n_c}] φ_k with Θ = vec[P_1 … Q_{n_c}] column-major.
   EXPECT_TRUE(rc::check("Phi Theta = [P..Q] phi", [] {
     const int l_u = *rc::gen::inRange(1, 5), dim = *rc::gen::inRange(1, 23);
-    const VecX<T> phi = *rcac::testing::vector<T>(dim, 1), theta = *rcac::testing::vector<T>(dim * l_u, 1);
-    const VecX<T> lhs = regressor_matrix(phi, l_u) * theta;
-    const VecX<T> rhs = controller_gains(theta, l_u) * phi;
+    const VecX<T> phi = *rcac::testing::vector<T>(dim, 1), Theta = *rcac::testing::vector<T>(dim * l_u, 1);
+    const VecX<T> lhs = regressor_matrix(phi, l_u) * Theta;
+    const VecX<T> rhs = controller_gains(Theta, l_u) * phi;
     RC_ASSERT((lhs - rhs).norm() <= ulps<T>(10 * dim));
   }));
 }

@@ -60,9 +60,10 @@ TEST(ScenarioJson, EveryBuiltinRoundTripsThroughJsonText) {
     EXPECT_EQ(rcac::scenario_to_json(back).dump(), j.dump());
     // A few fields directly, so the dump comparison is not the only witness.
     EXPECT_EQ(back.name, s.name);
-    EXPECT_EQ(back.plant, s.plant);
-    EXPECT_EQ(back.J_B_kgm2, s.J_B_kgm2);
-    EXPECT_EQ(back.wheels.size(), s.wheels.size());
+    EXPECT_EQ(back.system.index(), s.system.index());
+    EXPECT_EQ(back.sgcmg().variant, s.sgcmg().variant);
+    EXPECT_EQ(back.sgcmg().J_B_kgm2, s.sgcmg().J_B_kgm2);
+    EXPECT_EQ(back.sgcmg().wheels.size(), s.sgcmg().wheels.size());
     EXPECT_EQ(back.command_rate.size(), s.command_rate.size());
     EXPECT_EQ(back.command_attitude.angle_deg, s.command_attitude.angle_deg);
     EXPECT_EQ(back.duration_s, s.duration_s);
@@ -75,15 +76,18 @@ TEST(ScenarioJson, TheJsonHasExactlyTheDocumentedKeys) {
   std::set<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.insert(it.key());
   const std::set<std::string> expected = {
-      "name", "description", "plant", "J_B_kgm2", "inertia_rotation", "wheels", "face_angle_deg", "misalignment",
-      "disturbance_torque_Nm", "initial_attitude", "initial_omega_rad_s", "initial_gimbal_deg", "command_attitude",
-      "command_rate", "omega_noise_std_rad_s", "noise_seed", "sample_time_s", "n_c", "eta_z", "eta_u", "eta_theta",
-      "k_w", "a", "H", "duration_s", "omega_divergence_bound_rad_s", "integrator_tolerance", "options"};
+      "name", "description", "system", "plant", "J_B_kgm2", "inertia_rotation", "wheels", "face_angle_deg",
+      "misalignment", "disturbance_torque_Nm", "initial_attitude", "initial_omega_rad_s", "initial_gimbal_deg",
+      "command_attitude", "command_rate", "omega_noise_std_rad_s", "noise_seed", "sample_time_s", "n_c", "eta_z",
+      "eta_u", "eta_Theta", "k_w", "a", "H", "duration_s", "omega_divergence_bound_rad_s", "integrator_tolerance",
+      "options"};
   EXPECT_EQ(keys, expected);
+  EXPECT_EQ(j["system"], "sgcmg");
   EXPECT_TRUE(j["H"].is_null());
   EXPECT_EQ(j["wheels"][0].size(), 5u);
   EXPECT_EQ(j["options"].size(), 5u);
   EXPECT_EQ(j["options"]["covariance_update"], "symmetric");
+  EXPECT_EQ(j["options"]["Theta_for_control"], "printed");
 }
 
 // Each mutation changes one member; the JSON must see it and carry it back. Together they cover
@@ -92,46 +96,49 @@ TEST(ScenarioJson, EveryMemberIsWrittenAndReadBack) {
   const std::vector<std::pair<std::string, std::function<void(Scenario&)>>> mutations = {
       {"name", [](Scenario& s) { s.name = "other"; }},
       {"description", [](Scenario& s) { s.description = "d\u00e9j\u00e0 \"quoted\""; }},
-      {"J_B_kgm2", [](Scenario& s) { s.J_B_kgm2(0, 1) = s.J_B_kgm2(1, 0) = 0.5; }},
-      {"inertia_rotation.axis", [](Scenario& s) { s.inertia_rotation.axis = {0, 0, 1}; }},
-      {"inertia_rotation.angle_deg", [](Scenario& s) { s.inertia_rotation.angle_deg = 30; }},
-      {"wheels.alpha", [](Scenario& s) { s.wheels[1].alpha_kgm2 = 0.021; }},
-      {"wheels.beta", [](Scenario& s) { s.wheels[2].beta_kgm2 = 0.013; }},
-      {"wheels.mass", [](Scenario& s) { s.wheels[3].mass_kg = 0.002; }},
-      {"wheels.spin", [](Scenario& s) { s.wheels[0].spin_rad_s = 500; }},
-      {"wheels.position", [](Scenario& s) { s.wheels[0].position_m = {0.01, 0.02, 0.03}; }},
-      {"face_angle_deg", [](Scenario& s) { s.face_angle_deg = 50; }},
-      {"misalignment", [](Scenario& s) { s.misalignment = {{0, 1, 0}, 5}; }},
-      {"disturbance_torque_Nm", [](Scenario& s) { s.disturbance_torque_Nm = {1e-3, 0, 0}; }},
+      {"J_B_kgm2", [](Scenario& s) { s.sgcmg().J_B_kgm2(0, 1) = s.sgcmg().J_B_kgm2(1, 0) = 0.5; }},
+      {"inertia_rotation.axis", [](Scenario& s) { s.sgcmg().inertia_rotation.axis = {0, 0, 1}; }},
+      {"inertia_rotation.angle_deg", [](Scenario& s) { s.sgcmg().inertia_rotation.angle_deg = 30; }},
+      {"wheels.alpha", [](Scenario& s) { s.sgcmg().wheels[1].alpha_kgm2 = 0.021; }},
+      {"wheels.beta", [](Scenario& s) { s.sgcmg().wheels[2].beta_kgm2 = 0.013; }},
+      {"wheels.mass", [](Scenario& s) { s.sgcmg().wheels[3].mass_kg = 0.002; }},
+      {"wheels.spin", [](Scenario& s) { s.sgcmg().wheels[0].spin_rad_s = 500; }},
+      {"wheels.position", [](Scenario& s) { s.sgcmg().wheels[0].position_m = {0.01, 0.02, 0.03}; }},
+      {"face_angle_deg", [](Scenario& s) { s.sgcmg().face_angle_deg = 50; }},
+      {"misalignment", [](Scenario& s) { s.sgcmg().misalignment = {{0, 1, 0}, 5}; }},
+      {"disturbance_torque_Nm", [](Scenario& s) { s.sgcmg().disturbance_torque_Nm = {1e-3, 0, 0}; }},
       {"initial_attitude", [](Scenario& s) { s.initial_attitude = {{0, 1, 0}, 12.5}; }},
       {"initial_omega_rad_s", [](Scenario& s) { s.initial_omega_rad_s = {0.01, 0, -0.02}; }},
-      {"initial_gimbal_deg", [](Scenario& s) { s.initial_gimbal_deg = {1, 2, 3, 4}; }},
+      {"initial_gimbal_deg", [](Scenario& s) { s.sgcmg().initial_gimbal_deg = {1, 2, 3, 4}; }},
       {"command_attitude", [](Scenario& s) { s.command_attitude = {{0, 0, 1}, 33}; }},
       {"command_rate", [](Scenario& s) { s.command_rate = {{1.0, 2.0, {0, 0, 0.1}}}; }},
-      {"omega_noise_std_rad_s", [](Scenario& s) { s.omega_noise_std_rad_s = 0.05; }},
+      {"omega_noise_std_rad_s", [](Scenario& s) { s.sgcmg().omega_noise_std_rad_s = 0.05; }},
       {"noise_seed", [](Scenario& s) { s.noise_seed = 18446744073709551615ull; }},
       {"sample_time_s", [](Scenario& s) { s.sample_time_s = 0.05; }},
-      {"n_c", [](Scenario& s) { s.n_c = 3; }},
-      {"eta_z", [](Scenario& s) { s.eta_z = 2; }},
-      {"eta_u", [](Scenario& s) { s.eta_u = 0.5; }},
-      {"eta_theta", [](Scenario& s) { s.eta_theta = 0.1; }},
-      {"k_w", [](Scenario& s) { s.k_w = 0; }},
+      {"n_c", [](Scenario& s) { s.sgcmg().n_c = 3; }},
+      {"eta_z", [](Scenario& s) { s.sgcmg().eta_z = 2; }},
+      {"eta_u", [](Scenario& s) { s.sgcmg().eta_u = 0.5; }},
+      {"eta_Theta", [](Scenario& s) { s.sgcmg().eta_Theta = 0.1; }},
+      {"k_w", [](Scenario& s) { s.sgcmg().k_w = 0; }},
       {"a", [](Scenario& s) { s.a = {1, 2, 4}; }},
-      {"H", [](Scenario& s) { s.H_override = rcac::target_model_H(s); }},
+      {"H", [](Scenario& s) { s.sgcmg().H_override = rcac::sgcmg::target_model_H(s.sgcmg()); }},
       {"duration_s", [](Scenario& s) { s.duration_s = 20; }},
       {"omega_divergence_bound_rad_s", [](Scenario& s) { s.omega_divergence_bound_rad_s = 5; }},
       {"integrator_tolerance", [](Scenario& s) { s.integrator_tolerance = 1e-12; }},
       {"plant", [](Scenario& s) {
-         s.plant = rcac::PlantKind::Thrusters;
-         s.wheels.clear();
-         s.initial_gimbal_deg.clear();
+         s.sgcmg().variant = rcac::sgcmg::Variant::Thrusters;
+         s.sgcmg().wheels.clear();
+         s.sgcmg().initial_gimbal_deg.clear();
        }},
-      {"covariance_update", [](Scenario& s) { s.options.covariance_update = rcac::CovarianceUpdate::Joseph; }},
-      {"control_term", [](Scenario& s) { s.options.control_term = rcac::ControlTerm::Unfiltered; }},
-      {"theta_for_control", [](Scenario& s) { s.options.theta_for_control = rcac::ThetaForControl::Updated; }},
-      {"adapt_during_wait", [](Scenario& s) { s.options.adapt_during_wait = false; }},
-      {"thruster_h_sign", [](Scenario& s) { s.options.thruster_h_sign = rcac::ThrusterHSign::Printed; }},
+      {"covariance_update", [](Scenario& s) { s.sgcmg().options.covariance_update = rcac::CovarianceUpdate::Joseph; }},
+      {"control_term", [](Scenario& s) { s.sgcmg().options.control_term = rcac::sgcmg::ControlTerm::Unfiltered; }},
+      {"Theta_for_control",
+       [](Scenario& s) { s.sgcmg().options.Theta_for_control = rcac::sgcmg::ThetaForControl::Updated; }},
+      {"adapt_during_wait", [](Scenario& s) { s.sgcmg().options.adapt_during_wait = false; }},
+      {"thruster_h_sign", [](Scenario& s) { s.sgcmg().options.thruster_h_sign = rcac::sgcmg::ThrusterHSign::Printed; }},
   };
+  // (The system itself, key "system", has one registered value, sgcmg; it is checked by
+  // TheJsonHasExactlyTheDocumentedKeys and TheSystemKeyNamesTheSystemOfTheBase.)
   const std::string base = rcac::scenario_to_json(rcac::builtin_scenario("nominal")).dump();
   for (const auto& [what, mutate] : mutations) {
     SCOPED_TRACE(what);
@@ -160,10 +167,10 @@ TEST(ScenarioJson, SpecialDoublesRoundTripThroughAScenario) {
   for (double x : {0.1, 1.0 / 3.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 10.0, 0.30000000000000004}) {
     SCOPED_TRACE(x);
     Scenario s = rcac::builtin_scenario("nominal");
-    s.eta_theta = x;  // any positive finite value is valid here
+    s.sgcmg().eta_Theta = x;  // any positive finite value is valid here
     s.initial_omega_rad_s = {-0.0, x, -x};
     const Scenario back = rcac::scenario_from_json_text(rcac::scenario_to_json(s).dump());
-    EXPECT_EQ(bits(back.eta_theta), bits(x));
+    EXPECT_EQ(bits(back.sgcmg().eta_Theta), bits(x));
     EXPECT_EQ(bits(back.initial_omega_rad_s(0)), bits(-0.0));
     EXPECT_EQ(bits(back.initial_omega_rad_s(2)), bits(-x));
   }
@@ -176,20 +183,57 @@ TEST(ScenarioJson, AFileGivesOnlyWhatItChangesOnTopOfItsBase) {
   const Scenario slew = rcac::builtin_scenario("slew");
   EXPECT_EQ(s.name, "slew");
   EXPECT_EQ(s.duration_s, 20);
-  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);
-  EXPECT_EQ(s.wheels[0].position_m, slew.wheels[0].position_m);  // the rest of wheel 0 kept
-  EXPECT_EQ(s.wheels[1].position_m, slew.wheels[1].position_m);
-  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Joseph);
-  EXPECT_EQ(s.options.control_term, slew.options.control_term);
+  EXPECT_EQ(s.sgcmg().wheels[0].spin_rad_s, 500);
+  EXPECT_EQ(s.sgcmg().wheels[0].position_m, slew.sgcmg().wheels[0].position_m);  // the rest of wheel 0 kept
+  EXPECT_EQ(s.sgcmg().wheels[1].position_m, slew.sgcmg().wheels[1].position_m);
+  EXPECT_EQ(s.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Joseph);
+  EXPECT_EQ(s.sgcmg().options.control_term, slew.sgcmg().options.control_term);
   ASSERT_EQ(s.command_rate.size(), 1u);
   EXPECT_EQ(s.command_rate[0].omega_rad_s, slew.command_rate[0].omega_rad_s);
   // No base: nominal.
   EXPECT_EQ(rcac::scenario_from_json(json::object()).name, "nominal");
   // Integral floats are accepted for integers, and integers for doubles.
   const Scenario t = rcac::scenario_from_json(json::parse(R"({"n_c": 3.0, "k_w": 0, "sample_time_s": 1})"));
-  EXPECT_EQ(t.n_c, 3);
-  EXPECT_EQ(t.k_w, 0);
+  EXPECT_EQ(t.sgcmg().n_c, 3);
+  EXPECT_EQ(t.sgcmg().k_w, 0);
   EXPECT_EQ(t.sample_time_s, 1.0);
+}
+
+// Format 1 spelled Θ (the RCAC parameters) "theta", like θ (the gimbal angles): files, manifests
+// and --set written with the old names keep reading, and are written back with the new ones.
+TEST(ScenarioJson, TheOldNamesOfTheThetaKeysAreStillRead) {
+  const Scenario s = rcac::scenario_from_json_text(R"({"eta_theta": 0.5, "options": {"theta_for_control": "updated"}})");
+  EXPECT_EQ(s.sgcmg().eta_Theta, 0.5);
+  EXPECT_EQ(s.sgcmg().options.Theta_for_control, rcac::sgcmg::ThetaForControl::Updated);
+  EXPECT_EQ(s.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Symmetric);  // the rest of options kept
+  const json j = rcac::scenario_to_json(s);
+  EXPECT_FALSE(j.contains("eta_theta"));
+  EXPECT_EQ(j["eta_Theta"], 0.5);
+  EXPECT_FALSE(j["options"].contains("theta_for_control"));
+  EXPECT_EQ(j["options"]["Theta_for_control"], "updated");
+  Scenario t = rcac::builtin_scenario("nominal");
+  rcac::apply_override(t, "eta_theta=0.25");
+  EXPECT_EQ(t.sgcmg().eta_Theta, 0.25);
+  rcac::apply_override(t, "options.theta_for_control=updated");
+  EXPECT_EQ(t.sgcmg().options.Theta_for_control, rcac::sgcmg::ThetaForControl::Updated);
+  rcac::apply_override(t, "eta_Theta=0.125");
+  EXPECT_EQ(t.sgcmg().eta_Theta, 0.125);
+  rcac::apply_override(t, "options.Theta_for_control=printed");
+  EXPECT_EQ(t.sgcmg().options.Theta_for_control, rcac::sgcmg::ThetaForControl::Printed);
+}
+
+TEST(ScenarioJson, TheSystemKeyNamesTheSystemOfTheBase) {
+  for (const auto& name : rcac::builtin_scenario_names()) {
+    SCOPED_TRACE(name);
+    const Scenario s = rcac::builtin_scenario(name);
+    EXPECT_EQ(rcac::system_name(s.system), "sgcmg");
+    EXPECT_EQ(rcac::scenario_to_json(s)["system"], "sgcmg");
+  }
+  const Scenario s = rcac::scenario_from_json_text(R"({"system": "sgcmg", "base": "slew", "duration_s": 20})");
+  EXPECT_EQ(s.name, "slew");
+  EXPECT_EQ(s.duration_s, 20);
+  // A file without the key (format 1) is of the base's system.
+  EXPECT_EQ(rcac::scenario_from_json(json::object()).system.index(), rcac::builtin_scenario("nominal").system.index());
 }
 
 struct BadCase {
@@ -232,7 +276,8 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       // enums list what is allowed
       {R"({"options": {"covariance_update": "josef"}})", "options.covariance_update", "literal, symmetric, joseph"},
       {R"({"options": {"control_term": 1}})", "options.control_term", "filtered, unfiltered"},
-      {R"({"options": {"theta_for_control": "new"}})", "options.theta_for_control", "printed, updated"},
+      {R"({"options": {"Theta_for_control": "new"}})", "options.Theta_for_control", "printed, updated"},
+      {R"({"options": {"theta_for_control": "new"}})", "options.Theta_for_control", "printed, updated"},  // old name
       {R"({"options": {"thruster_h_sign": "+"}})", "options.thruster_h_sign", "corrected, printed"},
       {R"({"plant": "wheels"})", "plant", "cmg, thrusters"},
       // integers
@@ -268,7 +313,8 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       {R"({"wheels": [{}, {"alpha_kgm2": 0.05}, {}, {}]})", "wheels[1].alpha_kgm2", "alpha <= 2 beta"},
       {R"({"wheels": [{}, {}, {"spin_rad_s": 0}, {}]})", "wheels[2].spin_rad_s", "> 0"},
       {R"({"initial_gimbal_deg": [0, 0, 0]})", "initial_gimbal_deg", "one angle per wheel"},
-      {R"({"eta_theta": 0})", "eta_theta", "> 0"},
+      {R"({"eta_Theta": 0})", "eta_Theta", "> 0"},
+      {R"({"eta_theta": 0})", "eta_Theta", "> 0"},  // the old name is read as eta_Theta
       {R"({"eta_z": 0, "eta_u": 0})", "eta_u", "eta_z + eta_u"},
       {R"({"H": [[1, 2, 3, 4]]})", "H", "7 x l_u"},
       {R"({"omega_noise_std_rad_s": -1})", "omega_noise_std_rad_s", ">= 0"},
@@ -276,6 +322,12 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       {R"({"plant": "thrusters"})", "wheels", "must be empty"},
       {R"({"plant": "thrusters", "wheels": []})", "initial_gimbal_deg", "must be empty"},
       {R"({"base": "thrusters", "plant": "cmg"})", "wheels", "exactly 4 wheels"},
+      // the system, and keys given under both their new and their old name
+      {R"({"system": "other"})", "system", "the base scenario is of system \"sgcmg\""},
+      {R"({"system": 5})", "system", "expected a string"},
+      {R"({"eta_theta": 0.1, "eta_Theta": 0.2})", "eta_Theta", "given twice"},
+      {R"({"options": {"theta_for_control": "updated", "Theta_for_control": "printed"}})", "options.Theta_for_control",
+       "given twice"},
       // base
       {R"({"base": "nominl"})", "base", "unknown built-in scenario"},
       {R"({"base": 5})", "base", "expected a string"},
@@ -314,7 +366,7 @@ TEST(ScenarioJson, LoadScenarioReadsBuiltinsAndFiles) {
   const Scenario s = rcac::load_scenario(path);
   EXPECT_EQ(s.name, "short");
   EXPECT_EQ(s.duration_s, 10);
-  EXPECT_EQ(s.J_B_kgm2, rcac::builtin_scenario("passthrough").J_B_kgm2);
+  EXPECT_EQ(s.sgcmg().J_B_kgm2, rcac::builtin_scenario("passthrough").sgcmg().J_B_kgm2);
 
   const std::string bad = (dir / "bad.json").string();
   std::ofstream(bad) << "{\"duration_s\": 10\n";
@@ -341,20 +393,20 @@ TEST(ScenarioJson, OverridesSetOneKeyEach) {
   rcac::apply_override(s, "duration_s=20");
   EXPECT_EQ(s.duration_s, 20);
   rcac::apply_override(s, "options.covariance_update=literal");
-  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Literal);
+  EXPECT_EQ(s.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Literal);
   rcac::apply_override(s, "options.adapt_during_wait=false");
-  EXPECT_FALSE(s.options.adapt_during_wait);
+  EXPECT_FALSE(s.sgcmg().options.adapt_during_wait);
   rcac::apply_override(s, "a=[1,2,4]");
   EXPECT_EQ(s.a, Eigen::Vector3d(1, 2, 4));
   rcac::apply_override(s, "a[2]=5");
   EXPECT_EQ(s.a, Eigen::Vector3d(1, 2, 5));
   rcac::apply_override(s, "wheels[0].spin_rad_s=500");
-  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);
-  EXPECT_EQ(s.wheels[1].spin_rad_s, 600);
+  EXPECT_EQ(s.sgcmg().wheels[0].spin_rad_s, 500);
+  EXPECT_EQ(s.sgcmg().wheels[1].spin_rad_s, 600);
   rcac::apply_override(s, "J_B_kgm2=[[10,0,0],[0,9,0],[0,0,5]]");
-  EXPECT_EQ(s.J_B_kgm2(1, 1), 9);
+  EXPECT_EQ(s.sgcmg().J_B_kgm2(1, 1), 9);
   rcac::apply_override(s, "J_B_kgm2[0][0]=12");
-  EXPECT_EQ(s.J_B_kgm2(0, 0), 12);
+  EXPECT_EQ(s.sgcmg().J_B_kgm2(0, 0), 12);
   rcac::apply_override(s, "name=my run");  // not JSON: taken as a string
   EXPECT_EQ(s.name, "my run");
   rcac::apply_override(s, "description=\"5\"");
@@ -366,17 +418,17 @@ TEST(ScenarioJson, OverridesSetOneKeyEach) {
   rcac::apply_override(s, "command_rate[0]={\"t_start_s\":1,\"t_end_s\":2,\"omega_rad_s\":[0,0,0.1]}");  // appends
   ASSERT_EQ(s.command_rate.size(), 1u);
   EXPECT_EQ(s.command_rate[0].t_end_s, 2);
-  Eigen::MatrixXd H = rcac::target_model_H(s);
+  Eigen::MatrixXd H = rcac::sgcmg::target_model_H(s.sgcmg());
   H(6, 0) = 0.25;
   rcac::apply_override(s, "H=" + json(std::vector<std::vector<double>>{
                                      {0, 1, 0, -1}, {-1, 0, 1, 0}, {1, 1, 1, 1}, {0, 1, 0, -1}, {-1, 0, 1, 0},
                                      {1, 1, 1, 1}, {0.25, 0, 0, 0}}).dump());
-  ASSERT_TRUE(s.H_override.has_value());
-  EXPECT_EQ(*s.H_override, H);
+  ASSERT_TRUE(s.sgcmg().H_override.has_value());
+  EXPECT_EQ(*s.sgcmg().H_override, H);
   rcac::apply_override(s, "H[6][0]=0.5");
-  EXPECT_EQ((*s.H_override)(6, 0), 0.5);
+  EXPECT_EQ((*s.sgcmg().H_override)(6, 0), 0.5);
   rcac::apply_override(s, "H=null");
-  EXPECT_FALSE(s.H_override.has_value());
+  EXPECT_FALSE(s.sgcmg().H_override.has_value());
 }
 
 TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
@@ -416,16 +468,16 @@ TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
 TEST(ScenarioJson, AnObjectGivenToSetMergesWithTheCurrentValues) {
   Scenario s = rcac::scenario_from_json_text(R"({"wheels": [{"spin_rad_s": 500}, {}, {}, {}]})");
   rcac::apply_override(s, "wheels[0]={\"mass_kg\":0.002}");
-  EXPECT_EQ(s.wheels[0].mass_kg, 0.002);
-  EXPECT_EQ(s.wheels[0].spin_rad_s, 500);  // from the current scenario, not from nominal
+  EXPECT_EQ(s.sgcmg().wheels[0].mass_kg, 0.002);
+  EXPECT_EQ(s.sgcmg().wheels[0].spin_rad_s, 500);  // from the current scenario, not from nominal
   rcac::apply_override(s, "options={\"control_term\":\"unfiltered\"}");
-  EXPECT_EQ(s.options.control_term, rcac::ControlTerm::Unfiltered);
-  EXPECT_EQ(s.options.covariance_update, rcac::CovarianceUpdate::Symmetric);
+  EXPECT_EQ(s.sgcmg().options.control_term, rcac::sgcmg::ControlTerm::Unfiltered);
+  EXPECT_EQ(s.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Symmetric);
   // The same through scenario_from_json_onto, and "base" still overrides the start.
   const Scenario t = rcac::scenario_from_json_onto(json::parse(R"({"wheels": [{}, {}, {}, {}]})"), &s);
-  EXPECT_EQ(t.wheels[0].spin_rad_s, 500);
+  EXPECT_EQ(t.sgcmg().wheels[0].spin_rad_s, 500);
   const Scenario u = rcac::scenario_from_json_onto(json::parse(R"({"base": "nominal"})"), &s);
-  EXPECT_EQ(u.wheels[0].spin_rad_s, 600);
+  EXPECT_EQ(u.sgcmg().wheels[0].spin_rad_s, 600);
 }
 
 TEST(ScenarioJson, OverridesThatAreOnlyValidTogetherCanBeAppliedTogether) {
@@ -434,13 +486,14 @@ TEST(ScenarioJson, OverridesThatAreOnlyValidTogetherCanBeAppliedTogether) {
   EXPECT_EQ(s.sample_time_s, 0.3);
   EXPECT_EQ(s.duration_s, 51);
   rcac::apply_overrides(s, {"plant=thrusters", "wheels=[]", "initial_gimbal_deg=[]"});
-  EXPECT_EQ(s.plant, rcac::PlantKind::Thrusters);
-  EXPECT_EQ(rcac::control_dim(s), 3);
+  EXPECT_EQ(s.sgcmg().variant, rcac::sgcmg::Variant::Thrusters);
+  EXPECT_EQ(rcac::sgcmg::control_dim(s.sgcmg()), 3);
 }
 
 std::string docs_file(const std::string& name) {
-  // __FILE__ is the absolute source path under CMake: tests/.. is the source tree.
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "docs" / name).string();
+  // RCAC_SOURCE_DIR (tests/CMakeLists.txt) is the source tree; __FILE__ is not absolute when ccache
+  // rewrites paths relative to CCACHE_BASEDIR, and the test must not depend on its working directory.
+  return (std::filesystem::path(RCAC_SOURCE_DIR) / "docs" / name).string();
 }
 
 TEST(ScenarioJson, TheDocumentedExampleReadsAndEveryKeyIsDocumented) {
@@ -451,7 +504,7 @@ TEST(ScenarioJson, TheDocumentedExampleReadsAndEveryKeyIsDocumented) {
   const Scenario ex = rcac::scenario_from_json_text(doc.substr(begin + 8, end - begin - 8));
   EXPECT_EQ(ex.name, "slew-short-joseph");
   EXPECT_EQ(ex.duration_s, 20);
-  EXPECT_EQ(ex.options.covariance_update, rcac::CovarianceUpdate::Joseph);
+  EXPECT_EQ(ex.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Joseph);
 
   const json j = rcac::scenario_to_json(rcac::builtin_scenario("slew"));
   for (auto it = j.begin(); it != j.end(); ++it) {

@@ -1,6 +1,7 @@
 // Trace tables (docs/TRACE_FORMAT.md): CSV reading and writing, atomic output, SHA-256 against the
 // FIPS 180-4 vectors, and the comparison of `rcac compare`.
 #include "rcac/common/trace.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -182,7 +183,7 @@ RC_GTEST_PROP(Csv, AnyTableOfNumbersRoundTrips, ()) {
 }
 
 TEST(Csv, TheDocumentedExampleHasTheProjectsColumns) {
-  const auto doc_path = std::filesystem::path(__FILE__).parent_path().parent_path() / "docs" / "TRACE_FORMAT.md";
+  const auto doc_path = std::filesystem::path(RCAC_SOURCE_DIR) / "docs" / "TRACE_FORMAT.md";
   const std::string doc = rcac::read_text_file(doc_path.string(), "doc");
   const size_t example = doc.find("## Example");
   ASSERT_NE(example, std::string::npos);
@@ -193,13 +194,15 @@ TEST(Csv, TheDocumentedExampleHasTheProjectsColumns) {
   for (int i = 1; i <= 3; ++i)
     for (int j = 1; j <= 3; ++j) expected.push_back("R_B_" + std::to_string(i) + std::to_string(j));
   for (int i = 1; i <= 3; ++i) expected.push_back("omega_" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= 4; ++i) expected.push_back("theta_" + std::to_string(i) + "_rad");
+  for (int i = 1; i <= 4; ++i) expected.push_back("gimbal_angle_" + std::to_string(i) + "_rad");
   for (int i = 1; i <= 3; ++i) expected.push_back("omega_meas_" + std::to_string(i) + "_rad_s");
   for (int i = 1; i <= 7; ++i) expected.push_back("z_" + std::to_string(i));
   for (int i = 1; i <= 4; ++i) expected.push_back("u_" + std::to_string(i));
   expected.push_back("phi_eig_deg");
   expected.push_back("min_sv_B_cmg");
   EXPECT_EQ(t.columns, expected);
+  // ... which are the columns the code writes (one definition: reference::sgcmg::trace_channels).
+  EXPECT_EQ(rcac::reference::sgcmg::trace_column_names(rcac::builtin_scenario("nominal").sgcmg()), expected);
   ASSERT_EQ(t.rows.size(), 1u);
 }
 

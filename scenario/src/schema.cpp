@@ -88,8 +88,7 @@ Eigen::Matrix3d mat3(const json& v, const std::string& path) {
   return out;
 }
 
-Eigen::MatrixXd matrix(const json& v, const std::string& path) {
-  const char* what = "expected a matrix: an array of rows, each an array of numbers, all the same length";
+Eigen::MatrixXd matrix(const json& v, const std::string& path, const std::string& what) {
   if (!v.is_array() || v.empty() || !v[0].is_array() || v[0].empty()) fail(path, what);
   const size_t cols = v[0].size();
   Eigen::MatrixXd M(static_cast<Eigen::Index>(v.size()), static_cast<Eigen::Index>(cols));

@@ -112,7 +112,9 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
       {"H",
        [](const json& v, Path p, P& s) {
          if (v.is_null()) s.H_override.reset();
-         else s.H_override = schema::matrix(v, p);
+         else
+           s.H_override = schema::matrix(
+               v, p, "expected null or a matrix: an array of rows, each an array of numbers, all the same length");
        },
        [](const P& s) { return s.H_override ? schema::matrix_json(*s.H_override) : json(nullptr); }},
       {"options", [](const json& v, Path p, P& s) { schema::read_object(v, p, option_fields(), s.options); },

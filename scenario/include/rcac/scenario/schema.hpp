@@ -47,8 +47,9 @@ int int_value(const json& v, const std::string& path);
 std::uint64_t uint64_value(const json& v, const std::string& path);
 bool bool_value(const json& v, const std::string& path);
 std::string string_value(const json& v, const std::string& path);
-/// A matrix of any shape (rows of equal length).
-Eigen::MatrixXd matrix(const json& v, const std::string& path);
+/// A matrix of any shape (rows of equal length); `what` is the error's reason.
+Eigen::MatrixXd matrix(const json& v, const std::string& path,
+                       const std::string& what = "expected a matrix: an array of rows, each an array of numbers, all the same length");
 void read_axis_angle(const json& v, const std::string& path, AxisAngle& r);
 void read_segment(const json& v, const std::string& path, RateSegment& seg);
 

@@ -4,7 +4,7 @@
 // Benchmark that keeps it in fast/: BM_FastRcacStepStructured against BM_ReferenceRcacUpdateDoubleSymmetric
 // (the reference update at double), bench/bench_main.cpp.
 //
-// Derivation (checked numerically by proofs_checks/structured_rls_check.cpp):
+// Derivation (checked numerically by proofs_checks/proof_structured_rls.cpp):
 //  Θ = vec M, M = [P_1 … Q_{n_c}] (l_u × p, p = dim φ = n_c (l_u + l_z), A-5), so Φ_{k−1} Θ = M φ_{k−1}
 //  and Φ_{f,k} Θ = H M φ_{k−1}. With c_k = z_k − H u_{k−1} the k-th cost term (A.29, filtered) is
 //     η_z |c_k + H M φ|² + η_u |H M φ|² = (η_z + η_u) |H M φ − y_k|² + const,  y_k = −η_z/(η_z+η_u) c_k.
