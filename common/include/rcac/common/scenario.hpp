@@ -5,6 +5,8 @@
 // Derived quantities (radians, unit axes, R_C) are computed in each path's own precision.
 #pragma once
 
+#include "rcac/common/errors.hpp"
+
 #include <Eigen/Dense>
 
 #include <cstdint>
@@ -14,18 +16,6 @@
 #include <vector>
 
 namespace rcac {
-
-/// An input error: names the field and the reason (e.g. field "J_B_kgm2", reason "not positive definite").
-class InputError : public std::runtime_error {
- public:
-  InputError(std::string field, std::string reason)
-      : std::runtime_error(field + ": " + reason), field_(std::move(field)), reason_(std::move(reason)) {}
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string field_, reason_;
-};
 
 enum class PlantKind { Cmg, Thrusters };
 
