@@ -1,5 +1,8 @@
 // Trace tables (docs/TRACE_FORMAT.md): CSV reading and writing, atomic output, SHA-256 against the
-// FIPS 180-4 vectors, and the comparison of `rcac compare`.
+// FIPS 180-4 vectors, and the comparison of `rcac compare`; and the shared modules of common/ that
+// the commands are built on: the strict JSON reader and the non-finite output policy (json.hpp),
+// the decimal grammar (decimal.hpp), trim (csv.hpp) and the accuracy module (accuracy.hpp).
+#include "rcac/common/json.hpp"
 #include "rcac/common/trace.hpp"
 
 #include <gtest/gtest.h>
@@ -13,10 +16,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 namespace {
 
+using json = nlohmann::json;
 using rcac::InputError;
 using rcac::Table;
 
@@ -483,6 +488,182 @@ TEST(Compare, ReportsNameEveryChannelAndTheVerdict) {
   EXPECT_TRUE(j["channels"][0]["t_first_beyond"].is_null());
   EXPECT_NE(rcac::compare_report_text(rcac::compare_tables(ref, ref, {}, 0, 0)).find("result: within tolerance"),
             std::string::npos);
+}
+
+// ---------------------------------------------------------------- strict JSON reader
+
+TEST(StrictJson, ReadsWhatPlainJsonReads) {
+  const std::string text = R"({"a": [1, 2.5, "x", null, true], "b": {"c": {}}, "d": []})";
+  EXPECT_EQ(rcac::parse_json_strict(text, "request"), json::parse(text));
+}
+
+TEST(StrictJson, ADuplicateKeyIsAnErrorNamingItsPath) {
+  InputError e = error_of([] { rcac::parse_json_strict(R"({"u": 1, "u": 2})", "request"); });
+  EXPECT_EQ(e.field(), "u");
+  EXPECT_EQ(e.reason(), "duplicate key");
+  e = error_of([] { rcac::parse_json_strict(R"({"state": {"R": [[1], [2]], "omega": 0, "R": 3}})", "request"); });
+  EXPECT_EQ(e.field(), "state.R");
+  e = error_of([] { rcac::parse_json_strict(R"({"wheels": [{}, {"mass_kg": 1, "mass_kg": 2}]})", "scenario"); });
+  EXPECT_EQ(e.field(), "wheels[1].mass_kg");
+  // The same key in different objects is not a duplicate.
+  EXPECT_NO_THROW(rcac::parse_json_strict(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 3}, {"x": 4}]})", "r"));
+}
+
+TEST(StrictJson, AnOverflowingNumberIsAnErrorNamingItsPath) {
+  InputError e = error_of([] { rcac::parse_json_strict(R"({"u": [1, 1e999, 3]})", "request"); });
+  EXPECT_EQ(e.field(), "u[1]");
+  EXPECT_NE(e.reason().find("expected a finite number"), std::string::npos) << e.what();
+  EXPECT_NE(e.reason().find("1e999"), std::string::npos) << e.what();
+  e = error_of([] { rcac::parse_json_strict(R"({"J": [[1, 0], [0, -1e400]]})", "scenario"); });
+  EXPECT_EQ(e.field(), "J[1][1]");
+  // Outside any object or array: the field the caller names.
+  EXPECT_EQ(error_of([] { rcac::parse_json_strict("1e999", "a[2]"); }).field(), "a[2]");
+}
+
+TEST(StrictJson, MalformedTextIsASyntaxErrorWithItsByteOffset) {
+  try {
+    rcac::parse_json_strict(R"({"duration_s": 5,})", "scenario");
+    ADD_FAILURE() << "nothing thrown";
+  } catch (const rcac::JsonSyntaxError& e) {
+    EXPECT_EQ(e.field(), "scenario");
+    EXPECT_EQ(e.byte(), 18u);
+    EXPECT_EQ(e.reason().rfind("invalid JSON at byte 18: parse error at line 1, column 18", 0), 0u) << e.what();
+  }
+  // A syntax error is an InputError too, and distinct from the errors inside valid JSON.
+  EXPECT_EQ(error_of([] { rcac::parse_json_strict("", "request"); }).field(), "request");
+  bool syntax = false;
+  try {
+    rcac::parse_json_strict(R"({"a": 1, "a": 2})", "request");
+  } catch (const rcac::JsonSyntaxError&) {
+    syntax = true;
+  } catch (const InputError&) {
+  }
+  EXPECT_FALSE(syntax);
+}
+
+// ---------------------------------------------------------------- JSON output
+
+TEST(JsonOutput, NonFiniteNumbersAreStringsAndFiniteOnesNumbers) {
+  EXPECT_EQ(rcac::json_number(0.1), json(0.1));
+  EXPECT_TRUE(rcac::json_number(-0.0).is_number());
+  EXPECT_EQ(rcac::json_number(std::numeric_limits<double>::quiet_NaN()), json("nan"));
+  EXPECT_EQ(rcac::json_number(std::numeric_limits<double>::infinity()), json("inf"));
+  EXPECT_EQ(rcac::json_number(-std::numeric_limits<double>::infinity()), json("-inf"));
+  // Spelled as in traces.
+  EXPECT_EQ(rcac::non_finite_text(true, false), "nan");
+  EXPECT_EQ(rcac::non_finite_text(false, false), "inf");
+  EXPECT_EQ(rcac::non_finite_text(false, true), "-inf");
+}
+
+TEST(JsonOutput, MatrixJsonIsAListOfRows) {
+  Eigen::Matrix<double, 2, 3> m;
+  m << 1, 2, 3, 4, INFINITY, 6;
+  EXPECT_EQ(rcac::matrix_json(m), json::parse(R"([[1.0, 2.0, 3.0], [4.0, "inf", 6.0]])"));
+  // Any element writer (the CLI's writes multiprecision values as decimal strings).
+  EXPECT_EQ(rcac::matrix_json(m, [](double x) { return std::isfinite(x) ? "finite" : "not"; }),
+            json::parse(R"([["finite", "finite", "finite"], ["finite", "not", "finite"]])"));
+}
+
+// ---------------------------------------------------------------- decimal grammar, trim
+
+TEST(Decimal, TheOneGrammarOfADecimalLiteral) {
+  for (const char* ok : {"0", "-1", "+1", "1.", ".5", "1.5e-3", "1E+30", "00.10", "-0", "1e0000000001"})
+    EXPECT_TRUE(rcac::is_decimal_literal(ok)) << ok;
+  for (const char* bad : {"", ".", "-", "e5", "1e", "1e+", "1.2.3", "nan", "inf", "-inf", "0x1p3", " 1", "1 ", "1,5",
+                          "１"})
+    EXPECT_FALSE(rcac::is_decimal_literal(bad)) << bad;
+}
+
+TEST(Decimal, ExactDecimalsKeepEveryDigit) {
+  const auto d = rcac::parse_exact_decimal("-0012.3400e-2");
+  ASSERT_TRUE(d);
+  EXPECT_TRUE(d->negative);
+  EXPECT_EQ(d->digits, "123400");
+  EXPECT_EQ(d->exponent, -6);
+  EXPECT_EQ(rcac::parse_exact_decimal("0.000")->digits, "");
+  EXPECT_FALSE(rcac::parse_exact_decimal("1e0000000001"));  // a grammatical exponent, left to strtold
+  EXPECT_FALSE(rcac::parse_exact_decimal("nan"));
+  const auto a = rcac::parse_exact_decimal("0.123456789012345678901234567890");
+  const auto b = rcac::parse_exact_decimal("0.123456789012345678901234567891");
+  EXPECT_NEAR(static_cast<double>(*rcac::exact_abs_difference(*a, *b)), 1e-30, 1e-45);
+  EXPECT_EQ(*rcac::exact_abs_difference(*rcac::parse_exact_decimal("-1e-3"), *rcac::parse_exact_decimal("0.001")),
+            2e-3L);
+}
+
+TEST(Trim, RemovesSpacesTabsAndCarriageReturnsAtBothEnds) {
+  EXPECT_EQ(rcac::trim(" \t x y\r"), "x y");
+  EXPECT_EQ(rcac::trim("\r\n"), "\n");  // only ' ', '\t', '\r'
+  EXPECT_EQ(rcac::trim(" \t\r"), "");
+}
+
+// ---------------------------------------------------------------- accuracy
+
+TEST(Accuracy, DigitsOfAgreement) {
+  EXPECT_NEAR(rcac::digits_of_agreement(1e-7, 1.0, 40.0), 7.0, 1e-12);
+  EXPECT_NEAR(rcac::digits_of_agreement(3e-10L, 3.0L, 40.0), 10.0, 1e-12);
+  EXPECT_EQ(rcac::digits_of_agreement(0.0, 1.0, 40.0), 40.0);          // exact agreement: the cap
+  EXPECT_EQ(rcac::digits_of_agreement(1e-60, 1.0, 53.0), 53.0);        // no more than the cap
+  EXPECT_EQ(rcac::digits_of_agreement(2.0, 1.0, 40.0), 0.0);           // error above the scale
+  EXPECT_EQ(rcac::digits_of_agreement(std::numeric_limits<double>::infinity(), 1.0, 40.0), 0.0);
+  EXPECT_EQ(rcac::digits_of_agreement(1.0, 0.0, 40.0), 0.0);           // any error against scale 0
+  EXPECT_EQ(rcac::digits_of_agreement(static_cast<double>(NAN), 1.0, 40.0), 0.0);
+  // long double resolves what double cannot: 1 + 1e-17 against 1.
+  EXPECT_NEAR(rcac::digits_of_agreement((1.0L + 1e-17L) - 1.0L, 1.0L, 40.0), 17.0, 0.1);
+}
+
+TEST(Accuracy, ChannelFamilies) {
+  EXPECT_EQ(rcac::channel_family("R_B_12"), "R_B");
+  EXPECT_EQ(rcac::channel_family("omega_3_rad_s"), "omega_rad_s");
+  EXPECT_EQ(rcac::channel_family("omega_meas_1_rad_s"), "omega_meas_rad_s");
+  EXPECT_EQ(rcac::channel_family("theta_17"), "theta");
+  EXPECT_EQ(rcac::channel_family("phi_eig_deg"), "phi_eig_deg");
+  EXPECT_EQ(rcac::channel_family("k"), "k");
+}
+
+TEST(Accuracy, AFamilyIsMeasuredAgainstItsLargestValueAtLeastTheFloor) {
+  const rcac::Table t{{"k", "R_B_11", "R_B_12", "omega_1_rad_s", "omega_2_rad_s", "min_sv_B_cmg"},
+                      {{"0", "1", "0", "1e-5", "-2e-5", "nan"},
+                       {"1", "0.5", "-0.75", "inf", "3e-6", "nan"},
+                       {"2", "0.25", "1.5", "0", "0", "nan"}}};
+  const auto s = rcac::family_scales<double>(t);
+  EXPECT_EQ(s.at("R_B"), 1.5);                         // the largest |value| of any member
+  EXPECT_EQ(s.at("omega_rad_s"), rcac::kFamilyScaleFloor);  // tiny (and inf ignored): the floor
+  EXPECT_EQ(s.at("min_sv_B_cmg"), rcac::kFamilyScaleFloor);  // never finite: the floor
+  EXPECT_EQ(s.at("k"), 2.0);
+  EXPECT_EQ(rcac::column_max_abs<long double>(t, 2), 1.5L);
+  EXPECT_EQ(rcac::column_max_abs<double>(t, 5), 0.0);
+  // Read in the caller's precision: a long double scale keeps digits a double loses.
+  const rcac::Table fine{{"x_1"}, {{"1.0000000000000000001"}}};
+  EXPECT_EQ(rcac::family_scales<double>(fine).at("x"), 1.0);
+  EXPECT_GT(rcac::family_scales<long double>(fine).at("x"), 1.0L);
+}
+
+TEST(Accuracy, OmegaMeasDoesNotCountTowardTheSmallestDigits) {
+  EXPECT_FALSE(rcac::counts_toward_min_digits("omega_meas_2_rad_s"));
+  EXPECT_TRUE(rcac::counts_toward_min_digits("omega_2_rad_s"));
+  EXPECT_TRUE(rcac::counts_toward_min_digits("u_1"));
+  rcac::WorstChannel w(40);
+  w.add("u_1", 12.5);
+  w.add("omega_meas_1_rad_s", 3.0);  // excluded
+  w.add("z_1", 9.0);
+  w.add("z_2", 9.0);                 // a tie keeps the first
+  w.add("u_2", 30.0);
+  EXPECT_EQ(w.digits, 9.0);
+  EXPECT_EQ(w.column, "z_1");
+  EXPECT_TRUE(rcac::WorstChannel(40).column.empty());
+}
+
+TEST(Accuracy, TheWorstRowIsTheFirstAttainingTheLargestError) {
+  rcac::WorstRow w;
+  EXPECT_EQ(w.row, -1);
+  w.add(0, 0);  // no error: no worst row
+  EXPECT_EQ(w.row, -1);
+  w.add(1e-9L, 1);
+  w.add(1e-7L, 2);
+  w.add(NAN, 3);  // never the largest
+  w.add(1e-7L, 4);
+  EXPECT_EQ(w.row, 2);
+  EXPECT_EQ(w.error, 1e-7L);
 }
 
 }  // namespace

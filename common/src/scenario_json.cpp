@@ -1,6 +1,8 @@
 #include "rcac/common/scenario_json.hpp"
 
-#include "rcac/common/trace.hpp"
+#include "rcac/common/csv.hpp"   // trim
+#include "rcac/common/io.hpp"
+#include "rcac/common/json.hpp"  // parse_json_strict, matrix_json
 
 #include <algorithm>
 #include <cerrno>
@@ -19,16 +21,6 @@ using json = nlohmann::json;
 // ---------------------------------------------------------------- writing
 
 json vec_json(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); }
-
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
 
 json axis_angle_json(const AxisAngle& r) {
   json j = json::object();
@@ -306,80 +298,6 @@ Scenario read_scenario(const json& j, const Scenario* start) {
   return s;
 }
 
-// ---------------------------------------------------------------- JSON text
-
-// Where in the document the parser is, as a dotted path, so that errors the parser raises inside a
-// value (number overflow: 1e999) can name the key. Also rejects duplicate keys, which nlohmann
-// would otherwise resolve silently (last one wins).
-struct PathTracker {
-  struct Frame {
-    bool array;
-    size_t index = 0;
-    std::string key;
-    std::set<std::string> keys;
-  };
-  std::vector<Frame> frames;
-
-  std::string path() const {
-    std::string p;
-    for (const Frame& f : frames) {
-      if (f.array) p = index_path(p, f.index);
-      else if (!f.key.empty()) p = member_path(p, f.key);
-    }
-    return p;
-  }
-  void element_done() {
-    if (!frames.empty() && frames.back().array) ++frames.back().index;
-  }
-};
-
-struct SyntaxError {
-  std::string message;
-};
-
-json parse_tracked(const std::string& text, const std::string& field_if_unknown) {
-  PathTracker tracker;
-  json::parser_callback_t cb = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: tracker.frames.push_back({false, 0, {}, {}}); break;
-      case json::parse_event_t::array_start: tracker.frames.push_back({true, 0, {}, {}}); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        tracker.frames.pop_back();
-        tracker.element_done();
-        break;
-      case json::parse_event_t::key: {
-        auto& frame = tracker.frames.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second) fail(tracker.path(), "duplicate key");
-        break;
-      }
-      case json::parse_event_t::value: tracker.element_done(); break;
-    }
-    return true;
-  };
-  try {
-    return json::parse(text, cb);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto colon = what.find(": ");  // drop "[json.exception.parse_error.101] parse error at ...: "
-    throw SyntaxError{"invalid JSON at byte " + std::to_string(e.byte) + ": " +
-                      (colon == std::string::npos ? what : what.substr(colon + 2))};
-  } catch (const json::out_of_range&) {
-    // Number overflow (e.g. 1e999): valid JSON syntax, but not a finite double.
-    const std::string p = tracker.path();
-    fail(p.empty() ? field_if_unknown : p, "expected a finite number (number overflow)");
-  } catch (const json::exception& e) {
-    fail(field_if_unknown, e.what());
-  }
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
-}
-
 // Sets the value at a dotted path ("wheels[0].spin_rad_s", "J_B_kgm2[0][1]") of a complete scenario
 // JSON. Only existing keys may be set; an array index may be one past the end (append).
 void set_path(json& root, const std::string& key, json value) {
@@ -492,11 +410,7 @@ Scenario scenario_from_json_onto(const nlohmann::json& j, const Scenario* start)
 }
 
 Scenario scenario_from_json_text(const std::string& text) {
-  try {
-    return scenario_from_json(parse_tracked(text, "scenario"));
-  } catch (const SyntaxError& e) {
-    throw InputError("scenario", e.message);
-  }
+  return scenario_from_json(parse_json_strict(text, "scenario"));
 }
 
 Scenario load_scenario(const std::string& name_or_path) {
@@ -522,12 +436,12 @@ void apply_overrides(Scenario& s, const std::vector<std::string>& key_eq_values)
     const std::string text = kv.substr(eq + 1);
     json value;
     try {
-      value = parse_tracked(text, key);
-    } catch (const SyntaxError& e) {
+      value = parse_json_strict(text, key);
+    } catch (const JsonSyntaxError& e) {
       // Not JSON: a bare word such as literal is the string "literal". Text that was meant as an
       // array, object or quoted string gets the syntax error instead.
       const std::string t = trim(text);
-      if (!t.empty() && (t[0] == '[' || t[0] == '{' || t[0] == '"')) fail(key, e.message);
+      if (!t.empty() && (t[0] == '[' || t[0] == '{' || t[0] == '"')) fail(key, e.reason());
       value = text;
     } catch (const InputError& e) {
       // Inside the value (e.g. "a=[1,2,1e999]"): prefix the key's path.

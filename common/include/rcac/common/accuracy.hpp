@@ -1,0 +1,69 @@
+// How well one trace agrees with another: the one definition of digits of agreement, of channel
+// families and the scale a channel is measured against, of which channels count toward a trace's
+// smallest digits, and of the worst row and the worst channel. Used by `rcac compare`, the golden
+// certification, the golden comparison test and the proof checks.
+#pragma once
+
+#include "rcac/common/csv.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+namespace rcac {
+
+/// Digits to which a value agrees with its reference: −log10(error / scale), clamped to [0, cap];
+/// exact agreement (error 0) is cap; an error that is NaN or infinite, or not below the scale,
+/// agrees to no digit. Computed in R (double or long double) so that callers keep their precision.
+template <class R> double digits_of_agreement(R error, R scale, double cap) {
+  const R rel = error / scale;
+  if (!(rel > 0)) return std::isnan(rel) ? 0 : cap;
+  if (!std::isfinite(rel)) return 0;
+  return std::max(0.0, std::min(cap, static_cast<double>(-std::log10(rel))));
+}
+
+/// The family of a trace channel: its name without the index (R_B_12 → R_B, omega_3_rad_s →
+/// omega_rad_s, theta_17 → theta). Digits of channels that are zero in exact arithmetic by symmetry
+/// are measured against their family's scale, not against their own rounding noise.
+std::string channel_family(const std::string& column);
+
+/// Smallest scale a family is measured against, in the channel's unit (1e-3 rad/s, rad, …): in
+/// gimbal lock the whole ω family is zero in exact arithmetic (docs/ERRATA.md A-13), and is then
+/// compared absolutely, in units of 1e-3.
+constexpr double kFamilyScaleFloor = 1e-3;
+
+/// The largest finite |value| of a column of t (0 if none), read in R (strtod or strtold).
+template <class R> R column_max_abs(const Table& t, size_t column);
+
+/// Per family of t's columns (t is the reference): the largest finite |value| of the family, at
+/// least kFamilyScaleFloor.
+template <class R> std::map<std::string, R> family_scales(const Table& t);
+
+/// False for the omega_meas_i channels: they are omega_i plus noise drawn identically in every
+/// precision, so they add nothing to what omega_i shows and do not count toward the smallest
+/// digits of a trace.
+bool counts_toward_min_digits(const std::string& column);
+
+/// The largest error of a channel and the first row attaining it (−1 while no error exceeds 0; a
+/// NaN error is never the largest).
+struct WorstRow {
+  long double error = 0;
+  long row = -1;
+  void add(long double e, long r) {
+    if (e > error) error = e, row = r;
+  }
+};
+
+/// The channel with the fewest digits among those that count (counts_toward_min_digits); the first
+/// one if several tie. digits starts at the cap.
+struct WorstChannel {
+  double digits;
+  std::string column;  ///< empty while no channel has fewer digits than the cap
+  explicit WorstChannel(double cap) : digits(cap) {}
+  void add(const std::string& c, double d) {
+    if (counts_toward_min_digits(c) && d < digits) digits = d, column = c;
+  }
+};
+
+}  // namespace rcac

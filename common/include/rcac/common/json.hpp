@@ -1,0 +1,59 @@
+// JSON in and out: the one strict reader of JSON text (scenario files, --set values, eval
+// requests) and the one policy for numbers that are not finite in JSON output.
+//
+// Output policy (docs/CLI.md, "JSON output"): a finite double is a JSON number; a value that was
+// computed but is not finite is the string "nan", "inf" or "-inf" (JSON has no such numbers, and
+// the strings are spelled as in traces); null means only that a value is absent (a settling time
+// that never happened, a min singular value of a plant without CMGs, no such row).
+#pragma once
+
+#include "rcac/common/errors.hpp"
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <string>
+
+namespace rcac {
+
+/// Text that is not JSON at all. An InputError (field as given to parse_json_strict, reason
+/// "invalid JSON at byte N: ..."), distinct so that a caller can fall back (--set takes such text
+/// as a bare string).
+class JsonSyntaxError : public InputError {
+ public:
+  JsonSyntaxError(std::string field, std::string reason, std::size_t byte)
+      : InputError(std::move(field), std::move(reason)), byte_(byte) {}
+  std::size_t byte() const { return byte_; }  ///< offset of the error in the text
+
+ private:
+  std::size_t byte_;
+};
+
+/// Parses text strictly. Plain readers silently keep the last of duplicate keys and fail on a
+/// number that overflows a double without saying where; here both are InputErrors naming the
+/// dotted path of the value ("wheels[1].mass_kg", "u[1]"): reason "duplicate key", or "expected a
+/// finite number (number overflow ...)". An overflow outside any object or array is named
+/// field_if_unknown. Malformed text is a JsonSyntaxError(field_if_unknown, ...).
+nlohmann::json parse_json_strict(const std::string& text, const std::string& field_if_unknown);
+
+/// x as a JSON number if finite, else "nan", "inf" or "-inf" (the output policy above).
+nlohmann::json json_number(double x);
+
+/// A matrix as a list of rows, each element written by element (a functor of one scalar).
+template <class D, class F> nlohmann::json matrix_json(const Eigen::MatrixBase<D>& m, F&& element) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(element(m(r, c)));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+/// A double matrix, each element as json_number.
+template <class D> nlohmann::json matrix_json(const Eigen::MatrixBase<D>& m) {
+  return matrix_json(m, [](double x) { return json_number(x); });
+}
+
+}  // namespace rcac

@@ -1,0 +1,49 @@
+#include "rcac/common/accuracy.hpp"
+
+#include <cctype>
+#include <cstdlib>
+#include <type_traits>
+
+namespace rcac {
+
+std::string channel_family(const std::string& name) {
+  std::string f;
+  for (size_t i = 0; i < name.size(); ++i) {
+    if (name[i] == '_' && i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) {
+      while (i + 1 < name.size() && std::isdigit(static_cast<unsigned char>(name[i + 1]))) ++i;
+      continue;
+    }
+    f += name[i];
+  }
+  return f;
+}
+
+template <class R> R column_max_abs(const Table& t, size_t column) {
+  R m = 0;
+  for (const auto& row : t.rows) {
+    // Read directly in R: a double scale from strtod, not a long double rounded again.
+    R v;
+    if constexpr (std::is_same_v<R, double>) v = std::fabs(std::strtod(row[column].c_str(), nullptr));
+    else v = std::fabs(std::strtold(row[column].c_str(), nullptr));
+    if (std::isfinite(v)) m = std::max(m, v);
+  }
+  return m;
+}
+
+template <class R> std::map<std::string, R> family_scales(const Table& t) {
+  std::map<std::string, R> scale;
+  for (size_t c = 0; c < t.columns.size(); ++c) {
+    R& s = scale[channel_family(t.columns[c])];
+    s = std::max({s, column_max_abs<R>(t, c), static_cast<R>(kFamilyScaleFloor)});
+  }
+  return scale;
+}
+
+template double column_max_abs<double>(const Table&, size_t);
+template long double column_max_abs<long double>(const Table&, size_t);
+template std::map<std::string, double> family_scales<double>(const Table&);
+template std::map<std::string, long double> family_scales<long double>(const Table&);
+
+bool counts_toward_min_digits(const std::string& column) { return column.rfind("omega_meas", 0) != 0; }
+
+}  // namespace rcac

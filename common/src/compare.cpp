@@ -1,0 +1,206 @@
+#include "rcac/common/compare.hpp"
+
+#include "rcac/common/accuracy.hpp"
+#include "rcac/common/decimal.hpp"
+#include "rcac/common/json.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace rcac {
+namespace {
+
+struct Value {
+  long double v = 0;
+  std::optional<ExactDecimal> decimal;
+};
+
+Value parse_value(const std::string& s, const std::string& column, long row, const char* table) {
+  Value out;
+  errno = 0;
+  char* end = nullptr;
+  out.v = std::strtold(s.c_str(), &end);
+  // strtold also accepts leading white space, which the CSV reader has trimmed already.
+  if (s.empty() || end != s.c_str() + s.size() || std::isspace(static_cast<unsigned char>(s[0])))
+    throw InputError("trace", std::string(table) + " column " + column + " row " + std::to_string(row) +
+                                  ": not a number: \"" + s + "\"");
+  out.decimal = parse_exact_decimal(s);
+  return out;
+}
+
+struct Difference {
+  long double abs = 0;
+  bool beyond = false;
+};
+
+Difference difference(const Value& r, const Value& c, double rtol, double atol) {
+  if (!std::isfinite(r.v) || !std::isfinite(c.v)) {
+    const bool equal = (std::isnan(r.v) && std::isnan(c.v)) || (std::isinf(r.v) && r.v == c.v);
+    if (equal) return {0, false};
+    return {INFINITY, true};
+  }
+  long double d;
+  std::optional<long double> exact;
+  if (r.decimal && c.decimal) exact = exact_abs_difference(*r.decimal, *c.decimal);
+  d = exact ? *exact : std::fabs(c.v - r.v);
+  return {d, d > static_cast<long double>(atol) + static_cast<long double>(rtol) * std::fabs(r.v)};
+}
+
+std::string format_number(double x, const char* fmt = "%.3e") {
+  if (!std::isfinite(x)) return non_finite_text(std::isnan(x), x < 0);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, x);
+  return buf;
+}
+
+}  // namespace
+
+CompareResult compare_tables(const Table& ref, const Table& cand, const std::vector<std::string>& columns,
+                             double rtol, double atol) {
+  if (!(rtol >= 0) || !(atol >= 0) || !std::isfinite(rtol) || !std::isfinite(atol))
+    throw InputError("tolerance", "rtol and atol must be finite and >= 0");
+  auto index_of = [](const Table& t, const std::string& name) -> long {
+    long found = -1;
+    for (size_t i = 0; i < t.columns.size(); ++i)
+      if (t.columns[i] == name) {
+        if (found >= 0) throw InputError("trace", "duplicate column name \"" + name + "\"");
+        found = static_cast<long>(i);
+      }
+    return found;
+  };
+  auto check_rows = [](const Table& t, const char* which) {
+    for (size_t r = 0; r < t.rows.size(); ++r)
+      if (t.rows[r].size() != t.columns.size())
+        throw InputError("trace", std::string(which) + " row " + std::to_string(r) + ": expected " +
+                                      std::to_string(t.columns.size()) + " fields, found " +
+                                      std::to_string(t.rows[r].size()));
+  };
+  check_rows(ref, "reference");
+  check_rows(cand, "candidate");
+
+  std::vector<std::string> wanted = columns;
+  if (wanted.empty()) {
+    for (const auto& c : ref.columns)
+      if (c != "k") wanted.push_back(c);
+  } else {
+    std::set<std::string> seen;
+    for (const auto& c : wanted) {
+      if (!seen.insert(c).second) throw InputError("columns", "\"" + c + "\" is listed twice");
+      if (index_of(ref, c) < 0) throw InputError("columns", "\"" + c + "\" is not a column of the reference");
+    }
+  }
+
+  CompareResult result;
+  result.rtol = rtol;
+  result.atol = atol;
+  result.reference_rows = static_cast<long>(ref.rows.size());
+  result.candidate_rows = static_cast<long>(cand.rows.size());
+  result.rows_compared = std::min(result.reference_rows, result.candidate_rows);
+  const long t_col = index_of(ref, "t_s");
+
+  for (const auto& name : wanted) {
+    const long ri = index_of(ref, name);
+    const long ci = index_of(cand, name);
+    if (ci < 0) {
+      result.missing_in_candidate.push_back(name);
+      continue;
+    }
+    std::vector<Value> r(result.rows_compared), c(result.rows_compared);
+    long double scale = 0;
+    for (long k = 0; k < result.rows_compared; ++k) {
+      r[k] = parse_value(ref.rows[k][ri], name, k, "reference");
+      c[k] = parse_value(cand.rows[k][ci], name, k, "candidate");
+      if (std::isfinite(r[k].v)) scale = std::max(scale, std::fabs(r[k].v));
+    }
+    // Relative differences are taken against max(|r|, floor); the floor only keeps exact zeros of
+    // the reference from dividing by zero, so it is tiny against the channel's own scale.
+    const long double floor = 1e-30L * scale;
+    ChannelDiff ch;
+    ch.column = name;
+    long double max_abs = 0;
+    WorstRow worst;  // of the relative difference
+    for (long k = 0; k < result.rows_compared; ++k) {
+      const Difference d = difference(r[k], c[k], rtol, atol);
+      const long double denom = std::max(std::fabs(r[k].v), floor);
+      const long double rel = d.abs == 0 ? 0.0L : (denom > 0 && std::isfinite(denom) ? d.abs / denom : INFINITY);
+      max_abs = std::max(max_abs, d.abs);
+      worst.add(rel, k);
+      if (d.beyond && ch.first_row_beyond_tol < 0) {
+        ch.first_row_beyond_tol = k;
+        if (t_col >= 0) ch.t_first_beyond = static_cast<double>(std::strtold(ref.rows[k][t_col].c_str(), nullptr));
+      }
+    }
+    ch.max_abs = static_cast<double>(max_abs);
+    ch.max_rel = static_cast<double>(worst.error);
+    ch.worst_row = worst.row;
+    ch.digits_of_agreement = digits_of_agreement(worst.error, 1.0L, 40.0);
+    if (ch.first_row_beyond_tol >= 0) result.within_tolerance = false;
+    result.channels.push_back(ch);
+  }
+  if (!result.missing_in_candidate.empty() || result.reference_rows != result.candidate_rows)
+    result.within_tolerance = false;
+  return result;
+}
+
+std::string compare_report_text(const CompareResult& r) {
+  std::ostringstream o;
+  o << "rows compared: " << r.rows_compared << " (reference " << r.reference_rows << ", candidate "
+    << r.candidate_rows << ")\n";
+  o << "tolerance: |c - r| <= atol + rtol |r|, rtol = " << format_number(r.rtol, "%.1e")
+    << ", atol = " << format_number(r.atol, "%.1e") << "\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-20s %11s %11s %7s %12s %12s %10s\n", "column", "max_abs", "max_rel", "digits",
+                "first_beyond", "t_s", "worst_row");
+  o << buf;
+  for (const auto& c : r.channels) {
+    const std::string first = c.first_row_beyond_tol < 0 ? "-" : std::to_string(c.first_row_beyond_tol);
+    const std::string t = c.first_row_beyond_tol < 0 ? "-" : format_number(c.t_first_beyond, "%.6g");
+    const std::string worst = c.worst_row < 0 ? "-" : std::to_string(c.worst_row);
+    std::snprintf(buf, sizeof buf, "%-20s %11s %11s %7.2f %12s %12s %10s\n", c.column.c_str(),
+                  format_number(c.max_abs).c_str(), format_number(c.max_rel).c_str(), c.digits_of_agreement,
+                  first.c_str(), t.c_str(), worst.c_str());
+    o << buf;
+  }
+  if (!r.missing_in_candidate.empty()) {
+    o << "missing in candidate:";
+    for (const auto& m : r.missing_in_candidate) o << ' ' << m;
+    o << "\n";
+  }
+  if (r.reference_rows != r.candidate_rows) o << "row counts differ: only the common prefix was compared\n";
+  o << "result: " << (r.within_tolerance ? "within tolerance" : "NOT within tolerance") << "\n";
+  return o.str();
+}
+
+nlohmann::json compare_report_json(const CompareResult& r) {
+  nlohmann::json j = nlohmann::json::object();
+  j["within_tolerance"] = r.within_tolerance;
+  j["rows_compared"] = r.rows_compared;
+  j["reference_rows"] = r.reference_rows;
+  j["candidate_rows"] = r.candidate_rows;
+  j["rtol"] = json_number(r.rtol);
+  j["atol"] = json_number(r.atol);
+  j["missing_in_candidate"] = r.missing_in_candidate;
+  nlohmann::json channels = nlohmann::json::array();
+  for (const auto& c : r.channels) {
+    nlohmann::json o = nlohmann::json::object();
+    o["column"] = c.column;
+    o["max_abs"] = json_number(c.max_abs);
+    o["max_rel"] = json_number(c.max_rel);
+    o["digits_of_agreement"] = c.digits_of_agreement;
+    o["first_row_beyond_tol"] = c.first_row_beyond_tol;
+    o["t_first_beyond"] = c.first_row_beyond_tol < 0 ? nlohmann::json(nullptr) : json_number(c.t_first_beyond);
+    o["worst_row"] = c.worst_row;
+    channels.push_back(std::move(o));
+  }
+  j["channels"] = std::move(channels);
+  return j;
+}
+
+}  // namespace rcac
