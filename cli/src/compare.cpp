@@ -15,9 +15,7 @@ int cmd_compare(const CompareArgs& a) {
   size_t start = 0;
   while (!a.columns.empty()) {
     const size_t comma = a.columns.find(',', start);
-    std::string c = a.columns.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto b = c.find_first_not_of(" \t");
-    c = b == std::string::npos ? "" : c.substr(b, c.find_last_not_of(" \t") - b + 1);
+    const std::string c = trim(a.columns.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (c.empty()) throw InputError("columns", "empty column name in \"" + a.columns + "\"");
     columns.push_back(c);
     if (comma == std::string::npos) break;

@@ -6,6 +6,8 @@
 // keeps its 50 digits.
 #pragma once
 
+#include "rcac/common/decimal.hpp"
+#include "rcac/common/json.hpp"
 #include "rcac/common/scenario.hpp"
 #include "rcac/reference/scalar.hpp"
 
@@ -31,8 +33,7 @@ template <class T> bool is_finite(const T& x) {
 template <class T> std::string to_decimal(const T& x) {
   using boost::multiprecision::isnan;
   using std::isnan;
-  if (isnan(x)) return "nan";
-  if (!is_finite(x)) return x > T(0) ? "inf" : "-inf";
+  if (!is_finite(x)) return non_finite_text(isnan(x), x < T(0));
   std::ostringstream os;
   os.imbue(std::locale::classic());
   if constexpr (std::is_floating_point_v<T>) {
@@ -45,26 +46,8 @@ template <class T> std::string to_decimal(const T& x) {
   return os.str();
 }
 
-/// True for [+-]? (D+ [. D*] | . D+) ([eE] [+-]? D+)?: plain decimal, no hex, no nan/inf, no spaces.
-inline bool is_decimal_literal(const std::string& s) {
-  size_t i = 0, n = s.size();
-  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-  size_t digits = 0;
-  while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
-  if (i < n && s[i] == '.') {
-    ++i;
-    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
-    size_t e = 0;
-    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++e;
-    if (e == 0) return false;
-  }
-  return i == n;
-}
+/// The one decimal grammar (rcac/common/decimal.hpp), also as cli::is_decimal_literal.
+using rcac::is_decimal_literal;
 
 /// A decimal string in the working precision; InputError(field, …) unless it is a finite decimal.
 template <class T> T parse_decimal(const std::string& s, const std::string& field) {
@@ -139,12 +122,10 @@ MatX<T> parse_matrix(const nlohmann::json& j, const std::string& field, Eigen::I
 }
 
 /// double → JSON number (shortest round trip); other precisions → decimal string. Non-finite →
-/// the strings "nan", "inf", "-inf" (JSON has no such numbers).
+/// the strings "nan", "inf", "-inf", the JSON output policy of rcac/common/json.hpp.
 template <class T> nlohmann::json number_json(const T& x) {
-  if constexpr (std::is_same_v<T, double>) {
-    if (std::isfinite(x)) return x;
-  }
-  return to_decimal(x);
+  if constexpr (std::is_same_v<T, double>) return rcac::json_number(x);
+  else return to_decimal(x);
 }
 
 template <class D> nlohmann::json vector_json(const Eigen::MatrixBase<D>& v) {
@@ -153,14 +134,9 @@ template <class D> nlohmann::json vector_json(const Eigen::MatrixBase<D>& v) {
   return a;
 }
 
+/// A matrix as a list of rows of number_json (rcac::matrix_json with this precision's numbers).
 template <class D> nlohmann::json matrix_json(const Eigen::MatrixBase<D>& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(number_json(m(r, c)));
-    a.push_back(std::move(row));
-  }
-  return a;
+  return rcac::matrix_json(m, [](const auto& x) { return number_json(x); });
 }
 
 /// The keys a request may have; anything else is InputError(key, "unknown key ...").
