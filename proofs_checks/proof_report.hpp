@@ -2,6 +2,8 @@
 // against, the digits it certifies (−log10(residual / scale)), and whether it met its bound.
 #pragma once
 
+#include "rcac/common/accuracy.hpp"
+
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <cmath>
@@ -30,11 +32,13 @@ class Report {
  public:
   /// residual and scale in any real type; passes when residual ≤ bound.
   template <class T> void check(const std::string& name, const T& residual, const T& scale, const T& bound) {
-    using std::log10;
     const long double r = static_cast<long double>(residual), s = static_cast<long double>(scale);
     const bool ok = residual <= bound;  // NaN fails
-    const long double digits = r > 0 ? -log10(r / s) : static_cast<long double>(std::numeric_limits<T>::digits10);
-    std::printf("%-4s %-72s residual %.3Le  (scale %.2Le)  certifies %5.1Lf digits\n", ok ? "PASS" : "FAIL",
+    // rcac::digits_of_agreement in long double (T may be multiprecision), not capped above: a check
+    // may certify a few digits more than T's digits10; an exact zero certifies digits10.
+    const double digits = r > 0 ? rcac::digits_of_agreement(r, s, std::numeric_limits<double>::infinity())
+                                : std::numeric_limits<T>::digits10;
+    std::printf("%-4s %-72s residual %.3Le  (scale %.2Le)  certifies %5.1f digits\n", ok ? "PASS" : "FAIL",
                 name.c_str(), r, s, digits);
     failures_ += ok ? 0 : 1;
   }

@@ -1,7 +1,8 @@
 // The allowed disagreement between each path and the golden traces, in one place.
 //
 // Metric: per channel, normwise digits d = −log10(max_k |x_k − g_k| / scale) over the trace, with
-// scale the largest |g| of the channel's family (R_B, omega, theta, z, u, …), at least 1e-3;
+// scale the largest |g| of the channel's family (R_B, omega, theta, z, u, …), at least 1e-3
+// (rcac/common/accuracy.hpp: digits_of_agreement, family_scales);
 // a path passes when the smallest d over the compared channels is at least the limit below.
 // Each limit is the measured value (tests/test_golden_comparison prints it; README and
 // golden/README.md record it) rounded down, less one digit. The margin is for platform

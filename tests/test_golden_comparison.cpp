@@ -24,40 +24,29 @@ struct Agreement {
 
 long double value(const std::string& s) { return std::strtold(s.c_str(), nullptr); }
 
-// Differences are measured against the largest value of the channel's family (channel_family),
-// because some channels are zero in exact arithmetic by symmetry (e.g. R_B_12 in the slew about
-// e₂): the golden holds their rounding noise (~1e-45), and relative to it any other path would show
-// no digits at all.
-std::string family(const std::string& name) { return channel_family(name); }
-
 /// Normwise digits per channel, per-window digits, and the first sample below 6 digits.
 Agreement compare_and_report(const std::string& label, const Table& golden, const Table& cand) {
-  Agreement a;
   std::map<std::string, size_t> cand_col;
   for (size_t j = 0; j < cand.columns.size(); ++j) cand_col[cand.columns[j]] = j;
   const size_t rows = std::min(golden.rows.size(), cand.rows.size());
   EXPECT_EQ(golden.rows.size(), cand.rows.size()) << label;
   size_t t_col = 0;
   for (size_t j = 0; j < golden.columns.size(); ++j) if (golden.columns[j] == "t_s") t_col = j;
-  std::map<std::string, long double> family_max;
-  for (size_t j = 0; j < golden.columns.size(); ++j)
-    for (size_t i = 0; i < rows; ++i) {
-      const long double g = std::fabs(value(golden.rows[i][j]));
-      if (!std::isnan(g)) family_max[family(golden.columns[j])] = std::max(family_max[family(golden.columns[j])], g);
-    }
+  // Differences are measured against the largest value of the channel's family (family_scales),
+  // because some channels are zero in exact arithmetic by symmetry (e.g. R_B_12 in the slew about
+  // e₂): the golden holds their rounding noise (~1e-45), and relative to it any other path would show
+  // no digits at all.
+  const std::map<std::string, long double> family_max = family_scales<long double>(golden);
   std::printf("%s: %zu samples\n  %-18s %12s %12s %8s %14s  digits per 10 s window\n", label.c_str(), rows, "channel",
               "max |diff|", "max |family|", "digits", "first < 6 (s)");
+  WorstChannel worst(40);
   for (size_t j = 0; j < golden.columns.size(); ++j) {
     const std::string& name = golden.columns[j];
-    if (name == "k" || name == "t_s" || name.rfind("omega_meas", 0) == 0) continue;
+    if (name == "k" || name == "t_s" || !counts_toward_min_digits(name)) continue;
     EXPECT_TRUE(cand_col.count(name)) << label << ": candidate lacks " << name;
     if (!cand_col.count(name)) continue;
+    const long double max_g = family_max.at(channel_family(name));
     long double max_d = 0;
-    // Floor 1e-3 (in the channel's unit): in gimbal-lock the whole ω family is zero in exact
-    // arithmetic (the bus never moves in 50 digits; docs/ERRATA.md A-13), so the comparison there is
-    // absolute, in units of 1e-3 rad/s.
-    const long double max_g = std::max(family_max[family(name)], static_cast<long double>(kFamilyScaleFloor));
-    if (!(max_g > 0)) continue;  // a family that is identically zero or NaN (thrusters' min_sv)
     std::vector<long double> window_max;
     double first_below = NAN;
     for (size_t i = 0; i < rows; ++i) {
@@ -68,15 +57,15 @@ Agreement compare_and_report(const std::string& label, const Table& golden, cons
       window_max[w] = std::max(window_max[w], d);
       if (std::isnan(first_below) && d > 1e-6L * max_g) first_below = static_cast<double>(value(golden.rows[i][t_col]));
     }
-    const double digits = max_d > 0 ? static_cast<double>(-std::log10(max_d / max_g)) : 40.0;
+    const double digits = digits_of_agreement(max_d, max_g, 40.0);
     std::printf("  %-18s %12.3Le %12.3Le %8.2f %14s ", name.c_str(), max_d, max_g, digits,
                 std::isnan(first_below) ? "never" : std::to_string(first_below).c_str());
-    for (long double wm : window_max) std::printf(" %5.1f", wm > 0 ? static_cast<double>(-std::log10(wm / max_g)) : 40.0);
+    for (long double wm : window_max) std::printf(" %5.1f", digits_of_agreement(wm, max_g, 40.0));
     std::printf("\n");
-    if (digits < a.min_digits) a.min_digits = digits, a.worst_channel = name;
+    worst.add(name, digits);
   }
-  std::printf("  => smallest: %.2f digits (%s)\n", a.min_digits, a.worst_channel.c_str());
-  return a;
+  std::printf("  => smallest: %.2f digits (%s)\n", worst.digits, worst.column.c_str());
+  return {worst.digits, worst.column};
 }
 
 std::vector<fs::path> golden_dirs() {

@@ -65,42 +65,23 @@ Table rows_subset(const Table& t, size_t begin, size_t end) {
   return s;
 }
 
-/// −log10 of the worst relative difference, unclamped below, capped at cap (exact agreement).
-double digits_from_rel(double max_rel, double cap) {
-  if (!(max_rel > 0)) return std::isnan(max_rel) ? 0 : cap;
-  if (!std::isfinite(max_rel)) return 0;
-  return std::max(0.0, std::min(cap, -std::log10(max_rel)));
-}
-
-double column_max_abs(const Table& t, size_t col) {
-  double m = 0;
-  for (const auto& r : t.rows) {
-    const double v = std::fabs(std::strtod(r[col].c_str(), nullptr));
-    if (std::isfinite(v)) m = std::max(m, v);
-  }
-  return m;
-}
-
 /// Per channel digits of candidate (the golden) against reference (the certification run).
 nlohmann::json certify_channels(const Table& ref, const Table& cand, double cap, double& min_digits) {
   const CompareResult r = compare_tables(ref, cand, {}, 0, 0);
   nlohmann::json ch = nlohmann::json::object();
-  min_digits = cap;
-  std::map<std::string, double> family_scale;  // largest |value| per family, at least the floor
-  for (size_t col = 0; col < ref.columns.size(); ++col) {
-    double& f = family_scale[channel_family(ref.columns[col])];
-    f = std::max({f, column_max_abs(ref, col), kFamilyScaleFloor});
-  }
+  const std::map<std::string, double> family_scale = family_scales<double>(ref);
+  WorstChannel worst(cap);
   for (const ChannelDiff& d : r.channels) {
     const size_t col = static_cast<size_t>(std::find(ref.columns.begin(), ref.columns.end(), d.column) - ref.columns.begin());
-    const double scale = column_max_abs(ref, col);
-    const double relative = digits_from_rel(d.max_rel, cap);
-    const double scaled = scale > 0 ? digits_from_rel(d.max_abs / scale, cap) : digits_from_rel(d.max_abs, cap);
-    const double family = digits_from_rel(d.max_abs / family_scale[channel_family(d.column)], cap);
+    const double scale = column_max_abs<double>(ref, col);
+    const double relative = digits_of_agreement(d.max_rel, 1.0, cap);
+    const double scaled = digits_of_agreement(d.max_abs, scale > 0 ? scale : 1.0, cap);
+    const double family = digits_of_agreement(d.max_abs, family_scale.at(channel_family(d.column)), cap);
     ch[d.column] = {{"family_digits", family}, {"relative_digits", relative}, {"scaled_digits", scaled},
                     {"max_abs", number_or_null(d.max_abs)}, {"max_rel", number_or_null(d.max_rel)}};
-    if (d.column.rfind("omega_meas", 0) != 0) min_digits = std::min(min_digits, family);
+    worst.add(d.column, family);
   }
+  min_digits = worst.digits;
   return ch;
 }
 
