@@ -61,8 +61,6 @@ const std::vector<std::string>& manifest_required_keys();
 /// load_scenario(name_or_path) then apply_overrides(sets).
 Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets);
 
-/// A JSON number or null for NaN/inf.
-nlohmann::json number_or_null(double x);
 /// %.*g
 std::string format_g(double x, int digits = 6);
 

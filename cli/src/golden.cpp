@@ -78,7 +78,7 @@ nlohmann::json certify_channels(const Table& ref, const Table& cand, double cap,
     const double scaled = digits_of_agreement(d.max_abs, scale > 0 ? scale : 1.0, cap);
     const double family = digits_of_agreement(d.max_abs, family_scale.at(channel_family(d.column)), cap);
     ch[d.column] = {{"family_digits", family}, {"relative_digits", relative}, {"scaled_digits", scaled},
-                    {"max_abs", number_or_null(d.max_abs)}, {"max_rel", number_or_null(d.max_rel)}};
+                    {"max_abs", json_number(d.max_abs)}, {"max_rel", json_number(d.max_rel)}};
     worst.add(d.column, family);
   }
   min_digits = worst.digits;

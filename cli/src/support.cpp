@@ -140,8 +140,6 @@ void progress_finish() {
 
 // ------------------------------------------------------------------ summaries
 
-nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
-
 std::string format_g(double x, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, x);
@@ -151,19 +149,21 @@ std::string format_g(double x, int digits) {
 nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s) {
   // A diverged run never settles, whatever its last samples were.
   const std::optional<double> settling = o.diverged ? std::nullopt : settling_time_s(o.t_s, o.phi_eig_deg);
-  const double final_error = final_error_deg(o.t_s, o.phi_eig_deg);
   double min_sv = std::numeric_limits<double>::quiet_NaN(), min_sv_t = min_sv;
   for (size_t i = 0; i < o.min_sv.size(); ++i)
     if (std::isfinite(o.min_sv[i]) && !(o.min_sv[i] >= min_sv)) {
       min_sv = o.min_sv[i];
       min_sv_t = o.t_s[i];
     }
+  // null = absent (docs/CLI.md, "JSON output"): no settling, no sample, no B_CMG (thruster plant:
+  // min_sv_B_cmg is nan at every sample). A value that exists is json_number, "nan" if it is one.
+  const nlohmann::json absent = nullptr;
   nlohmann::json j;
   j["scenario"] = s.name;
-  j["settling_time_s"] = settling ? nlohmann::json(*settling) : nlohmann::json(nullptr);
-  j["final_error_deg"] = number_or_null(final_error);
-  j["min_singular_value"] = number_or_null(min_sv);
-  j["min_singular_value_time_s"] = number_or_null(min_sv_t);
+  j["settling_time_s"] = settling ? json_number(*settling) : absent;
+  j["final_error_deg"] = o.t_s.empty() ? absent : json_number(final_error_deg(o.t_s, o.phi_eig_deg));
+  j["min_singular_value"] = std::isnan(min_sv) ? absent : json_number(min_sv);
+  j["min_singular_value_time_s"] = std::isnan(min_sv) ? absent : json_number(min_sv_t);
   j["steps"] = o.trace.rows.size();
   j["t_end_s"] = o.t_s.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.t_s.back());
   j["duration_s"] = s.duration_s;
@@ -190,8 +190,12 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
     line("settling time", format_g(j["settling_time_s"].get<double>(), 10) + " s (phi_eig <= 3 deg at every sample from then on)");
   else
     line("settling time", o.diverged ? "never (the run diverged)" : "never (phi_eig > 3 deg at the last sample)");
+  // A number, or the "nan" / "inf" of a value that is not finite.
+  auto value = [](const nlohmann::json& v, int digits) {
+    return v.is_number() ? format_g(v.get<double>(), digits) : v.get<std::string>();
+  };
   line("final error", j["final_error_deg"].is_null() ? "n/a"
-                                                      : format_g(j["final_error_deg"].get<double>(), 6) +
+                                                      : value(j["final_error_deg"], 6) +
                                                             " deg (mean phi_eig over the last 1 s)");
   if (j["min_singular_value"].is_null())
     line("min sv of B_CMG", "n/a (" + std::string(s.plant == PlantKind::Thrusters ? "thruster plant" : "no sample") + ")");
