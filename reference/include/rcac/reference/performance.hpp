@@ -1,4 +1,4 @@
-// The attitude error of docs/MODEL.md §3, common to both systems: R̃, ω̃, S, s of (A.18–A.22),
+// The attitude error of docs/MODEL.md §3, common to both systems: R̃, ω̃, S, s of (A.18), (A.20–A.22),
 // and the command frame (A.16). Each system forms its own z from them: System A z = [ω̃; S; s]
 // (A.23), System B z = [ω̃; S] (B.39).
 #pragma once
@@ -34,7 +34,7 @@ template <class T> T attitude_error_s(const Mat3<T>& R_tilde, const Vec3<T>& a) 
   return (A - A * R_tilde).trace();
 }
 
-/// (A.18–A.22) from the bus attitude and rate and the command attitude and rate.
+/// (A.18), (A.20–A.22) from the bus attitude and rate and the command attitude and rate.
 template <class T>
 Performance<T> performance(const Mat3<T>& R_B, const Vec3<T>& omega, const Mat3<T>& R_C,
                            const Vec3<T>& omega_C, const Vec3<T>& a) {
