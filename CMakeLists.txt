@@ -28,6 +28,18 @@ file(GLOB RCAC_REFERENCE_SOURCES CONFIGURE_DEPENDS reference/src/*.cpp)
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
 
+# ---- System B field data: data/igrf/igrf14coeffs.txt embedded at build time (so binaries stand
+# alone) with its table parser; the reference headers and the fast field both read it. ----
+set(RCAC_IGRF14_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/igrf/igrf14coeffs.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RCAC_IGRF14_FILE})
+file(READ ${RCAC_IGRF14_FILE} RCAC_IGRF14_TEXT)
+file(MD5 ${RCAC_IGRF14_FILE} RCAC_IGRF14_MD5)
+configure_file(common/src/magnetic/igrf14_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp @ONLY)
+add_library(rcac_igrf_table STATIC common/src/magnetic/igrf_table.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp)
+target_include_directories(rcac_igrf_table PUBLIC common/include)
+target_link_libraries(rcac_reference_headers INTERFACE rcac_igrf_table)
+
 # ---- fast path (double) ----
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fast/CMakeLists.txt)
   add_subdirectory(fast)
