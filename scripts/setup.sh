@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(build-essential cmake libeigen3-dev libboost-dev librapidcheck-dev libgtest-dev libgmock-dev
-          libcli11-dev nlohmann-json3-dev libbenchmark-dev python3)
+          libcli11-dev nlohmann-json3-dev libbenchmark-dev python3
+          libgeographiclib-dev liberfa-dev pkg-config)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
