@@ -6,9 +6,13 @@
 #include "rcac/fast/closed_loop.hpp"
 #include "rcac/fast/plant.hpp"
 #include "rcac/fast/rcac.hpp"
+#include "rcac/fast/systems/magnetic/field.hpp"
+#include "rcac/fast/systems/magnetic/orbit.hpp"
 #include "rcac/reference/closed_loop.hpp"
 #include "rcac/reference/plant.hpp"
 #include "rcac/reference/rcac.hpp"
+#include "rcac/reference/systems/magnetic/earth_rotation.hpp"
+#include "rcac/reference/systems/magnetic/igrf.hpp"
 
 namespace {
 
@@ -154,6 +158,89 @@ void BM_ReferenceCmgRhsLongDouble(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(reference::cmg_rhs<LD>(p, x, u));
 }
 BENCHMARK(BM_ReferenceCmgRhsLongDouble);
+
+// ---- System B: IGRF-14 field at degree 13, orbit, Earth rotation ----
+// Points along the Table 1 orbit (Earth-fixed at the default epoch), cycled so that no two
+// consecutive evaluations share a position.
+struct OrbitPoints {
+  std::vector<Eigen::Vector3d> earth_fixed_m;
+  OrbitPoints() {
+    const fast::magnetic::CircularOrbit o;
+    for (int k = 0; k < 64; ++k) {
+      const double t = 87.7 * k;
+      const double era = fast::magnetic::earth_rotation_angle_rad(2455197.5, t / 86400.0);
+      earth_fixed_m.push_back(fast::magnetic::inertial_to_earth_fixed(era) * o.position_m(t));
+    }
+  }
+};
+
+void BM_FastIgrfEarthFixedDegree13(benchmark::State& st) {
+  const OrbitPoints pts;
+  const fast::magnetic::IgrfField field(2010.0);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(field.earth_fixed_nT(pts.earth_fixed_m[k]));
+    k = (k + 1) & 63;
+  }
+}
+BENCHMARK(BM_FastIgrfEarthFixedDegree13);
+
+void BM_FastIgrfGeodeticDegree13(benchmark::State& st) {
+  const fast::magnetic::IgrfField field(2010.0);
+  int k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(field.xyz_geodetic_nT(0.02 * (k - 32), 0.1 * k, 450.0));
+    k = (k + 1) & 63;
+  }
+}
+BENCHMARK(BM_FastIgrfGeodeticDegree13);
+
+void BM_FastIgrfSetDecimalYear(benchmark::State& st) {
+  fast::magnetic::IgrfField field(2010.0);
+  double y = 2010.0;
+  for (auto _ : st) {
+    field.set_decimal_year(y);
+    y = y < 2011.0 ? y + 1e-4 : 2010.0;
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FastIgrfSetDecimalYear);
+
+// One sample of the inertial field on the orbit: position, ERA, rotation, field, rotation back.
+void BM_FastOrbitFieldInertial(benchmark::State& st) {
+  const fast::magnetic::CircularOrbit o;
+  const fast::magnetic::IgrfField field(2010.0);
+  double t = 0.0;
+  for (auto _ : st) {
+    const Eigen::Matrix3d R =
+        fast::magnetic::inertial_to_earth_fixed(fast::magnetic::earth_rotation_angle_rad(2455197.5, t / 86400.0));
+    benchmark::DoNotOptimize(Eigen::Vector3d(R.transpose() * field.earth_fixed_nT(R * o.position_m(t))));
+    t += 10.0;
+  }
+}
+BENCHMARK(BM_FastOrbitFieldInertial);
+
+void BM_ReferenceIgrfEarthFixedLongDouble(benchmark::State& st) {
+  const OrbitPoints pts;
+  std::vector<Vec3<LD>> p;
+  for (const auto& q : pts.earth_fixed_m) p.push_back(q.cast<LD>());
+  const auto coef = reference::magnetic::igrf14_at(2010.0L);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(reference::magnetic::field_earth_fixed_nT(coef, p[k]));
+    k = (k + 1) & 63;
+  }
+}
+BENCHMARK(BM_ReferenceIgrfEarthFixedLongDouble);
+
+void BM_ReferenceIgrfCoefficientsAtDateLongDouble(benchmark::State& st) {
+  LD y = 2010.0L;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(reference::magnetic::igrf14_at(y));
+    y = y < 2011.0L ? y + 1e-4L : 2010.0L;
+  }
+}
+BENCHMARK(BM_ReferenceIgrfCoefficientsAtDateLongDouble);
 
 }  // namespace
 
