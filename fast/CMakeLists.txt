@@ -2,8 +2,38 @@
 # -O3 only; no -march flags, so the library and its results are the same on every x86-64 (and
 # other) machine it is built for. It reuses the reference templates at double wherever its own
 # code would not be faster (docs/ARCHITECTURE.md), so it links the reference headers.
+
+# System B's field: IGRF-14 summed by GeographicLib's SphericalHarmonic, Earth rotation by ERFA.
+# GeographicLib: upstream installs ship a CMake config; Debian 12's package ships only a find
+# module in a non-default place, so fall back to locating the library and header directly.
+find_package(GeographicLib CONFIG QUIET)
+if(NOT TARGET GeographicLib::GeographicLib)
+  find_library(RCAC_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+  find_path(RCAC_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/SphericalHarmonic.hpp REQUIRED)
+  add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)
+  set_target_properties(GeographicLib::GeographicLib PROPERTIES
+    INTERFACE_LINK_LIBRARIES "${RCAC_GEOGRAPHICLIB_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${RCAC_GEOGRAPHICLIB_INCLUDE_DIR}")
+endif()
+# ERFA: pkg-config module `erfa` (liberfa-dev), else the library and header directly.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(ERFA QUIET IMPORTED_TARGET erfa)
+endif()
+if(TARGET PkgConfig::ERFA)
+  set(RCAC_ERFA_TARGET PkgConfig::ERFA)
+else()
+  find_library(RCAC_ERFA_LIBRARY NAMES erfa REQUIRED)
+  find_path(RCAC_ERFA_INCLUDE_DIR erfa.h REQUIRED)
+  add_library(rcac_erfa INTERFACE IMPORTED)
+  set_target_properties(rcac_erfa PROPERTIES INTERFACE_LINK_LIBRARIES "${RCAC_ERFA_LIBRARY};m"
+                                             INTERFACE_INCLUDE_DIRECTORIES "${RCAC_ERFA_INCLUDE_DIR}")
+  set(RCAC_ERFA_TARGET rcac_erfa)
+endif()
+
 file(GLOB_RECURSE RCAC_FAST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rcac_fast STATIC ${RCAC_FAST_SOURCES})
 target_include_directories(rcac_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen)
+target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen
+                      PRIVATE GeographicLib::GeographicLib ${RCAC_ERFA_TARGET})
 target_compile_options(rcac_fast PRIVATE -O3)
