@@ -9,6 +9,7 @@
 #include "rcac/common/decimal.hpp"
 #include "rcac/common/json.hpp"
 #include "rcac/scenario/scenario.hpp"
+#include "rcac/reference/decimal.hpp"
 #include "rcac/reference/scalar.hpp"
 
 #include <nlohmann/json.hpp>
@@ -54,18 +55,10 @@ template <class T> T parse_decimal(const std::string& s, const std::string& fiel
   if (!is_decimal_literal(s))
     throw InputError(field, "expected a finite decimal number, got \"" + s.substr(0, 60) + "\"");
   T x;
-  if constexpr (std::is_same_v<T, double>) {
-    errno = 0;
-    x = std::strtod(s.c_str(), nullptr);
-  } else if constexpr (std::is_same_v<T, long double>) {
-    errno = 0;
-    x = std::strtold(s.c_str(), nullptr);
-  } else {
-    try {
-      x = T(s);
-    } catch (const std::exception&) {
-      throw InputError(field, "expected a finite decimal number, got \"" + s.substr(0, 60) + "\"");
-    }
+  try {
+    x = reference::from_decimal<T>(s);  // the one text → T conversion of the reference path
+  } catch (const std::exception&) {
+    throw InputError(field, "expected a finite decimal number, got \"" + s.substr(0, 60) + "\"");
   }
   if (!is_finite(x)) throw InputError(field, "is not finite in " + precision_name<T>() + " (overflow): " + s.substr(0, 60));
   return x;

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "rcac/reference/scalar.hpp"
-#include "rcac/reference/systems/magnetic/decimal.hpp"
+#include "rcac/reference/decimal.hpp"
 
 #include <cmath>
 

@@ -15,7 +15,7 @@
 #include "rcac/common/magnetic/igrf_table.hpp"
 #include "rcac/common/errors.hpp"  // rcac::InputError
 #include "rcac/reference/scalar.hpp"
-#include "rcac/reference/systems/magnetic/decimal.hpp"
+#include "rcac/reference/decimal.hpp"
 
 #include <array>
 #include <cmath>
