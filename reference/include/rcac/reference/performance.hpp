@@ -28,7 +28,9 @@ template <class T> Vec3<T> attitude_error_S(const Mat3<T>& R_tilde, const Vec3<T
   return S;
 }
 
-/// (A.22) s = tr(A − A R̃), A = diag(a).
+/// (A.22) s = tr(A − A R̃), A = diag(a), evaluated as printed. (Σ a_i (1 − R̃_ii) is the same number
+/// with one rounding less near R̃ = I, where a_i − a_i R̃_ii cancels; changing the evaluation here
+/// would change every reference trace, so it is left for a decision of its own.)
 template <class T> T attitude_error_s(const Mat3<T>& R_tilde, const Vec3<T>& a) {
   const Mat3<T> A = a.asDiagonal();
   return (A - A * R_tilde).trace();
