@@ -19,7 +19,7 @@ using std::sqrt;
 proofs::ExactUniform<T> uniform(20261213);
 Vec3<T> random_vector(double scale) { return Vec3<T>(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale)); }
 Mat3<T> random_rotation() { return rodrigues(uniform(-3.14, 3.14), random_vector(1)); }
-const Vec3<T> a(T(1), T(2), T(3));  // nominal a (SPEC 4)
+const Vec3<T> a(T(1), T(2), T(3));  // nominal a (docs/MODEL.md §4)
 
 /// exp of v^× (rotation by |v| about v).
 Mat3<T> expmap(const Vec3<T>& v) {

@@ -1,4 +1,4 @@
-// System B physics (SPEC section 8): the IGRF-14 field in the reference path (long double) and the
+// System B physics (docs/MODEL.md §8): the IGRF-14 field in the reference path (long double) and the
 // fast path (GeographicLib, double), the Table 1 orbit and the Earth rotation angle.
 // The 50-digit instantiation is checked in test_magnetic_field_mp50.cpp (compiled separately).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The reference closed loop (SPEC 5–7) in long double: the scenarios settle, the errata options
+// The reference closed loop (docs/MODEL.md §5–§7) in long double: the scenarios settle, the errata options
 // behave as docs/ERRATA.md records.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The IGRF coefficient table (System B field, SPEC section 8) as text: the project's copy
+// The IGRF coefficient table (System B field, docs/MODEL.md §8) as text: the project's copy
 // data/igrf/igrf14coeffs.txt, embedded at build time, and a parser that keeps every number as
 // its decimal text so that each path converts it once, directly into its own scalar type
 // (the 50-digit reference then holds the published decimal values, not their double roundings).

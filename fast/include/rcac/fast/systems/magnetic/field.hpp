@@ -1,4 +1,4 @@
-// IGRF-14 field, orbit time and Earth rotation in the fast path (double), System B (SPEC section 8).
+// IGRF-14 field, orbit time and Earth rotation in the fast path (double), System B (docs/MODEL.md §8).
 //
 // The same model as reference/include/rcac/reference/systems/magnetic/igrf.hpp (see the
 // formulas there), evaluated with GeographicLib: the coefficients are interpolated to one date

@@ -1,4 +1,4 @@
-// Earth rotation for System B (SPEC section 8): the field is evaluated Earth-fixed and rotated to
+// Earth rotation for System B (docs/MODEL.md §8): the field is evaluated Earth-fixed and rotated to
 // inertial by the Earth rotation angle.
 //
 // Frames. "Inertial" is the celestial intermediate frame (z = the Earth's rotation axis, x = the

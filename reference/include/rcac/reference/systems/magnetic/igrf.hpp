@@ -1,4 +1,4 @@
-// IGRF main field in the reference path (System B, SPEC section 8), templated over the scalar T.
+// IGRF main field in the reference path (System B, docs/MODEL.md §8), templated over the scalar T.
 //
 // The field is B = −∇V with the scalar potential (geocentric spherical r, θ = colatitude, λ = east
 // longitude; reference radius a = 6371.2 km)

@@ -1,4 +1,4 @@
-// The circular Keplerian orbit of System B (Cruz & Bernstein, Table 1; SPEC section 8):
+// The circular Keplerian orbit of System B (Cruz & Bernstein, Table 1; docs/MODEL.md §8):
 // inclination 87°, RAAN 0, argument of perigee 0, mean anomaly 0 at t = 0, period 5615 s.
 // The semi-major axis follows from μ_Earth and the period (Kepler's third law); the resulting
 // altitude above the WGS84 equator is ≈ 449.8 km (a ≈ 6827.98 km), the paper's "450 km".
