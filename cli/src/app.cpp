@@ -68,7 +68,7 @@ int run_app(int argc, char** argv) {
       "  run        one closed-loop run of a scenario: summary (settling time, final error, min singular value of "
       "B_CMG), optional trace and manifest\n"
       "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
-      "  eval       evaluate one component (plant, performance, rcac_step) for a JSON request on stdin\n"
+      "  eval       evaluate one component (plant, performance, rcac_step, igrf, orbit) for a JSON request on stdin\n"
       "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
       "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n\n"
       "Examples:\n"
@@ -148,7 +148,7 @@ int run_app(int argc, char** argv) {
 
   // ---- eval ----
   EvalArgs ea;
-  CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step): JSON in, JSON out");
+  CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step, igrf, orbit): JSON in, JSON out");
   const std::string eval_details =
       "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
       "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"gimbal_angle\":[4]}, \"u\":[4]}\n"
@@ -158,6 +158,13 @@ int run_app(int argc, char** argv) {
       "  {\"component\":\"rcac_step\", \"k\":k, \"Theta\":[l_Theta], \"P\":l_Theta x l_Theta, \"phi_prev\":[..], "
       "\"u_prev\":[l_u], \"z\":[7], \"phi\":[..]}\n"
       "     -> Theta_next, P_next, u   (Theta: column-major vec of A-5; options A-1..A-4 from the scenario)\n"
+      "System B's field and orbit (no scenario needed):\n"
+      "  {\"component\":\"igrf\", \"decimal_year\":y (1900..2030), \"geocentric\":{\"colatitude_deg\", \"longitude_deg\", "
+      "\"radius_km\"}}  or  \"geodetic\":{\"latitude_deg\", \"longitude_deg\", \"height_km\"} (WGS84), exactly one\n"
+      "     -> X_nT (north), Y_nT (east), Z_nT (down) in the frame of the input, F_nT, earth_fixed_nT [3], frame (IGRF-14)\n"
+      "  {\"component\":\"orbit\", \"t_s\":t, \"epoch_jd\":JD of t = 0 (optional, UT1 = UTC; default 2455197.5 = 2010-01-01T00:00)}\n"
+      "     -> position_inertial_m, velocity_inertial_m_s, position_earth_fixed_m, velocity_earth_fixed_m_s "
+      "(relative to the Earth: R3(ERA) (v - w_E z x r)), era_rad, earth_rotation_rate_rad_s   (Table 1 circular orbit)\n"
       "Optional in every request: \"scenario\" (built-in name, file, or scenario object; default nominal), \"id\" "
       "(echoed). Matrices are lists of rows. Numbers: JSON numbers or decimal strings (strings keep every digit in "
       "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double and mp50 -> decimal "

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "../run_support.hpp"
+#include "magnetic_field.hpp"
 #include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include <nlohmann/json.hpp>
@@ -121,7 +122,8 @@ template <class T, class PlantEval> nlohmann::json eval(const nlohmann::json& rq
     out["P_next"] = matrix_json(r.P_next);
     out["u"] = vector_json(r.u);
   } else {
-    throw InputError("component", "unknown component \"" + component + "\" (known: plant, performance, rcac_step)");
+    throw InputError("component", "unknown component \"" + component + "\" (known: plant, performance, rcac_step, " +
+                                      magnetic_field::component_names() + ")");
   }
   return out;
 }

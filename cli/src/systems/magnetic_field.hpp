@@ -1,0 +1,182 @@
+// System B's physics behind `rcac eval`: the components `igrf` (the IGRF-14 field at a point) and
+// `orbit` (the Table 1 orbit and the Earth rotation at a time), docs/CLI.md. They need no scenario:
+// cli/src/systems/registry.hpp dispatches to them before the scenario's system.
+//
+// The request is read here once, in T, for both paths; the evaluation is the path's own code: the
+// reference templates (reference/.../systems/magnetic/{igrf,orbit,earth_rotation}.hpp) at T in
+// eval_reference, GeographicLib and ERFA (fast/.../systems/magnetic/) at double in eval_fast
+// (magnetic_field_fast.cpp).
+#pragma once
+
+#include "../run_support.hpp"
+#include "rcac/reference/systems/magnetic/earth_rotation.hpp"
+#include "rcac/reference/systems/magnetic/igrf.hpp"
+#include "rcac/reference/systems/magnetic/orbit.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace rcac::cli::magnetic_field {
+
+namespace refm = rcac::reference::magnetic;
+
+/// The components served here, as listed in the "unknown component" error.
+inline const char* component_names() { return "igrf, orbit"; }
+inline bool is_component(const nlohmann::json& rq) {
+  const auto c = rq.find("component");
+  return c != rq.end() && c->is_string() && (*c == "igrf" || *c == "orbit");
+}
+
+/// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).
+inline void check_object_keys(const nlohmann::json& j, const std::string& name, const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  if (!j.is_object()) throw InputError(name, "expected a JSON object with " + list + ", got " + std::string(j.type_name()));
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
+      throw InputError(name + "." + it.key(), "unknown key (expected " + list + ")");
+}
+
+/// An `igrf` request, in degrees and km as given.
+template <class T> struct IgrfRequest {
+  T decimal_year;
+  bool geodetic = false;
+  T colatitude_deg{}, latitude_deg{}, longitude_deg{}, radius_km{}, height_km{};
+};
+
+template <class T> IgrfRequest<T> parse_igrf(const nlohmann::json& rq) {
+  const std::string c = "igrf";
+  check_request_keys(rq, {"decimal_year", "geocentric", "geodetic"}, c);
+  IgrfRequest<T> r;
+  r.decimal_year = parse_number<T>(require_key(rq, "decimal_year", c), "decimal_year");
+  const bool has_gc = rq.contains("geocentric"), has_gd = rq.contains("geodetic");
+  if (has_gc == has_gd)
+    throw InputError("geocentric", std::string("give exactly one of geocentric and geodetic, got ") +
+                                       (has_gc ? "both" : "neither"));
+  r.geodetic = has_gd;
+  if (has_gc) {
+    const nlohmann::json& p = rq["geocentric"];
+    check_object_keys(p, "geocentric", {"colatitude_deg", "longitude_deg", "radius_km"});
+    r.colatitude_deg = parse_number<T>(require_key(p, "colatitude_deg", c, "geocentric."), "geocentric.colatitude_deg");
+    r.longitude_deg = parse_number<T>(require_key(p, "longitude_deg", c, "geocentric."), "geocentric.longitude_deg");
+    r.radius_km = parse_number<T>(require_key(p, "radius_km", c, "geocentric."), "geocentric.radius_km");
+    if (!(r.colatitude_deg >= T(0) && r.colatitude_deg <= T(180)))
+      throw InputError("geocentric.colatitude_deg", "must be in [0, 180], got " + to_decimal(r.colatitude_deg));
+    if (!(r.radius_km > T(0))) throw InputError("geocentric.radius_km", "must be > 0, got " + to_decimal(r.radius_km));
+  } else {
+    const nlohmann::json& p = rq["geodetic"];
+    check_object_keys(p, "geodetic", {"latitude_deg", "longitude_deg", "height_km"});
+    r.latitude_deg = parse_number<T>(require_key(p, "latitude_deg", c, "geodetic."), "geodetic.latitude_deg");
+    r.longitude_deg = parse_number<T>(require_key(p, "longitude_deg", c, "geodetic."), "geodetic.longitude_deg");
+    r.height_km = parse_number<T>(require_key(p, "height_km", c, "geodetic."), "geodetic.height_km");
+    if (!(r.latitude_deg >= T(-90) && r.latitude_deg <= T(90)))
+      throw InputError("geodetic.latitude_deg", "must be in [-90, 90], got " + to_decimal(r.latitude_deg));
+  }
+  return r;
+}
+
+/// The physics' own field names (radius_km, height_km, …) as the request's (geodetic.height_km, …).
+template <class F> auto with_request_fields(bool geodetic, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (e.field() == "decimal_year") throw;
+    const std::string frame = geodetic ? "geodetic." : "geocentric.";
+    std::string field = e.field();
+    if (field.size() > 4 && field.compare(field.size() - 4, 4, "_rad") == 0) field.replace(field.size() - 4, 4, "_deg");
+    throw InputError(frame + field, e.reason());
+  }
+}
+
+/// The local frame of the point in Earth-fixed axes: north, east, up (geocentric spherical for
+/// geocentric input, i.e. −θ̂, φ̂, r̂; geodetic WGS84 for geodetic input). The Earth-fixed field is
+/// B = X north + Y east − Z up: the same vector as (X, Y, Z), not a second evaluation.
+template <class T> Vec3<T> earth_fixed_from_xyz(const Vec3<T>& xyz, const T& cos_lat, const T& sin_lat, const T& lon_rad) {
+  using std::cos;
+  using std::sin;
+  const T cl = cos(lon_rad), sl = sin(lon_rad);
+  const Vec3<T> north(-sin_lat * cl, -sin_lat * sl, cos_lat), east(-sl, cl, T(0)), up(cos_lat * cl, cos_lat * sl, sin_lat);
+  return xyz(0) * north + xyz(1) * east - xyz(2) * up;
+}
+
+/// The `igrf` response from (X, Y, Z) in the frame of the request.
+template <class T>
+nlohmann::json igrf_response(const Vec3<T>& xyz, const T& cos_lat, const T& sin_lat, const T& lon_rad, bool geodetic) {
+  using std::sqrt;
+  nlohmann::json out;
+  out["X_nT"] = number_json(xyz(0));
+  out["Y_nT"] = number_json(xyz(1));
+  out["Z_nT"] = number_json(xyz(2));
+  out["F_nT"] = number_json(T(sqrt(xyz.squaredNorm())));
+  out["earth_fixed_nT"] = vector_json(earth_fixed_from_xyz<T>(xyz, cos_lat, sin_lat, lon_rad));
+  out["frame"] = geodetic ? "geodetic" : "geocentric";
+  return out;
+}
+
+/// An `orbit` request: t (s) and the epoch of t = 0 (Julian date, UT1 = UTC).
+template <class T> struct OrbitRequest {
+  T t_s;
+  refm::Epoch<T> epoch;
+};
+
+template <class T> OrbitRequest<T> parse_orbit(const nlohmann::json& rq) {
+  check_request_keys(rq, {"t_s", "epoch_jd"}, "orbit");
+  OrbitRequest<T> r{parse_number<T>(require_key(rq, "t_s", "orbit"), "t_s"), refm::default_epoch<T>()};
+  if (rq.contains("epoch_jd")) {
+    const T jd = parse_number<T>(rq["epoch_jd"], "epoch_jd");
+    if (!(jd >= T(0))) throw InputError("epoch_jd", "must be a Julian date >= 0, got " + to_decimal(jd));
+    r.epoch = refm::Epoch<T>{jd, T(0)};  // as the default epoch: the whole date, then t/86400 in the second part
+  }
+  return r;
+}
+
+/// The `orbit` response. Earth-fixed: r_EF = R₃(ERA) r_I and v_EF = R₃(ERA) (v_I − ω_E ẑ × r_I), the
+/// velocity relative to the rotating Earth, with ω_E = dERA/dt = 2π · 1.00273781191135448 / 86400 rad/s.
+template <class T>
+nlohmann::json orbit_response(const Vec3<T>& r_I, const Vec3<T>& v_I, const T& era, const Mat3<T>& R_EF, const T& omega_E) {
+  const Vec3<T> w(T(0), T(0), omega_E);
+  nlohmann::json out;
+  out["position_inertial_m"] = vector_json(r_I);
+  out["velocity_inertial_m_s"] = vector_json(v_I);
+  out["position_earth_fixed_m"] = vector_json(Vec3<T>(R_EF * r_I));
+  out["velocity_earth_fixed_m_s"] = vector_json(Vec3<T>(R_EF * (v_I - w.cross(r_I))));
+  out["era_rad"] = number_json(era);
+  out["earth_rotation_rate_rad_s"] = number_json(omega_E);
+  return out;
+}
+
+/// The reference path: the reference templates at T.
+template <class T> nlohmann::json eval_reference(const nlohmann::json& rq) {
+  using std::cos;
+  using std::sin;
+  const std::string component = rq.at("component").get<std::string>();
+  if (component == "igrf") {
+    const IgrfRequest<T> r = parse_igrf<T>(rq);
+    const refm::GaussCoefficients<T> k = refm::igrf14_at<T>(r.decimal_year);
+    const T lon = deg_to_rad(r.longitude_deg);
+    return with_request_fields(r.geodetic, [&] {
+      if (r.geodetic) {
+        const T lat = deg_to_rad(r.latitude_deg);
+        const Vec3<T> xyz = refm::field_xyz_geodetic_nT(k, lat, lon, r.height_km);
+        return igrf_response<T>(xyz, cos(lat), sin(lat), lon, true);
+      }
+      const T colat = deg_to_rad(r.colatitude_deg);
+      const Vec3<T> xyz = refm::field_xyz_geocentric_nT(k, r.radius_km, colat, lon);
+      return igrf_response<T>(xyz, sin(colat), cos(colat), lon, false);  // latitude = π/2 − colatitude
+    });
+  }
+  // orbit
+  const OrbitRequest<T> r = parse_orbit<T>(rq);
+  const refm::CircularOrbit<T> orbit = refm::table1_orbit<T>();
+  const T era = r.epoch.earth_rotation_angle_rad(r.t_s);
+  return orbit_response<T>(orbit.position_m(r.t_s), orbit.velocity_m_s(r.t_s), era, refm::inertial_to_earth_fixed(era),
+                           refm::earth_rotation_rate_rad_s<T>());
+}
+
+/// The fast path: GeographicLib (field) and ERFA (Earth rotation angle) at double.
+nlohmann::json eval_fast(const nlohmann::json& rq);
+
+}  // namespace rcac::cli::magnetic_field
