@@ -3,6 +3,8 @@
 #include "rcac/scenario/scenario_json.hpp"
 #include "rcac/common/trace.hpp"
 
+#include "input_error_support.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -22,19 +24,7 @@ using json = nlohmann::json;
 using rcac::InputError;
 using rcac::Scenario;
 
-// The InputError thrown by f, or fails the test.
-template <class F> InputError error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
-    return InputError("<other>", e.what());
-  }
-  ADD_FAILURE() << "expected InputError, nothing was thrown";
-  return InputError("<none>", "");
-}
+using rcac::testing::error_of;
 
 std::uint64_t bits(double x) {
   std::uint64_t b;

@@ -6,6 +6,8 @@
 #include "rcac/common/trace.hpp"
 #include "rcac/reference/systems/sgcmg/system.hpp"
 
+#include "input_error_support.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -26,18 +28,7 @@ using json = nlohmann::json;
 using rcac::InputError;
 using rcac::Table;
 
-template <class F> InputError error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected InputError, got another exception: " << e.what();
-    return InputError("<other>", e.what());
-  }
-  ADD_FAILURE() << "expected InputError, nothing was thrown";
-  return InputError("<none>", "");
-}
+using rcac::testing::error_of;
 
 std::filesystem::path temp_dir() {
   auto dir = std::filesystem::temp_directory_path() /
