@@ -230,13 +230,41 @@ ev_bad t_s '{"component":"orbit","t_s":[1]}'
 ev_bad epoch_jd '{"component":"orbit","t_s":0,"epoch_jd":"J2000"}'
 ev_bad epoch_jd '{"component":"orbit","t_s":0,"epoch_jd":-1}'
 ev_bad epoch '{"component":"orbit","t_s":0,"epoch":2455197.5}'
+# dipole_allocation (B.51-B.55): the applied torque is the projection of u onto the plane normal to b.
+for path in "--path fast" "--path reference" "--path reference --precision mp50"; do
+  # shellcheck disable=SC2086
+  expect_status 0 "$RCAC" eval $path <<<'{"component":"dipole_allocation","u":["1e-6","2e-6","-3e-6"],"b":["2e-5","-1e-5","3e-5"]}'
+  python3 - "$OUT" <<'PY' || fail "dipole_allocation ($path)"
+import json, sys
+from fractions import Fraction as F
+r = json.loads(sys.argv[1])
+u = [F("1e-6"), F("2e-6"), F("-3e-6")]; b = [F("2e-5"), F("-1e-5"), F("3e-5")]
+bb = sum(x * x for x in b)
+ub = sum(x * y for x, y in zip(u, b))
+exact_tau = [u[i] - ub / bb * b[i] for i in range(3)]            # projection of u onto b-perp
+exact_d = [(b[1] * u[2] - b[2] * u[1]) / bb, (b[2] * u[0] - b[0] * u[2]) / bb, (b[0] * u[1] - b[1] * u[0]) / bb]
+digits = 45 if r["precision"] == "mp50" else 15
+for got, want in zip(r["torque_Nm"], exact_tau):
+    assert abs(F(str(got)) - want) <= F(10) ** -digits * 4e-6, (got, float(want))
+for got, want in zip(r["d_Am2"], exact_d):
+    assert abs(F(str(got)) - want) <= F(10) ** -digits * 1, (got, float(want))
+B = [[F(str(x)) for x in row] for row in r["B_SC"]]
+assert all(abs(B[i][j] - B[j][i]) <= F(10) ** -digits for i in range(3) for j in range(3))
+assert abs(sum(B[i][i] for i in range(3)) - 2) <= F(10) ** -digits
+PY
+done
+ev_bad b '{"component":"dipole_allocation","u":[1,2,3],"b":[0,0,0]}'
+ev_bad b '{"component":"dipole_allocation","u":[1,2,3]}'
+ev_bad u '{"component":"dipole_allocation","u":[1,2],"b":[1,0,0]}'
+ev_bad 'b[1]' '{"component":"dipole_allocation","u":[1,2,3],"b":[1,"nan",0]}'
+ev_bad extra '{"component":"dipole_allocation","u":[1,2,3],"b":[1,0,0],"extra":1}'
 # The unknown-component error lists every component.
 printf '%s' '{"component":"nope"}' > "$TMP/req.json"
 expect_error 2 component "$RCAC" eval --request "$TMP/req.json"
-case "$ERR" in *"plant, performance, rcac_step, igrf, orbit"*) ;; *) fail "unknown component message: $ERR" ;; esac
+case "$ERR" in *"plant, performance, rcac_step, igrf, orbit, dipole_allocation"*) ;; *) fail "unknown component message: $ERR" ;; esac
 # --help lists the components.
 expect_status 0 "$RCAC" eval --help
-for word in plant performance rcac_step igrf orbit decimal_year geodetic epoch_jd; do
+for word in plant performance rcac_step igrf orbit dipole_allocation decimal_year geodetic epoch_jd; do
   printf '%s' "$OUT" | grep -q -- "$word" || fail "rcac eval --help lacks '$word'"
 done
 echo "eval_magnetic.sh: ok"

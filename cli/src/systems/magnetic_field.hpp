@@ -9,6 +9,7 @@
 #pragma once
 
 #include "../run_support.hpp"
+#include "rcac/reference/systems/magnetic/allocation.hpp"
 #include "rcac/reference/systems/magnetic/earth_rotation.hpp"
 #include "rcac/reference/systems/magnetic/igrf.hpp"
 #include "rcac/reference/systems/magnetic/orbit.hpp"
@@ -24,10 +25,10 @@ namespace rcac::cli::magnetic_field {
 namespace refm = rcac::reference::magnetic;
 
 /// The components served here, as listed in the "unknown component" error.
-inline const char* component_names() { return "igrf, orbit"; }
+inline const char* component_names() { return "igrf, orbit, dipole_allocation"; }
 inline bool is_component(const nlohmann::json& rq) {
   const auto c = rq.find("component");
-  return c != rq.end() && c->is_string() && (*c == "igrf" || *c == "orbit");
+  return c != rq.end() && c->is_string() && (*c == "igrf" || *c == "orbit" || *c == "dipole_allocation");
 }
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).
@@ -148,11 +149,27 @@ nlohmann::json orbit_response(const Vec3<T>& r_I, const Vec3<T>& v_I, const T& e
   return out;
 }
 
+/// `dipole_allocation` (B.51–B.55): u (desired torque, N·m) and b (body-frame field, T) → the
+/// dipole d = b^× u / (bᵀb) (A·m²), B_SC = −b^×b^×/(bᵀb) and the applied torque −b^× d = B_SC u.
+/// The same reference template in both paths (it is a handful of flops).
+template <class T> nlohmann::json eval_dipole_allocation(const nlohmann::json& rq) {
+  check_request_keys(rq, {"u", "b"}, "dipole_allocation");
+  const Vec3<T> u = parse_vector<T>(require_key(rq, "u", "dipole_allocation"), "u", 3);
+  const Vec3<T> b = parse_vector<T>(require_key(rq, "b", "dipole_allocation"), "b", 3);
+  const Vec3<T> d = refm::dipole_for_torque(u, b, "b");
+  nlohmann::json out;
+  out["d_Am2"] = vector_json(d);
+  out["B_SC"] = matrix_json(refm::torque_projector(b, "b"));
+  out["torque_Nm"] = vector_json(refm::magnetic_torque(d, b));
+  return out;
+}
+
 /// The reference path: the reference templates at T.
 template <class T> nlohmann::json eval_reference(const nlohmann::json& rq) {
   using std::cos;
   using std::sin;
   const std::string component = rq.at("component").get<std::string>();
+  if (component == "dipole_allocation") return eval_dipole_allocation<T>(rq);
   if (component == "igrf") {
     const IgrfRequest<T> r = parse_igrf<T>(rq);
     const refm::GaussCoefficients<T> k = refm::igrf14_at<T>(r.decimal_year);

@@ -19,6 +19,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 nlohmann::json eval_fast(const nlohmann::json& rq) {
   namespace f = rcac::fast::magnetic;
   const std::string component = rq.at("component").get<std::string>();
+  if (component == "dipole_allocation") return eval_dipole_allocation<double>(rq);  // the reference at double
   if (component == "igrf") {
     const IgrfRequest<double> r = parse_igrf<double>(rq);
     const f::IgrfField field(r.decimal_year);
