@@ -5,6 +5,7 @@
 #include "numeric_io.hpp"
 #include "rcac/cli/engine.hpp"
 #include "rcac/reference/scalar.hpp"
+#include "rcac/reference/trace_column.hpp"
 
 #include <cstdio>
 #include <limits>
@@ -47,8 +48,8 @@ template <class Sample, class Channels> void add_trace_rows(RunOutcome& o, const
   for (const Sample& s : samples) {
     std::vector<std::string> row;
     row.reserve(o.trace.columns.size());
-    channels(s, [&](const std::string& name, const auto& value) {
-      row.push_back(name == "k" ? std::to_string(s.k) : to_decimal(value));
+    channels(s, [&](const reference::TraceColumn& c, const auto& value) {
+      row.push_back(c.is_step ? std::to_string(s.k) : to_decimal(value));
     });
     o.trace.rows.push_back(std::move(row));
     o.t_s.push_back(static_cast<double>(s.t_s));

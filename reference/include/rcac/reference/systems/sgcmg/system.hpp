@@ -13,6 +13,7 @@
 #include "rcac/reference/sampled_data_loop.hpp"
 #include "rcac/reference/systems/sgcmg/plant.hpp"
 #include "rcac/reference/systems/sgcmg/rcac.hpp"
+#include "rcac/reference/trace_column.hpp"
 
 #include <functional>
 #include <limits>
@@ -69,22 +70,21 @@ Sample<T> measure(int k, const T& t_s, const Mat3<T>& R_B, const Vec3<T>& omega,
   return smp;
 }
 
-/// The trace channels of docs/TRACE_FORMAT.md, in order: emit(name, value) for each column.
+/// The trace channels of docs/TRACE_FORMAT.md, in order: emit(TraceColumn, value) for each column.
 /// The one definition of the trace layout; trace_column_names() reads the names from it.
 template <class T, class Emit> void trace_channels(const Sample<T>& s, Emit&& emit) {
-  emit("k", T(s.k));
-  emit("t_s", s.t_s);
+  emit(TraceColumn{"k", 0, 0, "", true}, T(s.k));
+  emit(TraceColumn{"t_s"}, s.t_s);
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)  // R_B_ij = row i, column j
-      emit("R_B_" + std::to_string(i + 1) + std::to_string(j + 1), s.R_B(i, j));
-  for (int i = 0; i < 3; ++i) emit("omega_" + std::to_string(i + 1) + "_rad_s", s.omega_rad_s(i));
-  for (Eigen::Index i = 0; i < s.gimbal_angle_rad.size(); ++i)
-    emit("gimbal_angle_" + std::to_string(i + 1) + "_rad", s.gimbal_angle_rad(i));
-  for (int i = 0; i < 3; ++i) emit("omega_meas_" + std::to_string(i + 1) + "_rad_s", s.omega_meas_rad_s(i));
-  for (int i = 0; i < 7; ++i) emit("z_" + std::to_string(i + 1), s.z(i));
-  for (Eigen::Index i = 0; i < s.u.size(); ++i) emit("u_" + std::to_string(i + 1), s.u(i));
-  emit("phi_eig_deg", s.phi_eig_deg);
-  emit("min_sv_B_cmg", s.min_singular_value);
+    for (int j = 0; j < 3; ++j) emit(TraceColumn{"R_B_", i + 1, j + 1}, s.R_B(i, j));  // row i, column j
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"omega_", i + 1, 0, "_rad_s"}, s.omega_rad_s(i));
+  for (int i = 0; i < static_cast<int>(s.gimbal_angle_rad.size()); ++i)
+    emit(TraceColumn{"gimbal_angle_", i + 1, 0, "_rad"}, s.gimbal_angle_rad(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"omega_meas_", i + 1, 0, "_rad_s"}, s.omega_meas_rad_s(i));
+  for (int i = 0; i < 7; ++i) emit(TraceColumn{"z_", i + 1}, s.z(i));
+  for (int i = 0; i < static_cast<int>(s.u.size()); ++i) emit(TraceColumn{"u_", i + 1}, s.u(i));
+  emit(TraceColumn{"phi_eig_deg"}, s.phi_eig_deg);
+  emit(TraceColumn{"min_sv_B_cmg"}, s.min_singular_value);
 }
 
 /// The column names for a scenario of System A (gimbal columns only for the CMG variant).
@@ -93,7 +93,7 @@ inline std::vector<std::string> trace_column_names(const rcac::sgcmg::Parameters
   s.gimbal_angle_rad = SmallVec<double>::Zero(p.variant == Variant::Cmg ? static_cast<int>(p.wheels.size()) : 0);
   s.u = SmallVec<double>::Zero(control_dim(p));
   std::vector<std::string> names;
-  trace_channels(s, [&](const std::string& name, double) { names.push_back(name); });
+  trace_channels(s, [&](const TraceColumn& c, double) { names.push_back(c.name()); });
   return names;
 }
 
@@ -157,10 +157,14 @@ template <class T> class LoopSystem {
     return smp;
   }
 
-  void control(int k, Sample& smp) { smp.u = controller_.step(k, VecX<T>(smp.z)); }
+  void control(int k, Sample& smp) {
+    u_held_ = controller_.step(k, VecX<T>(smp.z));
+    smp.u = u_held_;
+  }
 
-  /// f(t, x, u): System A is autonomous; u is the held u_k of the sample.
-  void rhs(const T&, const State& x, const Sample& held, State& xdot) const { xdot = plant_.rhs(x, VecX<T>(held.u)); }
+  /// f(t, x, u): System A is autonomous; u is the held u_k of the sample, kept by control() in the
+  /// plant's vector type (held.u has the same values) so that no right-hand side converts it again.
+  void rhs(const T&, const State& x, const Sample&, State& xdot) const { xdot = plant_.rhs(x, u_held_); }
 
   T omega_norm(const State& x) const {
     using std::sqrt;
@@ -178,6 +182,7 @@ template <class T> class LoopSystem {
   CommandSchedule<T> command_;
   NoiseStream noise_;
   Vec3<T> a_;
+  VecX<T> u_held_;  ///< u_k of the last control(), held over the interval
 };
 
 template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T>& settings = {}) {
