@@ -3,6 +3,7 @@
 
 #include "rcac/scenario/scenario_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -37,9 +38,14 @@ int cmd_scenario_show(const std::string& name, const std::vector<std::string>& s
 }
 
 int cmd_scenario_list() {
-  for (const std::string& n : builtin_scenario_names()) {
+  const std::vector<std::string> names = builtin_scenario_names();
+  size_t width = 0;
+  for (const std::string& n : names) width = std::max(width, n.size());
+  for (const std::string& n : names) {
     const Scenario s = builtin_scenario(n);
-    std::cout << n << std::string(n.size() < 17 ? 17 - n.size() : 1, ' ') << s.description << "\n";
+    const std::string system = system_name(s.system);
+    std::cout << n << std::string(width + 2 - n.size(), ' ') << system << std::string(system.size() < 10 ? 10 - system.size() : 1, ' ')
+              << s.description << "\n";
   }
   return 0;
 }

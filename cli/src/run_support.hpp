@@ -11,6 +11,8 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace rcac::cli {
 
@@ -41,6 +43,45 @@ template <class T> void set_precision(RunOutcome& o, const std::string& path) {
   o.digits10 = std::numeric_limits<T>::digits10;
 }
 
+/// The manifest's integrator block of a reference run (the extrapolation integrator).
+template <class Stats>
+nlohmann::json reference_integrator_json(const std::string& method, const std::string& tolerance_text, int max_rows,
+                                         const Stats& stats) {
+  return {{"method", method},
+          {"tolerance", tolerance_text},
+          {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
+          {"max_rows", max_rows},
+          {"stats",
+           {{"rhs_evaluations", stats.rhs_evaluations},
+            {"accepted_steps", stats.accepted_steps},
+            {"rejected_steps", stats.rejected_steps},
+            {"max_rows_used", stats.max_rows_used}}}};
+}
+
+/// The manifest's integrator block of a fast run (Dormand–Prince).
+template <class Stats>
+nlohmann::json fast_integrator_json(const std::string& method, double rtol, double atol, long max_steps, const Stats& stats) {
+  return {{"method", method},
+          {"rtol", to_decimal(rtol)},
+          {"atol", to_decimal(atol)},
+          {"tolerance", to_decimal(rtol)},
+          {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
+          {"max_steps_per_interval", max_steps},
+          {"stats",
+           {{"rhs_evaluations", stats.rhs_evaluations},
+            {"accepted_steps", stats.accepted_steps},
+            {"rejected_steps", stats.rejected_steps}}}};
+}
+
+/// σ_min(B_CMG) of a sample, for the metric series; NaN for a system without CMGs.
+template <class Sample, class = void> struct HasMinSingularValue : std::false_type {};
+template <class Sample>
+struct HasMinSingularValue<Sample, std::void_t<decltype(std::declval<Sample>().min_singular_value)>> : std::true_type {};
+template <class Sample> double min_singular_value_of(const Sample& s) {
+  if constexpr (HasMinSingularValue<Sample>::value) return static_cast<double>(s.min_singular_value);
+  else return std::numeric_limits<double>::quiet_NaN();
+}
+
 /// Appends one trace row per sample (the system's trace_channels give the columns and values) and
 /// the metric series.
 template <class Sample, class Channels> void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&& channels) {
@@ -54,7 +95,7 @@ template <class Sample, class Channels> void add_trace_rows(RunOutcome& o, const
     o.trace.rows.push_back(std::move(row));
     o.t_s.push_back(static_cast<double>(s.t_s));
     o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
-    o.min_sv.push_back(static_cast<double>(s.min_singular_value));
+    o.min_sv.push_back(min_singular_value_of(s));
   }
 }
 

@@ -198,8 +198,10 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
                                                       : value(j["final_error_deg"], 6) +
                                                             " deg (mean phi_eig over the last 1 s)");
   if (j["min_singular_value"].is_null())
-    line("min sv of B_CMG",
-         "n/a (" + std::string(s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant" : "no sample") + ")");
+    line("min sv of B_CMG", "n/a (" + std::string(!std::holds_alternative<sgcmg::Parameters>(s.system) ? "no CMGs in this system"
+                                                  : s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant"
+                                                                                                   : "no sample") +
+                                ")");
   else
     line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
                                 format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");

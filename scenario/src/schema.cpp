@@ -19,6 +19,18 @@ void check_axis_angle(const AxisAngle& r, const std::string& field) {
   require(r.axis.norm() > 0, field + ".axis", "must be non-zero");
 }
 
+void check_inertia(const Eigen::Matrix3d& J, const std::string& field) {
+  require(J.allFinite(), field, "must be finite");
+  const double scale = J.cwiseAbs().maxCoeff();
+  require(scale > 0, field, "is zero");
+  require((J - J.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale, field, "is not symmetric");
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(J);
+  const Eigen::Vector3d lam = es.eigenvalues();  // ascending
+  require(lam(0) > 0, field, "is not positive definite");
+  require(lam(0) + lam(1) >= lam(2) * (1 - 1e-12), field,
+          "is not a physical inertia (principal moments violate the triangle inequality)");
+}
+
 namespace {
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);

@@ -36,16 +36,8 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   o.divergence_reason = r.divergence_reason;
   o.tolerance = static_cast<double>(r.integrator_tolerance);
   o.tolerance_text = to_decimal(r.integrator_tolerance);
-  o.integrator = {
-      {"method", reference::ExtrapolationIntegrator<T>::method()},
-      {"tolerance", o.tolerance_text},
-      {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
-      {"max_rows", r.integrator_max_rows},
-      {"stats",
-       {{"rhs_evaluations", r.integrator.rhs_evaluations},
-        {"accepted_steps", r.integrator.accepted_steps},
-        {"rejected_steps", r.integrator.rejected_steps},
-        {"max_rows_used", r.integrator.max_rows_used}}}};
+  o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
+                                           r.integrator_max_rows, r.integrator);
   o.Theta_dim = ref::make_rcac_config<T>(sc).Theta_dim();
   const auto& options = sc.sgcmg().options;
   o.rcac_update = "dense/" + to_string(options.covariance_update) + "/" + to_string(options.control_term);

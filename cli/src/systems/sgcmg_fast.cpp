@@ -23,16 +23,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   o.divergence_reason = r.divergence_reason;
   o.tolerance = r.rtol;
   o.tolerance_text = to_decimal(r.rtol);
-  o.integrator = {{"method", r.integrator_method},
-                  {"rtol", to_decimal(r.rtol)},
-                  {"atol", to_decimal(r.atol)},
-                  {"tolerance", to_decimal(r.rtol)},
-                  {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
-                  {"max_steps_per_interval", r.max_steps_per_interval},
-                  {"stats",
-                   {{"rhs_evaluations", r.integrator.rhs_evaluations},
-                    {"accepted_steps", r.integrator.accepted_steps},
-                    {"rejected_steps", r.integrator.rejected_steps}}}};
+  o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
   o.rcac_update = r.rcac_update;
   o.Theta_dim = ref::make_rcac_config<double>(sc).Theta_dim();
   add_Theta_snapshots(o, r.Theta_snapshots);

@@ -147,17 +147,7 @@ Eigen::MatrixXd target_model_H(const Parameters& p) {
 }
 
 void validate(const Scenario&, const Parameters& p) {
-  // Inertia: finite, symmetric, positive definite, principal moments satisfy the triangle inequality.
-  require(finite(Eigen::MatrixXd(p.J_B_kgm2)), "J_B_kgm2", "must be finite");
-  const double scale = p.J_B_kgm2.cwiseAbs().maxCoeff();
-  require(scale > 0, "J_B_kgm2", "is zero");
-  require((p.J_B_kgm2 - p.J_B_kgm2.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale, "J_B_kgm2",
-          "is not symmetric");
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(p.J_B_kgm2);
-  const Eigen::Vector3d lam = es.eigenvalues();  // ascending
-  require(lam(0) > 0, "J_B_kgm2", "is not positive definite");
-  require(lam(0) + lam(1) >= lam(2) * (1 - 1e-12), "J_B_kgm2",
-          "is not a physical inertia (principal moments violate the triangle inequality)");
+  schema::check_inertia(p.J_B_kgm2, "J_B_kgm2");
   schema::check_axis_angle(p.inertia_rotation, "inertia_rotation");
 
   if (p.variant == Variant::Cmg) {

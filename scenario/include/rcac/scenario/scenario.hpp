@@ -44,6 +44,8 @@ struct Scenario {
   /// Shorthands, one per registered system.
   const sgcmg::Parameters& sgcmg() const { return part<sgcmg::Parameters>(); }
   sgcmg::Parameters& sgcmg() { return part<sgcmg::Parameters>(); }
+  const magnetic::Parameters& magnetic() const { return part<magnetic::Parameters>(); }
+  magnetic::Parameters& magnetic() { return part<magnetic::Parameters>(); }
 };
 
 /// Number of sample intervals N = duration / T_s (validated to be whole). Samples are k = 0..N.

@@ -37,6 +37,9 @@ inline void require(bool ok, const std::string& field, const std::string& reason
 }
 /// A rotation input: finite angle, finite non-zero axis.
 void check_axis_angle(const AxisAngle& r, const std::string& field);
+/// A rigid body's inertia (kg·m²): finite, symmetric, positive definite, and its principal moments
+/// satisfy the triangle inequality.
+void check_inertia(const Eigen::Matrix3d& J, const std::string& field);
 
 // ---- typed readers; each names `path` in its error ----
 double number(const json& v, const std::string& path);

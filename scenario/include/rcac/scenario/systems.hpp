@@ -2,6 +2,7 @@
 #pragma once
 
 #include "rcac/common/errors.hpp"
+#include "rcac/scenario/systems/magnetic.hpp"
 #include "rcac/scenario/systems/sgcmg.hpp"
 
 #include <string>
@@ -11,7 +12,7 @@
 namespace rcac {
 
 /// Every system's scenario part. Its index is the system; system_name gives its scenario-file name.
-using SystemParameters = std::variant<sgcmg::Parameters>;
+using SystemParameters = std::variant<sgcmg::Parameters, magnetic::Parameters>;
 
 /// The name of a system in scenario files and manifests (key "system").
 inline std::string system_name(const SystemParameters& p) {

@@ -12,6 +12,7 @@
 // option to change, not a physical choice of the paper.
 #pragma once
 
+#include "rcac/common/calendar.hpp"
 #include "rcac/reference/scalar.hpp"
 #include "rcac/reference/decimal.hpp"
 
@@ -56,25 +57,6 @@ template <class T> Mat3<T> inertial_to_earth_fixed(const T& era_rad) {
   return R;
 }
 
-/// Gregorian calendar year containing Julian day number J (noon-based), Fliegel & Van Flandern
-/// (1968), as ERFA's eraJd2cal; integer arithmetic, valid for J ≥ 0.
-inline long long gregorian_year_of_jdn(long long J) {
-  long long L = J + 68569;
-  const long long N = (4 * L) / 146097;
-  L -= (146097 * N + 3) / 4;
-  const long long I = (4000 * (L + 1)) / 1461001;
-  L -= (1461 * I) / 4 - 31;
-  const long long K = (80 * L) / 2447;
-  L = K / 11;
-  return 100 * (N - 49) + I + L;
-}
-
-/// Julian day number (noon-based) of 1 January of Gregorian year Y (Fliegel & Van Flandern).
-inline long long jdn_of_january_1(long long Y) {
-  // The general formula with M = 1, D = 1, where (M − 14)/12 = −1 in C's truncating division.
-  return (1461 * (Y + 4799)) / 4 + (367 * 11) / 12 - (3 * ((Y + 4899) / 100)) / 4 + 1 - 32075;
-}
-
 /// Decimal year of a (two-part) Julian date: Y + (days since 1 January 0h of Y) / (days in Y),
 /// the calendar reading the IGRF software uses for its time argument. 2010-01-01T00:00 → 2010.0.
 template <class T> T decimal_year(const T& jd_a, const T& jd_b) {
@@ -85,9 +67,9 @@ template <class T> T decimal_year(const T& jd_a, const T& jd_b) {
   frac -= carry;
   // The Julian day number whose civil day (midnight to midnight) contains the instant.
   const long long J = static_cast<long long>(whole_a) + static_cast<long long>(whole_b) + static_cast<long long>(carry);
-  const long long Y = gregorian_year_of_jdn(J);
-  const long long j0 = jdn_of_january_1(Y);
-  const long long length = jdn_of_january_1(Y + 1) - j0;
+  const long long Y = calendar::gregorian_year_of_jdn(J);
+  const long long j0 = calendar::jdn_of_january_1(Y);
+  const long long length = calendar::days_in_year(Y);
   return T(Y) + (T(J - j0) + frac) / T(length);
 }
 

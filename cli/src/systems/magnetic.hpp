@@ -1,0 +1,109 @@
+// System B behind the engines of the CLI: its runs (reference path in any precision T, fast path)
+// and its scenario's `rcac eval` component magnetic_plant (docs/CLI.md). The scenario-free
+// components (igrf, orbit, dipole_allocation) are magnetic_field.hpp's.
+#pragma once
+
+#include "../run_support.hpp"
+#include "magnetic_field.hpp"
+#include "rcac/reference/systems/magnetic/system.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace rcac::cli::magnetic {
+
+namespace ref = rcac::reference::magnetic;
+
+/// The trace layout and metric series of a run of System B, from either path's samples.
+template <class T> void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+  o.trace.columns = ref::trace_column_names(sc.magnetic());
+  add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
+}
+
+/// What the controller line of the summary says: System B has no RCAC until issue 9.
+inline std::string controller_text(const rcac::magnetic::Parameters& p) {
+  return "no RCAC (System B, controller " + rcac::magnetic::to_string(p.controller) + ")";
+}
+
+template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
+  validate(sc);
+  const T tol = requested_tolerance<T>(rq, sc, "use a larger one or a higher precision");
+  ref::RunSettings st;
+  st.max_intervals = rq.max_intervals;
+  st.progress = rq.progress;
+  const ref::ReferenceRun<T> r = ref::simulate<T>(sc, tol, st);
+
+  RunOutcome o;
+  set_precision<T>(o, "reference");
+  add_samples(o, sc, r.result.samples);
+  o.diverged = r.result.diverged;
+  o.divergence_reason = r.result.divergence_reason;
+  o.tolerance = static_cast<double>(r.integrator_tolerance);
+  o.tolerance_text = to_decimal(r.integrator_tolerance);
+  o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
+                                           r.integrator_max_rows, r.integrator);
+  o.integrator["environment"] = ref::Environment<T>::method();
+  o.rcac_update = controller_text(sc.magnetic());
+  return o;
+}
+
+/// The magnetic_plant request: time, state and held dipole.
+template <class T> struct PlantRequest {
+  T t_s;
+  Mat3<T> R;
+  Vec3<T> omega;
+  Vec3<T> dipole_Am2;
+};
+
+template <class T> PlantRequest<T> parse_plant_request(const nlohmann::json& rq) {
+  const std::string c = "magnetic_plant";
+  check_request_keys(rq, {"t_s", "state", "dipole_Am2"}, c);
+  PlantRequest<T> pr;
+  pr.t_s = parse_number<T>(require_key(rq, "t_s", c), "t_s");
+  const nlohmann::json& state = require_key(rq, "state", c);
+  magnetic_field::check_object_keys(state, "state", {"R", "omega"});
+  pr.R = parse_matrix<T>(require_key(state, "R", "magnetic_plant state", "state."), "state.R", 3, 3);
+  pr.omega = parse_vector<T>(require_key(state, "omega", "magnetic_plant state", "state."), "state.omega", 3);
+  pr.dipole_Am2 = parse_vector<T>(require_key(rq, "dipole_Am2", c), "dipole_Am2", 3);
+  return pr;
+}
+
+/// The response: ẋ of the loop's own right-hand side (so eval and run agree bit for bit), the
+/// body-frame field and the applied torque, and where the spacecraft is.
+template <class T, class Env> nlohmann::json plant_response(const ref::Plant<T, Env>& plant, const PlantRequest<T>& pr) {
+  VecX<T> x = ref::pack_state<VecX<T>>(pr.R, pr.omega), xdot;
+  plant.rhs(pr.t_s, x, pr.dipole_Am2, xdot);
+  const Vec3<T> b_nT = plant.body_field_nT(pr.t_s, pr.R);
+  const auto o = plant.environment().at(pr.t_s);
+  nlohmann::json out;
+  out["R_dot"] = matrix_json(Mat3<T>(ref::state_R(xdot)));
+  out["omega_dot"] = vector_json(Vec3<T>(ref::state_omega(xdot)));
+  out["b_nT"] = vector_json(b_nT);
+  out["torque_Nm"] = vector_json(ref::magnetic_torque<T>(pr.dipole_Am2, Vec3<T>(b_nT * ref::tesla_per_nT<T>())));
+  out["B_inertial_nT"] = vector_json(o.B_I_nT);
+  out["position_inertial_m"] = vector_json(o.r_I_m);
+  out["era_rad"] = number_json(o.era_rad);
+  out["J"] = matrix_json(plant.J());
+  return out;
+}
+
+/// `rcac eval` for a scenario of System B; make_environment() gives the path's environment.
+template <class T, class MakeEnv> nlohmann::json eval(const nlohmann::json& rq, const Scenario& sc, MakeEnv&& make_environment) {
+  const std::string component = rq.at("component").get<std::string>();
+  if (component == "magnetic_plant") {
+    const PlantRequest<T> pr = parse_plant_request<T>(rq);
+    const ref::Plant<T, decltype(make_environment())> plant(exact_cast<T>(sc.magnetic().J_kgm2), make_environment());
+    return plant_response<T>(plant, pr);
+  }
+  throw InputError("component", "unknown component \"" + component + "\" for a scenario of System B (known: magnetic_plant, " +
+                                    magnetic_field::component_names() + ")");
+}
+
+template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const Scenario& sc) {
+  validate(sc);
+  return eval<T>(rq, sc, [&] { return ref::Environment<T>(sc.magnetic()); });
+}
+
+RunOutcome run_fast(const Scenario& sc, const RunRequest& rq);
+nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc);
+
+}  // namespace rcac::cli::magnetic

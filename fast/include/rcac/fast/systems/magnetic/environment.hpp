@@ -1,0 +1,31 @@
+// What System B's spacecraft sees along its orbit, fast path: the same quantities as the reference
+// environment (reference/.../systems/magnetic/environment.hpp), from independent code: the field
+// summed by GeographicLib (field.hpp), the Earth rotation angle from ERFA's eraEra00, the orbit in
+// double (orbit.hpp).
+#pragma once
+
+#include "rcac/fast/systems/magnetic/field.hpp"
+#include "rcac/fast/systems/magnetic/orbit.hpp"
+#include "rcac/reference/systems/magnetic/environment.hpp"
+#include "rcac/scenario/systems/magnetic.hpp"
+
+namespace rcac::fast::magnetic {
+
+class Environment {
+ public:
+  explicit Environment(const rcac::magnetic::Parameters& p);
+
+  reference::magnetic::OrbitPoint<double> at(double t_s) const;
+  Eigen::Vector3d field_inertial_nT(double t_s) const;
+
+  const CircularOrbit& orbit() const { return orbit_; }
+  static const char* method() { return "fast: GeographicLib SphericalHarmonic (IGRF-14), ERFA eraEra00, circular orbit"; }
+
+ private:
+  double era_rad(double t_s) const;
+  CircularOrbit orbit_;
+  double jd_a_ = 0, jd_b_ = 0;  ///< epoch of t = 0, two-part Julian date (UTC = UT1)
+  IgrfField field_;
+};
+
+}  // namespace rcac::fast::magnetic

@@ -1,0 +1,41 @@
+// System B's controllers until issue 9 brings RCAC, and the coils' saturation (docs/MODEL.md §8).
+//
+// A controller gives the desired torque u (N·m); the allocation (B.53) turns it into the coil
+// dipole d with the measured field; the saturation then keeps each coil within its limit.
+#pragma once
+
+#include "rcac/reference/performance.hpp"
+#include "rcac/reference/systems/magnetic/allocation.hpp"
+#include "rcac/scenario/systems/magnetic.hpp"
+
+#include <optional>
+
+namespace rcac::reference::magnetic {
+
+/// The desired torque of the scenario's controller from the attitude error of the sample:
+/// none: u = 0; pd: u = −k_S S − k_ω ω̃ (a test controller; it is not the paper's).
+template <class T> Vec3<T> desired_torque_Nm(const rcac::magnetic::Parameters& p, const Performance<T>& e) {
+  switch (p.controller) {
+    case rcac::magnetic::Controller::None: return Vec3<T>::Zero();
+    case rcac::magnetic::Controller::Pd: return Vec3<T>(-T(p.pd_k_S_Nm) * e.S - T(p.pd_k_omega_Nms) * e.omega_tilde);
+  }
+  return Vec3<T>::Zero();
+}
+
+/// Keeps every coil within ±limit (A·m²): per coil (clamp each), or by scaling the whole vector
+/// so that its largest coil is at the limit (the torque keeps its direction). No limit: d itself.
+template <class T>
+Vec3<T> saturate_dipole(const Vec3<T>& d, const std::optional<double>& limit_Am2, rcac::magnetic::DipoleClip clip) {
+  using std::abs;
+  if (!limit_Am2) return d;
+  const T m = T(*limit_Am2);
+  if (clip == rcac::magnetic::DipoleClip::PerCoil) {
+    Vec3<T> out;
+    for (int i = 0; i < 3; ++i) out(i) = d(i) > m ? m : d(i) < -m ? T(-m) : d(i);
+    return out;
+  }
+  const T largest = d.cwiseAbs().maxCoeff();
+  return largest > m ? Vec3<T>(d * (m / largest)) : d;
+}
+
+}  // namespace rcac::reference::magnetic

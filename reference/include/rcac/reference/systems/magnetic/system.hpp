@@ -1,0 +1,207 @@
+// System B as one unit (docs/ARCHITECTURE.md): its sample record, measurement, actuation, trace
+// channels and the System interface of the sampled-data loop (reference/sampled_data_loop.hpp).
+//
+// Everything here is generic in the scalar type T, the environment (the reference one of
+// environment.hpp, or the fast path's on GeographicLib and ERFA) and the state vector type, so
+// that both paths run this one definition; each supplies only its environment and its integrator.
+#pragma once
+
+#include "rcac/common/noise.hpp"
+#include "rcac/reference/integrators/extrapolation.hpp"
+#include "rcac/reference/performance.hpp"
+#include "rcac/reference/sampled_data_loop.hpp"
+#include "rcac/reference/systems/magnetic/actuation.hpp"
+#include "rcac/reference/systems/magnetic/environment.hpp"
+#include "rcac/reference/systems/magnetic/plant.hpp"
+#include "rcac/reference/trace_column.hpp"
+#include "rcac/scenario/scenario.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rcac::reference::magnetic {
+
+template <class T> using Vec6 = Eigen::Matrix<T, 6, 1>;
+
+/// One sample of a run of System B, in the working precision.
+template <class T> struct Sample {
+  int k = 0;
+  T t_s;
+  Mat3<T> R;                 ///< body-to-inertial attitude
+  Vec3<T> omega_rad_s;       ///< body rate
+  Vec3<T> r_I_m;             ///< orbit position, inertial
+  T era_rad;                 ///< Earth rotation angle
+  Vec3<T> b_nT;              ///< true body-frame field Rᵀ B_I
+  Vec3<T> b_meas_nT;         ///< b + noise: what the allocation used
+  Vec6<T> z;                 ///< (B.39) z = [ω̃; S]
+  Vec3<T> u;                 ///< u_k: the controller's desired torque, N·m (the loop's name for the control)
+  Vec3<T> dipole_Am2;        ///< d = b_meas^× u / (b_measᵀ b_meas) (B.53), then saturated; held over the interval
+  Vec3<T> torque_Nm;         ///< applied torque at the sample, d × b (true field)
+  T phi_eig_deg;             ///< (A.36 form) eigenangle of R_dᵀ R, true state
+  T omega_tilde_norm_rad_s;  ///< |ω̃|, true state
+};
+
+/// The trace channels of docs/TRACE_FORMAT.md (System B), in order: emit(TraceColumn, value).
+template <class T, class Emit> void trace_channels(const Sample<T>& s, Emit&& emit) {
+  emit(TraceColumn{"k", 0, 0, "", true}, T(s.k));
+  emit(TraceColumn{"t_s"}, s.t_s);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) emit(TraceColumn{"R_", i + 1, j + 1}, s.R(i, j));  // row i, column j
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"omega_", i + 1, 0, "_rad_s"}, s.omega_rad_s(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"r_I_", i + 1, 0, "_m"}, s.r_I_m(i));
+  emit(TraceColumn{"era_rad"}, s.era_rad);
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"b_", i + 1, 0, "_nT"}, s.b_nT(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"b_meas_", i + 1, 0, "_nT"}, s.b_meas_nT(i));
+  for (int i = 0; i < 6; ++i) emit(TraceColumn{"z_", i + 1}, s.z(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"u_", i + 1, 0, "_Nm"}, s.u(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"d_", i + 1, 0, "_Am2"}, s.dipole_Am2(i));
+  for (int i = 0; i < 3; ++i) emit(TraceColumn{"torque_", i + 1, 0, "_Nm"}, s.torque_Nm(i));
+  emit(TraceColumn{"phi_eig_deg"}, s.phi_eig_deg);
+  emit(TraceColumn{"omega_tilde_norm_rad_s"}, s.omega_tilde_norm_rad_s);
+}
+
+inline std::vector<std::string> trace_column_names(const rcac::magnetic::Parameters&) {
+  std::vector<std::string> names;
+  trace_channels(Sample<double>{}, [&](const TraceColumn& c, double) { names.push_back(c.name()); });
+  return names;
+}
+
+/// System B for the sampled-data loop: plant (B.1–B.2) in the environment Env, controller and
+/// allocation at the sample, dipole held over the interval.
+template <class T, class Env, class StateVector> class LoopSystem {
+ public:
+  using Scalar = T;
+  using State = StateVector;
+  using Sample = magnetic::Sample<T>;
+
+  LoopSystem(const Scenario& sc, Env environment)
+      : sc_(sc), p_(sc.magnetic()), plant_(exact_cast<T>(p_.J_kgm2), std::move(environment)), command_(sc),
+        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()) {}
+
+  State initial_state() const {
+    return pack_state<State>(
+        rodrigues(deg_to_rad(T(sc_.initial_attitude.angle_deg)), exact_cast<T>(sc_.initial_attitude.axis)),
+        Vec3<T>(exact_cast<T>(sc_.initial_omega_rad_s)));
+  }
+
+  /// The measurement at sample k: the field from the true attitude, plus 3 normals (nT) per sample
+  /// when there is noise; z_k and the metrics from the true state (System B measures ω exactly).
+  Sample sample(int k, const T& t_s, const State& x) {
+    Sample s;
+    s.k = k;
+    s.t_s = t_s;
+    s.R = state_R(x);
+    s.omega_rad_s = state_omega(x);
+    const OrbitPoint<T> o = plant_.environment().at(t_s);
+    s.r_I_m = o.r_I_m;
+    s.era_rad = o.era_rad;
+    s.b_nT = s.R.transpose() * o.B_I_nT;
+    Vec3<T> noise = Vec3<T>::Zero();
+    if (p_.field_noise_std_nT > 0)
+      for (int i = 0; i < 3; ++i) noise(i) = T(p_.field_noise_std_nT * noise_.next_gaussian());
+    s.b_meas_nT = s.b_nT + noise;
+    const CommandAtSample<T> cmd = command_.at(k);
+    error_ = performance(s.R, s.omega_rad_s, cmd.R_C, cmd.omega_C, a_);
+    s.z << error_.omega_tilde, error_.S;
+    s.phi_eig_deg = rad_to_deg(eigenangle_rad(error_.R_tilde));
+    using std::sqrt;
+    s.omega_tilde_norm_rad_s = sqrt(error_.omega_tilde.squaredNorm());
+    return s;
+  }
+
+  /// The controller's torque, its dipole (B.53) from the measured field, the coils' saturation,
+  /// and the torque that dipole applies at the sample.
+  void control(int, Sample& s) {
+    s.u = desired_torque_Nm<T>(p_, error_);
+    const T nT = tesla_per_nT<T>();
+    s.dipole_Am2 = saturate_dipole<T>(dipole_for_torque<T>(s.u, Vec3<T>(s.b_meas_nT * nT), "b_meas_nT"),
+                                      p_.dipole_limit_Am2, p_.dipole_clip);
+    s.torque_Nm = magnetic_torque<T>(s.dipole_Am2, Vec3<T>(s.b_nT * nT));
+    held_dipole_Am2_ = s.dipole_Am2;
+  }
+
+  void rhs(const T& t, const State& x, const Sample&, State& xdot) const { plant_.rhs(t, x, held_dipole_Am2_, xdot); }
+
+  T omega_norm(const State& x) const {
+    using std::sqrt;
+    return sqrt(state_omega(x).squaredNorm());
+  }
+  T omega_bound() const { return T(sc_.omega_divergence_bound_rad_s); }
+  const Plant<T, Env>& plant() const { return plant_; }
+
+ private:
+  const Scenario& sc_;
+  const rcac::magnetic::Parameters& p_;
+  Plant<T, Env> plant_;
+  CommandSchedule<T> command_;
+  NoiseStream noise_;
+  Vec3<T> a_;
+  Performance<T> error_;      ///< of the last sample, for its control step
+  Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval
+};
+
+struct RunSettings {
+  int max_intervals = -1;                  ///< stop early; −1: all
+  std::function<void(int, int)> progress;  ///< (k, N), once per sample
+};
+
+template <class T> struct RunResult {
+  std::vector<Sample<T>> samples;
+  bool diverged = false;
+  std::string divergence_reason;
+};
+
+/// The closed loop of System B with a given environment and integrator (both paths call this).
+template <class T, class StateVector, class Env, class Integrator>
+RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrator, const RunSettings& settings) {
+  validate(sc);
+  LoopSystem<T, Env, StateVector> system(sc, std::move(environment));
+  int N = sample_intervals(sc);
+  if (settings.max_intervals >= 0) N = std::min(N, settings.max_intervals);
+  RunResult<T> result;
+  result.samples.reserve(static_cast<size_t>(N) + 1);
+  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& s) {
+    result.samples.push_back(s);
+    if (settings.progress) settings.progress(s.k, N);
+  });
+  result.diverged = outcome.diverged;
+  result.divergence_reason = outcome.divergence_reason;
+  return result;
+}
+
+/// Default tolerance of the reference integrator: ε^(5/6), as for System A.
+template <class T> T default_tolerance() {
+  using std::pow;
+  return pow(epsilon<T>(), T(5) / T(6));
+}
+
+/// The reference path's run: its own environment and the extrapolation integrator.
+template <class T> struct ReferenceRun {
+  RunResult<T> result;
+  IntegratorStats integrator;
+  T integrator_tolerance;
+  int integrator_max_rows = 0;
+};
+
+template <class T> ReferenceRun<T> simulate(const Scenario& sc, const T& tolerance = T(0), const RunSettings& settings = {}) {
+  validate(sc);
+  const T tol = tolerance > T(0) ? tolerance : sc.integrator_tolerance > 0 ? T(sc.integrator_tolerance) : default_tolerance<T>();
+  ExtrapolationIntegrator<T> integrator(tol);
+  ReferenceRun<T> run;
+  run.result = run_loop<T, VecX<T>>(sc, Environment<T>(sc.magnetic()), integrator, settings);
+  run.integrator = integrator.stats();
+  run.integrator_tolerance = tol;
+  run.integrator_max_rows = integrator.max_rows();
+  return run;
+}
+
+}  // namespace rcac::reference::magnetic
+
+// Compiled once per precision in reference/src/systems/magnetic.
+namespace rcac::reference::magnetic {
+extern template ReferenceRun<double> simulate<double>(const Scenario&, const double&, const RunSettings&);
+extern template ReferenceRun<long double> simulate<long double>(const Scenario&, const long double&, const RunSettings&);
+extern template ReferenceRun<mp50> simulate<mp50>(const Scenario&, const mp50&, const RunSettings&);
+extern template ReferenceRun<mp100> simulate<mp100>(const Scenario&, const mp100&, const RunSettings&);
+}  // namespace rcac::reference::magnetic

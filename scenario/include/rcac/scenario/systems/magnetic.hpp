@@ -1,0 +1,102 @@
+// System B's part of a scenario: a rigid spacecraft on the circular orbit of Table 1, actuated by
+// three magnetic torque coils in the IGRF-14 field (docs/MODEL.md §8; Cruz & Bernstein 2013).
+//
+// The common part of the scenario holds what both systems share: the initial attitude R(0) and
+// rate ω(0), the command (R_d(0) = command_attitude, ω_d = command_rate), a of (B.39), the sample
+// time h, the run length and the divergence bound.
+#pragma once
+
+#include "rcac/scenario/inputs.hpp"
+#include "rcac/scenario/schema.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rcac {
+struct Scenario;
+}
+
+namespace rcac::magnetic {
+
+/// Which controller computes the desired torque u. The paper's RCAC controllers are issue 9's;
+/// until then the loop runs the uncontrolled plant or a test controller.
+enum class Controller {
+  None,  ///< u = 0: the uncontrolled plant (d = 0, τ = 0)
+  Pd,    ///< u = −k_S S − k_ω ω̃ (N·m): a textbook test controller, not the paper's
+};
+
+/// How a dipole beyond the per-coil limit m_max is brought within it.
+enum class DipoleClip {
+  PerCoil,      ///< d_i ← clamp(d_i, −m_max, m_max) per coil: what saturating coil drivers do. Default.
+  ScaleVector,  ///< d ← d · m_max / max_i |d_i|: keeps the torque's direction, shrinks its size.
+};
+
+/// The epoch of t = 0, a UTC date and time ("YYYY-MM-DDTHH:MM:SS[.fff][Z]"), split so that every
+/// precision converts the same decimals: JD(UTC) = julian_day_number − ½ + seconds_of_day / 86400.
+struct Epoch {
+  long long julian_day_number = 0;  ///< JDN of the civil date (noon-based)
+  std::string seconds_of_day;       ///< decimal text, e.g. "43200.25"
+  int year = 0;
+};
+/// Parses the epoch text; InputError(field, …) names what is wrong with it.
+Epoch parse_epoch_utc(const std::string& text, const std::string& field);
+/// The decimal year (Y + days since 1 January 0h / days in Y) at t seconds after the epoch, in double.
+double decimal_year_after(const Epoch& e, double t_s);
+
+struct Parameters {
+  // ---- Plant (B.1–B.2) ----
+  /// Inertia, kg·m². Default: the paper's "arbitrary" inertia (section VI).
+  Eigen::Matrix3d J_kgm2 = (Eigen::Matrix3d() << 5, -0.1, -0.5, -0.1, 2, 1, -0.5, 1, 3.5).finished();
+
+  // ---- Orbit (Table 1): circular, elements referred to the Earth's equator ----
+  double inclination_deg = 87;
+  double raan_deg = 0;
+  double argument_of_perigee_deg = 0;
+  double mean_anomaly_at_epoch_deg = 0;
+  double orbit_period_s = 5615;  ///< the semi-major axis follows from μ_Earth (Kepler's third law)
+
+  // ---- Time and field ----
+  /// Epoch of t = 0 (UTC, taken as UT1; docs/ERRATA.md "System B frames"). The default,
+  /// 2010-01-01T00:00:00, is IGRF-11's main-field epoch (the paper used IGRF-11 and gives no date).
+  std::string epoch_utc = "2010-01-01T00:00:00";
+
+  // ---- Sensing and actuation ----
+  double field_noise_std_nT = 0;           ///< Gaussian noise per axis on the measured body-frame field; 0 = none
+  std::optional<double> dipole_limit_Am2;  ///< per-coil limit m_max (A·m²); null = no saturation
+  DipoleClip dipole_clip = DipoleClip::PerCoil;
+
+  // ---- Controller ----
+  Controller controller = Controller::None;
+  double pd_k_S_Nm = 1e-6;           ///< k_S of the PD test controller, N·m per unit of S
+  double pd_k_omega_Nms = 5e-3;      ///< k_ω of the PD test controller, N·m per rad/s of ω̃
+};
+
+/// The epoch of this part, parsed (the text is checked by validate()).
+Epoch epoch_of(const Parameters& p);
+
+/// Throws InputError naming the first invalid field of this part (the common part is checked by
+/// rcac::validate).
+void validate(const Scenario& s, const Parameters& p);
+
+/// Built-in scenarios of System B (the paper's M2R/M2S scenarios arrive with its controller).
+std::vector<std::string> builtin_names(const Parameters&);
+std::optional<Scenario> builtin(const Parameters&, const std::string& name);
+
+/// The scenario-file schema of this part (scenario/src/systems/magnetic.cpp).
+const std::vector<schema::Field<Parameters>>& fields(const Parameters&);
+
+/// The errata block of a result's manifest: what this run neglects and how it reads the paper.
+nlohmann::json errata_json(const Scenario& s, const Parameters& p, const std::string& integrator_tolerance);
+/// The system's part of a manifest's noise block.
+nlohmann::json noise_json(const Parameters& p);
+
+std::string to_string(Controller);
+std::string to_string(DipoleClip);
+
+/// The name of System B in scenario files and manifests.
+constexpr const char* system_name_of(const Parameters&) { return "magnetic"; }
+
+}  // namespace rcac::magnetic

@@ -1,0 +1,213 @@
+// System B's part of a scenario: schema table, checks, built-in scenarios, epoch.
+#include "rcac/scenario/systems/magnetic.hpp"
+
+#include "rcac/common/calendar.hpp"
+#include "rcac/scenario/scenario.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace rcac::magnetic {
+namespace {
+
+using schema::Field;
+using schema::require;
+using json = nlohmann::json;
+using Path = const std::string&;
+
+bool finite(double x) { return std::isfinite(x); }
+std::string shortest(double x) { return json(x).dump(); }  // nlohmann writes the shortest round-trip form
+
+/// Reads `n` decimal digits at text[pos] (InputError otherwise) and advances pos.
+int digits(const std::string& text, size_t& pos, int n, const std::string& field, const char* what) {
+  int v = 0;
+  for (int i = 0; i < n; ++i, ++pos) {
+    if (pos >= text.size() || !std::isdigit(static_cast<unsigned char>(text[pos])))
+      schema::fail(field, "\"" + text + "\" is not a UTC time YYYY-MM-DDTHH:MM:SS[.fff][Z] (bad " + what + ")");
+    v = 10 * v + (text[pos] - '0');
+  }
+  return v;
+}
+void expect(const std::string& text, size_t& pos, char c, const std::string& field) {
+  if (pos >= text.size() || text[pos] != c)
+    schema::fail(field, "\"" + text + "\" is not a UTC time YYYY-MM-DDTHH:MM:SS[.fff][Z] (expected '" +
+                            std::string(1, c) + "' at position " + std::to_string(pos + 1) + ")");
+  ++pos;
+}
+
+}  // namespace
+
+Epoch parse_epoch_utc(const std::string& text, const std::string& field) {
+  size_t pos = 0;
+  const int Y = digits(text, pos, 4, field, "year");
+  expect(text, pos, '-', field);
+  const int M = digits(text, pos, 2, field, "month");
+  expect(text, pos, '-', field);
+  const int D = digits(text, pos, 2, field, "day");
+  expect(text, pos, 'T', field);
+  const int h = digits(text, pos, 2, field, "hour");
+  expect(text, pos, ':', field);
+  const int m = digits(text, pos, 2, field, "minute");
+  expect(text, pos, ':', field);
+  const int s = digits(text, pos, 2, field, "second");
+  std::string fraction;
+  if (pos < text.size() && text[pos] == '.') {
+    ++pos;
+    while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) fraction += text[pos++];
+    require(!fraction.empty(), field, "\"" + text + "\": a decimal point needs digits after it");
+  }
+  if (pos < text.size() && text[pos] == 'Z') ++pos;
+  require(pos == text.size(), field, "\"" + text + "\" has trailing characters (expected YYYY-MM-DDTHH:MM:SS[.fff][Z])");
+  require(M >= 1 && M <= 12, field, "\"" + text + "\": month must be 01..12");
+  const long long jdn = calendar::jdn_of_date(Y, M, D);
+  // A day that does not exist (e.g. 02-30) maps to another date; refuse it.
+  require(D >= 1 && calendar::jdn_of_date(Y, M, 1) + D - 1 == jdn &&
+              (M == 12 ? calendar::jdn_of_date(Y + 1, 1, 1) : calendar::jdn_of_date(Y, M + 1, 1)) > jdn,
+          field, "\"" + text + "\": no such day in that month");
+  require(h <= 23 && m <= 59 && s <= 59, field,
+          "\"" + text + "\": hour must be 00..23, minute and second 00..59 (leap seconds are not supported)");
+  Epoch e;
+  e.julian_day_number = jdn;
+  e.year = Y;
+  e.seconds_of_day = std::to_string(3600 * h + 60 * m + s) + (fraction.empty() ? "" : "." + fraction);
+  return e;
+}
+
+double decimal_year_after(const Epoch& e, double t_s) {
+  const double days = std::stod(e.seconds_of_day) / 86400.0 + t_s / 86400.0;
+  const double whole = std::floor(days);
+  const long long J = e.julian_day_number + static_cast<long long>(whole);
+  const long long Y = calendar::gregorian_year_of_jdn(J);
+  return static_cast<double>(Y) +
+         (static_cast<double>(J - calendar::jdn_of_january_1(Y)) + (days - whole)) /
+             static_cast<double>(calendar::days_in_year(Y));
+}
+
+Epoch epoch_of(const Parameters& p) { return parse_epoch_utc(p.epoch_utc, "epoch_utc"); }
+
+const std::vector<Field<Parameters>>& fields(const Parameters&) {
+  using P = Parameters;
+  auto number_field = [](const char* key, double P::*member) {
+    return Field<P>{key, [member](const json& v, Path p, P& s) { s.*member = schema::number(v, p); },
+                    [member](const P& s) { return json(s.*member); }};
+  };
+  static const std::vector<Field<P>> f = {
+      {"J_kgm2", [](const json& v, Path p, P& s) { s.J_kgm2 = schema::mat3(v, p); },
+       [](const P& s) { return schema::matrix_json(s.J_kgm2); }},
+      number_field("inclination_deg", &P::inclination_deg),
+      number_field("raan_deg", &P::raan_deg),
+      number_field("argument_of_perigee_deg", &P::argument_of_perigee_deg),
+      number_field("mean_anomaly_at_epoch_deg", &P::mean_anomaly_at_epoch_deg),
+      number_field("orbit_period_s", &P::orbit_period_s),
+      {"epoch_utc", [](const json& v, Path p, P& s) { s.epoch_utc = schema::string_value(v, p); },
+       [](const P& s) { return json(s.epoch_utc); }},
+      number_field("field_noise_std_nT", &P::field_noise_std_nT),
+      {"dipole_limit_Am2",
+       [](const json& v, Path p, P& s) {
+         if (v.is_null()) s.dipole_limit_Am2.reset();
+         else s.dipole_limit_Am2 = schema::number(v, p);
+       },
+       [](const P& s) { return s.dipole_limit_Am2 ? json(*s.dipole_limit_Am2) : json(nullptr); }},
+      {"dipole_clip",
+       [](const json& v, Path p, P& s) { s.dipole_clip = schema::enum_value(v, p, {DipoleClip::PerCoil, DipoleClip::ScaleVector}); },
+       [](const P& s) { return json(to_string(s.dipole_clip)); }},
+      {"controller",
+       [](const json& v, Path p, P& s) { s.controller = schema::enum_value(v, p, {Controller::None, Controller::Pd}); },
+       [](const P& s) { return json(to_string(s.controller)); }},
+      number_field("pd_k_S_Nm", &P::pd_k_S_Nm),
+      number_field("pd_k_omega_Nms", &P::pd_k_omega_Nms),
+  };
+  return f;
+}
+
+void validate(const Scenario& s, const Parameters& p) {
+  schema::check_inertia(p.J_kgm2, "J_kgm2");
+  for (const auto& [value, key] : {std::pair{p.inclination_deg, "inclination_deg"}, {p.raan_deg, "raan_deg"},
+                                   {p.argument_of_perigee_deg, "argument_of_perigee_deg"},
+                                   {p.mean_anomaly_at_epoch_deg, "mean_anomaly_at_epoch_deg"}})
+    require(finite(value), key, "must be finite");
+  require(p.inclination_deg >= 0 && p.inclination_deg <= 180, "inclination_deg", "must be in [0, 180]");
+  // Below ~88 min the orbit would be inside the Earth (a < 6378 km); refuse it rather than
+  // evaluate the field underground.
+  require(finite(p.orbit_period_s) && p.orbit_period_s >= 5060, "orbit_period_s",
+          "must be finite and >= 5060 s (a shorter circular orbit lies below the Earth's surface)");
+  const Epoch e = parse_epoch_utc(p.epoch_utc, "epoch_utc");
+  const double y0 = decimal_year_after(e, 0), y1 = decimal_year_after(e, s.duration_s);
+  char range[96];
+  std::snprintf(range, sizeof range, " (the run spans decimal years %.6f to %.6f)", y0, y1);
+  require(y0 >= 1900 && y1 <= 2030, "epoch_utc",
+          std::string("the run must lie within the IGRF-14 model's 1900.0 to 2030.0") + range);
+  require(finite(p.field_noise_std_nT) && p.field_noise_std_nT >= 0, "field_noise_std_nT", "must be finite and >= 0");
+  if (p.dipole_limit_Am2)
+    require(finite(*p.dipole_limit_Am2) && *p.dipole_limit_Am2 > 0, "dipole_limit_Am2",
+            "must be null (no saturation) or finite and > 0");
+  require(finite(p.pd_k_S_Nm) && p.pd_k_S_Nm >= 0, "pd_k_S_Nm", "must be finite and >= 0");
+  require(finite(p.pd_k_omega_Nms) && p.pd_k_omega_Nms >= 0, "pd_k_omega_Nms", "must be finite and >= 0");
+}
+
+std::vector<std::string> builtin_names(const Parameters&) { return {"orbit-uncontrolled", "orbit-pd"}; }
+
+std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
+  Scenario s;
+  s.name = name;
+  Parameters p;
+  // The paper's motion-to-rest initial condition and target (section VI), arbitrary inertia.
+  s.initial_attitude = {Eigen::Vector3d(-0.03, -0.9, 0.03), 90};
+  s.initial_omega_rad_s = Eigen::Vector3d(0, -0.001, 0);
+  s.command_attitude = {Eigen::Vector3d(1, 1, -1), 96};
+  s.sample_time_s = 10;
+  s.duration_s = 5620;  // 562 intervals of h = 10 s: one orbit of 5615 s, rounded up to a sample
+  if (name == "orbit-uncontrolled") {
+    s.description = "System B uncontrolled: the M2R initial state tumbling freely for one orbit (d = 0).";
+  } else if (name == "orbit-pd") {
+    s.description = "System B, PD test controller (not the paper's) through the dipole allocation, M2R, 3 orbits.";
+    p.controller = Controller::Pd;
+    s.duration_s = 3 * 5620;
+  } else {
+    return std::nullopt;
+  }
+  s.system = p;
+  return s;
+}
+
+json noise_json(const Parameters& p) {
+  return {{"field_noise_std_nT", p.field_noise_std_nT},
+          {"samples", "in the trace: b_meas_i_nT - b_i_nT (3 normals per sample, axes in order)"}};
+}
+
+json errata_json(const Scenario& s, const Parameters& p, const std::string& integrator_tolerance) {
+  return {
+      {"frames", "fixed: inertial = Earth's equator and rotation axis; Earth-fixed = inertial rotated by the "
+                 "Earth rotation angle only (no precession, nutation, polar motion); UT1 = UTC "
+                 "(docs/ERRATA.md, System B frames)"},
+      {"epoch_utc", p.epoch_utc},
+      {"field", "IGRF-14, degree 13, coefficients interpolated at the epoch and held for the run "
+                "(secular variation over the run neglected)"},
+      {"allocation", "d = b_meas^x u / (b_meas^T b_meas) (B.53) at the sample, held; applied torque "
+                     "d x b(t) with the true field along the interval"},
+      {"controller", to_string(p.controller) +
+                         (p.controller == Controller::Pd ? " (test controller u = -k_S S - k_omega omega_tilde, not the paper's)" : "")},
+      {"dipole_saturation", p.dipole_limit_Am2 ? "limit " + shortest(*p.dipole_limit_Am2) + " A m^2 per coil, " +
+                                                     to_string(p.dipole_clip)
+                                               : std::string("none")},
+      {"run", "duration_s = " + shortest(s.duration_s) + ", integrator tolerance " + integrator_tolerance},
+  };
+}
+
+std::string to_string(Controller c) {
+  switch (c) {
+    case Controller::None: return "none";
+    case Controller::Pd: return "pd";
+  }
+  return "?";
+}
+std::string to_string(DipoleClip c) {
+  switch (c) {
+    case DipoleClip::PerCoil: return "per_coil";
+    case DipoleClip::ScaleVector: return "scale_vector";
+  }
+  return "?";
+}
+
+}  // namespace rcac::magnetic
