@@ -16,6 +16,7 @@
 #include "rcac/reference/systems/sgcmg/system.hpp"
 #include "rcac/fast/systems/magnetic/field.hpp"
 #include "rcac/fast/systems/magnetic/orbit.hpp"
+#include "rcac/fast/systems/magnetic/system.hpp"
 #include "rcac/reference/systems/magnetic/earth_rotation.hpp"
 #include "rcac/reference/systems/magnetic/igrf.hpp"
 // (simulate<double> of System A is instantiated in reference/src/systems/sgcmg/closed_loop_double.cpp.)
@@ -224,6 +225,27 @@ void BM_FastOrbitFieldInertial(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_FastOrbitFieldInertial);
+
+// System B's loop, one orbit (562 intervals of 10 s) of the uncontrolled plant, and the PD test
+// controller through the dipole allocation (the field evaluated at every right-hand side).
+void BM_FastMagneticUncontrolledOrbit(benchmark::State& st) {
+  const Scenario sc = builtin_scenario("orbit-uncontrolled");
+  for (auto _ : st) benchmark::DoNotOptimize(fast::magnetic::simulate(sc));
+}
+BENCHMARK(BM_FastMagneticUncontrolledOrbit)->Unit(benchmark::kMillisecond);
+
+void BM_FastMagneticPdOrbit(benchmark::State& st) {
+  Scenario sc = builtin_scenario("orbit-pd");
+  sc.duration_s = 5620;
+  for (auto _ : st) benchmark::DoNotOptimize(fast::magnetic::simulate(sc));
+}
+BENCHMARK(BM_FastMagneticPdOrbit)->Unit(benchmark::kMillisecond);
+
+void BM_ReferenceMagneticUncontrolledOrbitLongDouble(benchmark::State& st) {
+  const Scenario sc = builtin_scenario("orbit-uncontrolled");
+  for (auto _ : st) benchmark::DoNotOptimize(reference::magnetic::simulate<LD>(sc));
+}
+BENCHMARK(BM_ReferenceMagneticUncontrolledOrbitLongDouble)->Unit(benchmark::kMillisecond);
 
 void BM_ReferenceIgrfEarthFixedLongDouble(benchmark::State& st) {
   const OrbitPoints pts;

@@ -51,9 +51,15 @@ TEST(ScenarioJson, EveryBuiltinRoundTripsThroughJsonText) {
     // A few fields directly, so the dump comparison is not the only witness.
     EXPECT_EQ(back.name, s.name);
     EXPECT_EQ(back.system.index(), s.system.index());
-    EXPECT_EQ(back.sgcmg().variant, s.sgcmg().variant);
-    EXPECT_EQ(back.sgcmg().J_B_kgm2, s.sgcmg().J_B_kgm2);
-    EXPECT_EQ(back.sgcmg().wheels.size(), s.sgcmg().wheels.size());
+    if (std::holds_alternative<rcac::sgcmg::Parameters>(s.system)) {
+      EXPECT_EQ(back.sgcmg().variant, s.sgcmg().variant);
+      EXPECT_EQ(back.sgcmg().J_B_kgm2, s.sgcmg().J_B_kgm2);
+      EXPECT_EQ(back.sgcmg().wheels.size(), s.sgcmg().wheels.size());
+    } else {
+      EXPECT_EQ(back.magnetic().J_kgm2, s.magnetic().J_kgm2);
+      EXPECT_EQ(back.magnetic().epoch_utc, s.magnetic().epoch_utc);
+      EXPECT_EQ(back.magnetic().controller, s.magnetic().controller);
+    }
     EXPECT_EQ(back.command_rate.size(), s.command_rate.size());
     EXPECT_EQ(back.command_attitude.angle_deg, s.command_attitude.angle_deg);
     EXPECT_EQ(back.duration_s, s.duration_s);
@@ -216,9 +222,11 @@ TEST(ScenarioJson, TheSystemKeyNamesTheSystemOfTheBase) {
   for (const auto& name : rcac::builtin_scenario_names()) {
     SCOPED_TRACE(name);
     const Scenario s = rcac::builtin_scenario(name);
-    EXPECT_EQ(rcac::system_name(s.system), "sgcmg");
-    EXPECT_EQ(rcac::scenario_to_json(s)["system"], "sgcmg");
+    const std::string expected = name.rfind("orbit-", 0) == 0 ? "magnetic" : "sgcmg";
+    EXPECT_EQ(rcac::system_name(s.system), expected);
+    EXPECT_EQ(rcac::scenario_to_json(s)["system"], expected);
   }
+  EXPECT_EQ(error_of([] { rcac::scenario_from_json_text(R"({"system": "magnetic", "base": "slew"})"); }).field(), "system");
   const Scenario s = rcac::scenario_from_json_text(R"({"system": "sgcmg", "base": "slew", "duration_s": 20})");
   EXPECT_EQ(s.name, "slew");
   EXPECT_EQ(s.duration_s, 20);
@@ -313,7 +321,8 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       {R"({"plant": "thrusters", "wheels": []})", "initial_gimbal_deg", "must be empty"},
       {R"({"base": "thrusters", "plant": "cmg"})", "wheels", "exactly 4 wheels"},
       // the system, and keys given under both their new and their old name
-      {R"({"system": "other"})", "system", "the base scenario is of system \"sgcmg\""},
+      {R"({"system": "other"})", "system", "unknown system \"other\" (known: sgcmg, magnetic)"},
+      {R"({"system": "other", "base": "nominal"})", "system", "the base scenario is of system \"sgcmg\""},
       {R"({"system": 5})", "system", "expected a string"},
       {R"({"eta_theta": 0.1, "eta_Theta": 0.2})", "eta_Theta", "given twice"},
       {R"({"options": {"theta_for_control": "updated", "Theta_for_control": "printed"}})", "options.Theta_for_control",
@@ -496,7 +505,9 @@ TEST(ScenarioJson, TheDocumentedExampleReadsAndEveryKeyIsDocumented) {
   EXPECT_EQ(ex.duration_s, 20);
   EXPECT_EQ(ex.sgcmg().options.covariance_update, rcac::CovarianceUpdate::Joseph);
 
-  const json j = rcac::scenario_to_json(rcac::builtin_scenario("slew"));
+  for (const char* builtin : {"slew", "orbit-pd"}) {
+  SCOPED_TRACE(builtin);
+  const json j = rcac::scenario_to_json(rcac::builtin_scenario(builtin));
   for (auto it = j.begin(); it != j.end(); ++it) {
     EXPECT_NE(doc.find("| `" + it.key() + "` |"), std::string::npos) << it.key();
     const json& v = it.value();
@@ -508,6 +519,19 @@ TEST(ScenarioJson, TheDocumentedExampleReadsAndEveryKeyIsDocumented) {
     for (auto k = obj->begin(); k != obj->end(); ++k)
       EXPECT_NE(doc.find("| `" + prefix + k.key() + "` |"), std::string::npos) << prefix + k.key();
   }
+  }
+}
+
+// A file that names its system and no base starts from that system's first built-in scenario, and
+// reads back what the writer wrote (a manifest's scenario has no base).
+TEST(ScenarioJson, AFileOfSystemBWithoutBaseStartsFromItsFirstBuiltin) {
+  json j = rcac::scenario_to_json(rcac::builtin_scenario("orbit-pd"));
+  const Scenario back = rcac::scenario_from_json(j);
+  EXPECT_EQ(rcac::scenario_to_json(back).dump(), j.dump());
+  const Scenario minimal = rcac::scenario_from_json(json{{"system", "magnetic"}, {"duration_s", 100}});
+  EXPECT_EQ(rcac::system_name(minimal.system), "magnetic");
+  EXPECT_EQ(minimal.sample_time_s, 10);
+  EXPECT_EQ(error_of([] { rcac::scenario_from_json(json{{"system", "wheels"}}); }).field(), "system");
 }
 
 // Arbitrary damage to a valid scenario file: the reader either accepts it or throws InputError,

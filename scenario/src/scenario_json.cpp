@@ -99,6 +99,20 @@ json with_current_keys(json j) {
   return j;
 }
 
+// Without "base", a file starts from the first built-in scenario of its "system" (nominal for
+// sgcmg, orbit-uncontrolled for magnetic), or nominal if it names no system.
+std::string default_base(const json& j) {
+  if (!j.contains("system")) return "nominal";
+  const std::string system = schema::string_value(j["system"], "system");
+  std::string base, known;
+  for_each_system([&](const auto& tag) {
+    known += (known.empty() ? "" : ", ") + std::string(system_name_of(tag));
+    if (base.empty() && system == system_name_of(tag)) base = builtin_names(tag).front();
+  });
+  if (base.empty()) fail("system", "unknown system \"" + system + "\" (known: " + known + ")");
+  return base;
+}
+
 Scenario read_scenario(const json& j_given, const Scenario* start) {
   if (!j_given.is_object()) fail("scenario", "expected a JSON object");
   const json j = with_current_keys(j_given);
@@ -106,7 +120,7 @@ Scenario read_scenario(const json& j_given, const Scenario* start) {
   if (start && !j.contains("base")) {
     s = *start;
   } else {
-    const std::string base = j.contains("base") ? schema::string_value(j["base"], "base") : "nominal";
+    const std::string base = j.contains("base") ? schema::string_value(j["base"], "base") : default_base(j);
     try {
       s = builtin_scenario(base);
     } catch (const InputError& e) {

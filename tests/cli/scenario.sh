@@ -5,7 +5,7 @@ source "$2/tests/cli/common.sh"
 
 expect_status 0 "$RCAC" scenario list
 NAMES=$(printf '%s\n' "$OUT" | awk '{print $1}')
-[ "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" = "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock thrusters misalignment " ] \
+[ "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" = "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock thrusters misalignment orbit-uncontrolled orbit-pd " ] \
   || fail "built-in names: $NAMES"
 for n in $NAMES; do
   expect_status 0 "$RCAC" scenario show "$n"
@@ -14,11 +14,18 @@ for n in $NAMES; do
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["name"] == sys.argv[2], j["name"]
-for k in ["plant", "J_B_kgm2", "wheels", "command_attitude", "sample_time_s", "n_c", "eta_Theta", "k_w", "a",
-          "duration_s", "options", "noise_seed", "omega_noise_std_rad_s", "integrator_tolerance"]:
+for k in ["command_attitude", "sample_time_s", "a", "duration_s", "noise_seed", "integrator_tolerance", "system"]:
     assert k in j, k
-for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign"]:
-    assert k in j["options"], k
+if j["system"] == "sgcmg":
+    for k in ["plant", "J_B_kgm2", "wheels", "n_c", "eta_Theta", "k_w", "options", "omega_noise_std_rad_s"]:
+        assert k in j, k
+    for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign"]:
+        assert k in j["options"], k
+else:
+    assert j["system"] == "magnetic", j["system"]
+    for k in ["J_kgm2", "inclination_deg", "orbit_period_s", "epoch_utc", "field_noise_std_nT", "dipole_limit_Am2",
+              "dipole_clip", "controller"]:
+        assert k in j, k
 ' "$TMP/$n.json" "$n" || fail "scenario show $n"
   # The printed file reads back to the same scenario.
   expect_status 0 "$RCAC" scenario show "$TMP/$n.json"

@@ -40,11 +40,20 @@ struct FastUnits {
   }
 };
 
+/// A component of one system asked of a scenario of another: say which scenario it needs.
+inline void check_component_system(const nlohmann::json& rq, const Scenario& sc) {
+  const auto c = rq.find("component");
+  if (c != rq.end() && c->is_string() && *c == "magnetic_plant" && !std::holds_alternative<rcac::magnetic::Parameters>(sc.system))
+    throw InputError("scenario", "component magnetic_plant needs a scenario of system \"magnetic\" (e.g. \"scenario\": "
+                                 "\"orbit-uncontrolled\"), got \"" + sc.name + "\" of system \"" + system_name(sc.system) + "\"");
+}
+
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
   return std::visit([&](const auto& part) { return Units<T>{}.run_reference(sc, rq, part); }, sc.system);
 }
 template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const Scenario& sc) {
   if (magnetic_field::is_component(rq)) return magnetic_field::eval_reference<T>(rq);
+  check_component_system(rq, sc);
   return std::visit([&](const auto& part) { return Units<T>{}.eval_reference(rq, sc, part); }, sc.system);
 }
 inline RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
@@ -52,6 +61,7 @@ inline RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
 }
 inline nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
   if (magnetic_field::is_component(rq)) return magnetic_field::eval_fast(rq);
+  check_component_system(rq, sc);
   return std::visit([&](const auto& part) { return FastUnits{}.eval(rq, sc, part); }, sc.system);
 }
 

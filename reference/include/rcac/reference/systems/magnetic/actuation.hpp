@@ -29,13 +29,17 @@ Vec3<T> saturate_dipole(const Vec3<T>& d, const std::optional<double>& limit_Am2
   using std::abs;
   if (!limit_Am2) return d;
   const T m = T(*limit_Am2);
-  if (clip == rcac::magnetic::DipoleClip::PerCoil) {
+  const auto clamp = [&](const Vec3<T>& v) {
     Vec3<T> out;
-    for (int i = 0; i < 3; ++i) out(i) = d(i) > m ? m : d(i) < -m ? T(-m) : d(i);
+    for (int i = 0; i < 3; ++i) out(i) = v(i) > m ? m : v(i) < -m ? T(-m) : v(i);
     return out;
-  }
+  };
+  if (clip == rcac::magnetic::DipoleClip::PerCoil) return clamp(d);
   const T largest = d.cwiseAbs().maxCoeff();
-  return largest > m ? Vec3<T>(d * (m / largest)) : d;
+  if (!(largest > m)) return d;
+  // d · (m / largest) can round one ulp above m in its largest coil; clamp that ulp away so the
+  // limit holds exactly (the direction changes by at most an ulp).
+  return clamp(Vec3<T>(d * (m / largest)));
 }
 
 }  // namespace rcac::reference::magnetic

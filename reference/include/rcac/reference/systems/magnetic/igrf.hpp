@@ -320,6 +320,31 @@ Vec3<T> field_earth_fixed_nT(const GaussCoefficients<T>& k, const Vec3<T>& posit
                  B_r * ct - B_theta * st);
 }
 
+/// The scalar potential V(r, θ, λ) of the header's formula, in nT·km, at an Earth-fixed position (m).
+/// Not used by the simulation: the proof check differentiates it numerically and compares −∇V with
+/// field_earth_fixed_nT, so it is written from the formula for V alone (it uses P_n^m, none of the
+/// derivative recursions).
+template <class T> T potential_nT_km(const GaussCoefficients<T>& k, const Vec3<T>& position_earth_fixed_m) {
+  using std::atan2;
+  using std::cos;
+  using std::pow;
+  using std::sin;
+  using std::sqrt;
+  const T x = position_earth_fixed_m(0), y = position_earth_fixed_m(1), z = position_earth_fixed_m(2);
+  const T p = sqrt(x * x + y * y);
+  const T r_km = sqrt(p * p + z * z) / T(1000);
+  const SchmidtLegendre<T> L = schmidt_legendre(T(z / (r_km * T(1000))), T(p / (r_km * T(1000))));
+  const T lon = atan2(y, x);
+  const T a = igrf_reference_radius_km<T>();
+  T V(0);
+  for (int n = 1; n <= kIgrfDegree; ++n) {
+    T sum(0);
+    for (int m = 0; m <= n; ++m) sum += (k.g[n][m] * cos(T(m) * lon) + k.h[n][m] * sin(T(m) * lon)) * L.P[n][m];
+    V += pow(a / r_km, n + 1) * sum;
+  }
+  return a * V;
+}
+
 /// Convenience: IGRF-14 at a decimal year (throws InputError("decimal_year") outside 1900–2030).
 template <class T> GaussCoefficients<T> igrf14_at(const T& decimal_year) {
   return IgrfModel<T>::igrf14().at(decimal_year);

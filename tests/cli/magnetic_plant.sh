@@ -1,0 +1,121 @@
+# System B through the command line: `rcac eval` component magnetic_plant against an independent
+# evaluation of (B.1-B.2) in exact rational arithmetic, the two paths' fields against each other,
+# runs of the built-in System B scenarios with their trace columns and manifest, a golden dataset
+# that verifies, and each bad input named by its field.
+# Usage: bash magnetic_plant.sh RCAC SOURCE_DIR
+set -u
+source "$2/tests/cli/common.sh"
+
+python3 - "$RCAC" <<'PY' || fail "eval magnetic_plant"
+import json, subprocess, sys
+from fractions import Fraction as F
+rcac = sys.argv[1]
+
+def ev(req, *args):
+    p = subprocess.run([rcac, "eval", *args], input=json.dumps(req), capture_output=True, text=True)
+    assert p.returncode == 0, (req, args, p.returncode, p.stderr)
+    return json.loads(p.stdout.splitlines()[0])
+
+# A rotation with exact rational entries (Cayley transform of q = (1, 2, 2)/3 ... as decimals it is
+# inexact, so take the rotation by 90 deg about e3 composed with 90 deg about e1: entries 0, +-1).
+R = [[0, 0, 1], [1, 0, 0], [0, 1, 0]]
+omega = ["0.001", "-0.002", "0.0005"]
+d = ["0.3", "-1.5", "2.25"]
+# The scenario's inertia is given in doubles: its exact values are those doubles (-0.1 is not 1/10).
+J = [[F(x) for x in row] for row in [[5.0, -0.1, -0.5], [-0.1, 2.0, 1.0], [-0.5, 1.0, 3.5]]]
+
+def solve3(A, b):  # Cramer's rule, exact
+    def det(M):
+        return (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0])
+                + M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]))
+    D = det(A)
+    out = []
+    for i in range(3):
+        M = [row[:] for row in A]
+        for r in range(3):
+            M[r][i] = b[r]
+        out.append(det(M) / D)
+    return out
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+results = {}
+for args, digits in [((), 17), (("--precision", "mp50"), 45), (("--path", "fast"), 14)]:
+    for t in ["0", "1234.5"]:
+        r = ev({"component": "magnetic_plant", "scenario": "orbit-uncontrolled", "t_s": t,
+                "state": {"R": R, "omega": omega}, "dipole_Am2": d}, *args)
+        assert r["precision"] in ("long-double", "mp50", "double"), r
+        b = [F(str(x)) for x in r["b_nT"]]
+        BI = [F(str(x)) for x in r["B_inertial_nT"]]
+        # b = R^T B_I, exactly (R is a permutation)
+        for i in range(3):
+            assert abs(b[i] - sum(F(R[k][i]) * BI[k] for k in range(3))) <= F(10) ** -digits * 60000, (i, args)
+        w = [F(x) for x in omega]
+        tau = cross([F(x) for x in d], [x / 10**9 for x in b])
+        for got, want in zip(r["torque_Nm"], tau):
+            assert abs(F(str(got)) - want) <= F(10) ** -digits * 1e-4, (got, float(want), args)
+        Jw = [sum(J[i][k] * w[k] for k in range(3)) for i in range(3)]
+        rhs = [x + y for x, y in zip(cross(Jw, w), tau)]
+        wdot = solve3(J, rhs)
+        for got, want in zip(r["omega_dot"], wdot):
+            assert abs(F(str(got)) - want) <= F(10) ** -digits * 1e-4, (got, float(want), args)
+        Rdot = [[sum(F(R[i][k]) * [[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]][k][j] for k in range(3))
+                 for j in range(3)] for i in range(3)]
+        for i in range(3):
+            for j in range(3):
+                assert abs(F(str(r["R_dot"][i][j])) - Rdot[i][j]) <= F(10) ** -digits, (i, j, args)
+        results[(args, t)] = [float(x) for x in r["b_nT"]]
+# The two field evaluations (own code, GeographicLib) agree to 1e-9 relative; the field changes along the orbit.
+for t in ["0", "1234.5"]:
+    a, f = results[((), t)], results[(("--path", "fast"), t)]
+    n = sum(x * x for x in a) ** 0.5
+    assert 15000 < n < 70000, n
+    assert max(abs(x - y) for x, y in zip(a, f)) <= 1e-9 * n, (a, f)
+assert max(abs(x - y) for x, y in zip(results[((), "0")], results[((), "1234.5")])) > 1000
+PY
+
+# Bad requests, each named.
+P='"scenario":"orbit-uncontrolled","t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]}'
+ev_bad() {  # ev_bad FIELD REQUEST
+  printf '%s' "$2" > "$TMP/req.json"
+  expect_error 2 "$1" "$RCAC" eval --request "$TMP/req.json"
+}
+ev_bad dipole_Am2 "{\"component\":\"magnetic_plant\",$P}"
+ev_bad 'dipole_Am2[2]' "{\"component\":\"magnetic_plant\",$P,\"dipole_Am2\":[1,2,\"nan\"]}"
+ev_bad 'state.omega[1]' '{"component":"magnetic_plant","scenario":"orbit-uncontrolled","t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,"inf",0]},"dipole_Am2":[0,0,0]}'
+ev_bad state.R '{"component":"magnetic_plant","scenario":"orbit-uncontrolled","t_s":0,"state":{"R":[[1,0,0],[0,1,0]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
+ev_bad state.gimbal_angle '{"component":"magnetic_plant","scenario":"orbit-uncontrolled","t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"gimbal_angle":[0]},"dipole_Am2":[0,0,0]}'
+ev_bad t_s '{"component":"magnetic_plant","scenario":"orbit-uncontrolled","state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
+ev_bad extra "{\"component\":\"magnetic_plant\",$P,\"dipole_Am2\":[0,0,0],\"extra\":1}"
+ev_bad scenario '{"component":"magnetic_plant","t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
+ev_bad scenario.J_kgm2 '{"component":"magnetic_plant","scenario":{"base":"orbit-uncontrolled","J_kgm2":[[1,0.5,0],[0,1,0],[0,0,1]]},"t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
+ev_bad component '{"component":"plant","scenario":"orbit-uncontrolled"}'
+
+# Runs: both paths, the System B trace columns, the manifest's system and errata block.
+for path in fast reference; do
+  expect_status 0 "$RCAC" run --scenario orbit-pd --path "$path" --set duration_s=600 --out "$TMP/run_$path" --json
+  head -2 "$TMP/run_$path/trace.csv" | tail -1 | grep -q '^k,t_s,R_11,.*,b_1_nT,.*,d_1_Am2,.*,torque_3_Nm,phi_eig_deg,omega_tilde_norm_rad_s$' ||
+    fail "System B trace header ($path): $(head -2 "$TMP/run_$path/trace.csv" | tail -1)"
+  python3 - "$TMP/run_$path/manifest.json" <<'PY' || fail "System B manifest ($path)"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["system"] == "magnetic", m["system"]
+assert m["scenario"]["epoch_utc"] == "2010-01-01T00:00:00"
+for key in ("frames", "field", "allocation", "controller", "dipole_saturation", "epoch_utc"):
+    assert key in m["errata"], key
+assert "environment" in m["integrator"], m["integrator"]
+assert m["rows"] == 61, m["rows"]
+PY
+done
+# Bad scenario values through --set, named.
+expect_error 2 epoch_utc "$RCAC" run --scenario orbit-uncontrolled --set epoch_utc=2031-01-01T00:00:00
+expect_error 2 epoch_utc "$RCAC" run --scenario orbit-uncontrolled --set epoch_utc=yesterday
+expect_error 2 J_kgm2 "$RCAC" run --scenario orbit-uncontrolled --set 'J_kgm2=[[1,0,0],[0,1,0],[0,0,-1]]'
+expect_error 2 dipole_limit_Am2 "$RCAC" run --scenario orbit-uncontrolled --set dipole_limit_Am2=-1
+expect_error 2 dipole_clip "$RCAC" run --scenario orbit-uncontrolled --set dipole_clip=wrap
+expect_error 2 J_B_kgm2 "$RCAC" run --scenario orbit-uncontrolled --set 'J_B_kgm2=[[1,0,0],[0,1,0],[0,0,1]]'
+# A golden dataset of System B generates and verifies (short run, long double).
+expect_status 0 "$RCAC" golden generate --scenario orbit-pd --set duration_s=200 --precision long-double --out "$TMP/golden"
+expect_status 0 "$RCAC" golden verify --precision double "$TMP/golden"
+echo "magnetic_plant.sh: ok"

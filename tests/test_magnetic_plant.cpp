@@ -1,0 +1,217 @@
+// System B's plant and loop: the plant's properties in long double (tests/magnetic_plant_properties.hpp),
+// the two paths' environments and closed loops against each other, the held dipole, the field
+// noise, the coils' saturation, divergence, and the scenario checks that name the bad field.
+#include "input_error_support.hpp"
+#include "magnetic_plant_properties.hpp"
+#include "rcac/fast/systems/magnetic/system.hpp"
+#include "rcac/scenario/scenario_json.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace rcac::testing::magnetic_plant {
+namespace {
+
+using LD = long double;
+
+RC_GTEST_PROP(MagneticPlantLongDouble, EnergyAndMomentumRatesMatchTheTorque, ()) { energy_and_momentum_rates<LD>(); }
+RC_GTEST_PROP(MagneticPlantLongDouble, MotionDoesNotDependOnTheBodyAxes, ()) { body_axes_invariance<LD>(); }
+RC_GTEST_PROP(MagneticPlantLongDouble, TorqueIsPerpendicularAndTheFieldIsOnlyRotated, ()) { torque_and_field_geometry<LD>(); }
+RC_GTEST_PROP(MagneticPlantLongDouble, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<LD>(); }
+
+// The fast environment (GeographicLib, ERFA, double orbit) and the reference one (own code, long
+// double) at random dates, times and orbits: the two field evaluations along the orbit agree to
+// ≤ 1e-9 relative, the Earth rotation angle to 1e-12 rad, the position to 1e-9 m per 7e6 m.
+RC_GTEST_PROP(MagneticEnvironment, FastAndReferenceAgreeAlongTheOrbit, ()) {
+  rcac::magnetic::Parameters p;
+  p.epoch_utc = random_epoch();
+  p.inclination_deg = grid(0, 180);
+  p.raan_deg = grid(-180, 180);
+  const double t = grid(0, 1e5);
+  const refm::OrbitPoint<LD> r = refm::Environment<LD>(p).at(t);
+  const refm::OrbitPoint<double> f = fast::magnetic::Environment(p).at(t);
+  const Eigen::Vector3d rB = r.B_I_nT.cast<double>(), rr = r.r_I_m.cast<double>();
+  RC_ASSERT((f.B_I_nT - rB).norm() <= 1e-9 * rB.norm());
+  RC_ASSERT(std::abs(std::remainder(f.era_rad - static_cast<double>(r.era_rad), 2 * M_PI)) <= 1e-12);
+  RC_ASSERT((f.r_I_m - rr).norm() <= 1e-9 * rr.norm());
+  RC_ASSERT((fast::magnetic::Environment(p).field_inertial_nT(t) - f.B_I_nT).norm() == 0.0);
+}
+
+/// Largest |difference| of one channel between two runs' samples.
+template <class A, class B, class F> double worst(const std::vector<A>& a, const std::vector<B>& b, F&& channel) {
+  EXPECT_EQ(a.size(), b.size());
+  double w = 0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) w = std::max(w, channel(a[i], b[i]));
+  return w;
+}
+
+// The fast loop against the reference loop in long double: uncontrolled over one orbit, and the
+// PD test controller over its first orbit (dipoles allocated from the field and held). The
+// bounds are about 100 times what the runs show (R: 1.9e-13 and 2.9e-13; ω: 3.7e-18 and 1.6e-16
+// rad/s; dipole: 0 and 3e-14 A·m²).
+TEST(MagneticLoop, FastPathAgreesWithTheLongDoubleReference) {
+  for (const char* name : {"orbit-uncontrolled", "orbit-pd"}) {
+    SCOPED_TRACE(name);
+    Scenario sc = builtin_scenario(name);
+    sc.duration_s = 5620;
+    const auto ref = refm::simulate<LD>(sc).result;
+    const auto fast = fast::magnetic::simulate(sc).result;
+    ASSERT_FALSE(ref.diverged);
+    ASSERT_FALSE(fast.diverged);
+    const double dR = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
+      return (r.R.template cast<double>() - f.R).cwiseAbs().maxCoeff();
+    });
+    const double dw = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
+      return (r.omega_rad_s.template cast<double>() - f.omega_rad_s).cwiseAbs().maxCoeff();
+    });
+    const double dd = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
+      return (r.dipole_Am2.template cast<double>() - f.dipole_Am2).cwiseAbs().maxCoeff();
+    });
+    std::printf("%s: max |dR| %.3g, max |d omega| %.3g rad/s, max |d dipole| %.3g A m^2\n", name, dR, dw, dd);
+    EXPECT_LE(dR, 3e-11);
+    EXPECT_LE(dw, 3e-14);
+    EXPECT_LE(dd, 3e-12);
+  }
+}
+
+// The dipole of sample k is the allocation of u_k with the measured field at the sample, and the
+// plant integrates with it held while the field changes: the loop's right-hand side inside the
+// interval is the plant's with d_k, and its torque differs from the torque at the sample.
+TEST(MagneticLoop, TheDipoleIsHeldOverTheIntervalWhileTheFieldChanges) {
+  const Scenario sc = builtin_scenario("orbit-pd");
+  using System = refm::LoopSystem<LD, refm::Environment<LD>, VecX<LD>>;
+  System system(sc, refm::Environment<LD>(sc.magnetic()));
+  const VecX<LD> x = system.initial_state();
+  refm::Sample<LD> s = system.sample(0, 0, x);
+  system.control(0, s);
+  const Vec3<LD> b_T = s.b_meas_nT * refm::tesla_per_nT<LD>();
+  EXPECT_LE(norm(Vec3<LD>(s.dipole_Am2 - refm::dipole_for_torque(s.u, b_T))), 1e-18L * norm(s.dipole_Am2));
+  EXPECT_GT(norm(s.u), 0.0L);
+  const LD t_mid = 5;
+  VecX<LD> from_loop, from_plant;
+  system.rhs(t_mid, x, s, from_loop);
+  system.plant().rhs(t_mid, x, s.dipole_Am2, from_plant);
+  EXPECT_EQ(from_loop, from_plant);
+  const Vec3<LD> b_mid = system.plant().body_field_nT(t_mid, refm::state_R(x)) * refm::tesla_per_nT<LD>();
+  EXPECT_GT(norm(Vec3<LD>(refm::magnetic_torque(s.dipole_Am2, b_mid) - s.torque_Nm)), 1e-4L * norm(s.torque_Nm));
+}
+
+// Field noise: b_meas − b is N(0, σ²) per axis (sample standard deviation within 8 % of σ over
+// 3 × 563 draws), the same draws in both paths, none when σ = 0; the allocation uses b_meas.
+TEST(MagneticLoop, FieldNoiseIsDrawnIdenticallyInBothPathsAndOnlyWhereAsked) {
+  Scenario sc = builtin_scenario("orbit-pd");
+  sc.duration_s = 5620;
+  sc.magnetic().field_noise_std_nT = 200;
+  const auto ref = refm::simulate<LD>(sc).result;
+  const auto fast = fast::magnetic::simulate(sc).result;
+  double sum2 = 0, worst_path = 0;
+  int n = 0;
+  for (size_t i = 0; i < ref.samples.size(); ++i) {
+    const Vec3<LD> e = ref.samples[i].b_meas_nT - ref.samples[i].b_nT;
+    const Eigen::Vector3d ef = fast.samples[i].b_meas_nT - fast.samples[i].b_nT;
+    worst_path = std::max(worst_path, (e.cast<double>() - ef).cwiseAbs().maxCoeff());
+    sum2 += static_cast<double>(e.squaredNorm());
+    n += 3;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / n), 200.0, 16.0);
+  EXPECT_LE(worst_path, 1e-9);
+  sc.magnetic().field_noise_std_nT = 0;
+  for (const auto& s : fast::magnetic::simulate(sc).result.samples) EXPECT_EQ(s.b_meas_nT, s.b_nT);
+}
+
+TEST(MagneticLoop, SaturatedCoilsStayWithinTheirLimit) {
+  for (auto clip : {rcac::magnetic::DipoleClip::PerCoil, rcac::magnetic::DipoleClip::ScaleVector}) {
+    Scenario sc = builtin_scenario("orbit-pd");
+    sc.duration_s = 5620;
+    sc.magnetic().dipole_limit_Am2 = 0.05;
+    sc.magnetic().dipole_clip = clip;
+    const auto run = fast::magnetic::simulate(sc).result;
+    double largest = 0;
+    for (const auto& s : run.samples) largest = std::max(largest, s.dipole_Am2.cwiseAbs().maxCoeff());
+    EXPECT_LE(largest, 0.05);
+    EXPECT_GE(largest, 0.05 * (1 - 1e-12));  // the limit is reached: the test saturates
+  }
+}
+
+// A run that diverges stops, says why, and keeps the samples it computed.
+TEST(MagneticLoop, ADivergentRunKeepsItsSamplesAndSaysWhy) {
+  Scenario sc = builtin_scenario("orbit-uncontrolled");
+  sc.omega_divergence_bound_rad_s = 0.0015;
+  sc.initial_omega_rad_s = Eigen::Vector3d(0.001, -0.001, 0.0);  // |ω| = 1.4e-3 rad/s, below the bound
+  sc.magnetic().controller = rcac::magnetic::Controller::Pd;
+  sc.magnetic().pd_k_omega_Nms = 0;
+  sc.magnetic().pd_k_S_Nm = 3e-5;  // an undamped stiff spring through the coils drives |ω| past the bound in ~70 s
+  for (bool fast_path : {true, false}) {
+    const refm::RunResult<double> r = fast_path ? fast::magnetic::simulate(sc).result : refm::simulate<double>(sc).result;
+    EXPECT_TRUE(r.diverged);
+    EXPECT_NE(r.divergence_reason.find("omega_divergence_bound_rad_s"), std::string::npos) << r.divergence_reason;
+    EXPECT_GT(r.samples.size(), 3u);
+    EXPECT_LT(r.samples.size(), 563u);
+    // The last sample kept is the last one computed: its rate is within the bound, the next was not.
+    EXPECT_LE(r.samples.back().omega_rad_s.norm(), sc.omega_divergence_bound_rad_s);
+  }
+}
+
+// Bad input: every check names the field and the reason.
+TEST(MagneticScenario, BadInputNamesTheField) {
+  const std::vector<std::pair<std::string, std::function<void(Scenario&)>>> cases = {
+      {"J_kgm2", [](Scenario& s) { s.magnetic().J_kgm2(0, 1) = 0.3; }},
+      {"J_kgm2", [](Scenario& s) { s.magnetic().J_kgm2(2, 2) = std::nan(""); }},
+      {"J_kgm2", [](Scenario& s) { s.magnetic().J_kgm2 = -Eigen::Matrix3d::Identity(); }},
+      {"J_kgm2", [](Scenario& s) { s.magnetic().J_kgm2 = Eigen::Vector3d(1, 1, 5).asDiagonal(); }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "1899-12-31T23:00:00"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2031-01-01T00:00:00"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2029-12-31T23:00:00"; }},  // the run crosses 2030.0
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2010-02-30T00:00:00"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2010-01-01 00:00:00"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2010-01-01T24:00:00"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = "2010-01-01T00:00:00.Z"; }},
+      {"epoch_utc", [](Scenario& s) { s.magnetic().epoch_utc = ""; }},
+      {"dipole_limit_Am2", [](Scenario& s) { s.magnetic().dipole_limit_Am2 = 0.0; }},
+      {"dipole_limit_Am2", [](Scenario& s) { s.magnetic().dipole_limit_Am2 = std::nan(""); }},
+      {"field_noise_std_nT", [](Scenario& s) { s.magnetic().field_noise_std_nT = -1; }},
+      {"orbit_period_s", [](Scenario& s) { s.magnetic().orbit_period_s = 3000; }},
+      {"orbit_period_s", [](Scenario& s) { s.magnetic().orbit_period_s = INFINITY; }},
+      {"inclination_deg", [](Scenario& s) { s.magnetic().inclination_deg = 181; }},
+      {"raan_deg", [](Scenario& s) { s.magnetic().raan_deg = std::nan(""); }},
+      {"pd_k_S_Nm", [](Scenario& s) { s.magnetic().pd_k_S_Nm = -1; }},
+      {"initial_omega_rad_s", [](Scenario& s) { s.initial_omega_rad_s(1) = std::nan(""); }},
+      {"initial_attitude.axis", [](Scenario& s) { s.initial_attitude.axis = Eigen::Vector3d::Zero(); }},
+      {"a", [](Scenario& s) { s.a = Eigen::Vector3d(1, 1, 3); }},
+  };
+  for (const auto& [field, damage] : cases) {
+    SCOPED_TRACE(field);
+    Scenario sc = builtin_scenario("orbit-uncontrolled");
+    damage(sc);
+    const InputError e = error_of([&] { validate(sc); });
+    EXPECT_EQ(e.field(), field) << e.reason();
+    EXPECT_FALSE(e.reason().empty());
+    // The runs refuse it the same way, before computing anything.
+    EXPECT_EQ(error_of([&] { fast::magnetic::simulate(sc); }).field(), field);
+  }
+  // A zero field: no torque can be allocated.
+  EXPECT_EQ(error_of([] { refm::dipole_for_torque<LD>(Vec3<LD>(1, 0, 0), Vec3<LD>::Zero(), "b"); }).field(), "b");
+  // A file with a scenario key of the other system is refused with the nearest key named.
+  const InputError other = error_of([] {
+    rcac::scenario_from_json(nlohmann::json{{"base", "orbit-pd"}, {"J_B_kgm2", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}});
+  });
+  EXPECT_EQ(other.field(), "J_B_kgm2");
+  EXPECT_NE(other.reason().find("J_kgm2"), std::string::npos) << other.reason();
+}
+
+TEST(MagneticScenario, EpochTextIsReadExactly) {
+  const rcac::magnetic::Epoch e = rcac::magnetic::parse_epoch_utc("2010-01-01T12:30:15.25Z", "epoch_utc");
+  EXPECT_EQ(e.julian_day_number, 2455198);  // JD 2455197.5 at 0h
+  EXPECT_EQ(e.seconds_of_day, "45015.25");
+  rcac::magnetic::Parameters p;
+  p.epoch_utc = "2010-01-01T00:00:00";
+  EXPECT_EQ(refm::epoch_of<LD>(p).decimal_year(0), 2010.0L);
+  EXPECT_DOUBLE_EQ(rcac::magnetic::decimal_year_after(rcac::magnetic::epoch_of(p), 86400 * 365.0 / 2), 2010.5);
+  EXPECT_EQ(rcac::magnetic::parse_epoch_utc("2000-02-29T00:00:00", "e").julian_day_number, 2451604);  // leap day
+}
+
+}  // namespace
+}  // namespace rcac::testing::magnetic_plant

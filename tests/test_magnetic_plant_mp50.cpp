@@ -1,0 +1,16 @@
+// System B's plant properties (tests/magnetic_plant_properties.hpp) in 50 digits. (Separate from
+// test_magnetic_plant.cpp so that the multiprecision instantiation compiles alone.)
+#include "magnetic_plant_properties.hpp"
+
+#include <rapidcheck/gtest.h>
+
+namespace rcac::testing::magnetic_plant {
+namespace {
+
+RC_GTEST_PROP(MagneticPlantMp50, EnergyAndMomentumRatesMatchTheTorque, ()) { energy_and_momentum_rates<mp50>(); }
+RC_GTEST_PROP(MagneticPlantMp50, MotionDoesNotDependOnTheBodyAxes, ()) { body_axes_invariance<mp50>(); }
+RC_GTEST_PROP(MagneticPlantMp50, TorqueIsPerpendicularAndTheFieldIsOnlyRotated, ()) { torque_and_field_geometry<mp50>(); }
+RC_GTEST_PROP(MagneticPlantMp50, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<mp50>(); }
+
+}  // namespace
+}  // namespace rcac::testing::magnetic_plant
