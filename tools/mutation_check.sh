@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Can the tests fail? Applies one deliberate error at a time to a copy of the sources, rebuilds the
 # test meant to catch it, and reports whether it failed (it must). Not part of the default suite:
-#   bash tools/mutation_check.sh            # all mutations (about 15 minutes on 2 cores)
+#   bash tools/mutation_check.sh            # all mutations (a cold build of the targets first; then minutes each)
 #   bash tools/mutation_check.sh B2-sign    # one
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,12 +12,18 @@ cmake -S "$work" -B "$work/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 
 # name | file | sed expression | test target | test command (run from the build dir)
 mutations=(
-  "B2-sign|reference/include/rcac/reference/plant.hpp|s/O \* (e2x \* Ji - Ji \* e2x) \* O.transpose() \* omega/O * (Ji * e2x - e2x * Ji) * O.transpose() * omega/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
-  "gyroscopic-sign|reference/include/rcac/reference/plant.hpp|s/const Vec3<T> rhs = -omega.cross/const Vec3<T> rhs = omega.cross/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
-  "drop-P-symmetrization|reference/include/rcac/reference/rcac.hpp|s/P = ((P + P.transpose()) \/ T(2)).eval();//|proof_literal_covariance|./proofs_checks/proof_literal_covariance"
-  "P-update-half|reference/include/rcac/reference/rcac.hpp|s/P = (P - U \* G.solve(MatX<T>(U.transpose()))).eval();/P = (P - U * G.solve(MatX<T>(U.transpose())) \/ T(2)).eval();/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
+  "B2-sign|reference/include/rcac/reference/systems/sgcmg/plant.hpp|s/O \* (e2x \* Ji - Ji \* e2x) \* O.transpose() \* omega/O * (Ji * e2x - e2x * Ji) * O.transpose() * omega/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
+  "gyroscopic-sign|reference/include/rcac/reference/systems/sgcmg/plant.hpp|s/const Vec3<T> rhs = -omega.cross/const Vec3<T> rhs = omega.cross/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
+  "drop-P-symmetrization|reference/include/rcac/reference/rls.hpp|s/P = ((P + P.transpose()) \/ T(2)).eval();//|proof_literal_covariance|./proofs_checks/proof_literal_covariance"
+  "P-update-half|reference/include/rcac/reference/rls.hpp|s/P = (P - U \* G.solve(MatX<T>(U.transpose()))).eval();/P = (P - U * G.solve(MatX<T>(U.transpose())) \/ T(2)).eval();/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
   "S-index|reference/include/rcac/reference/performance.hpp|s/S += a(i) \* (R_tilde.transpose() \* ei).cross(ei);/S += a(i) * (R_tilde * ei).cross(ei);/|proof_math|./proofs_checks/proof_math"
-  "rls-weight|reference/include/rcac/reference/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
+  "igrf-east-sign|reference/include/rcac/reference/systems/magnetic/igrf.hpp|s/    B_phi += ratio_pow \* sum_phi;/    B_phi -= ratio_pow * sum_phi;/|proof_magnetic|./proofs_checks/proof_magnetic"
+  "igrf-radial-power|reference/include/rcac/reference/systems/magnetic/igrf.hpp|s/    B_r += ratio_pow \* T(n + 1) \* sum_r;/    B_r += ratio_pow * T(n) * sum_r;/|proof_magnetic|./proofs_checks/proof_magnetic"
+  "dipole-torque-sign|reference/include/rcac/reference/systems/magnetic/allocation.hpp|s/return Vec3<T>(m.cross(b));/return Vec3<T>(b.cross(m));/|proof_magnetic|./proofs_checks/proof_magnetic"
+  "B1-gyroscopic-sign|reference/include/rcac/reference/systems/magnetic/plant.hpp|s/(J_ \* omega).cross(omega)/omega.cross(J_ * omega)/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Long*"
+  "dipole-not-held|reference/include/rcac/reference/systems/magnetic/system.hpp|s/    held_dipole_Am2_ = s.dipole_Am2;//|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticLoop.*"
+  "field-not-rotated-to-body|reference/include/rcac/reference/systems/magnetic/plant.hpp|s/return R.transpose() \* environment_.field_inertial_nT(t_s);/return R * environment_.field_inertial_nT(t_s);/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Long*"
+  "rls-weight|reference/include/rcac/reference/systems/sgcmg/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
 )
 
 status=0

@@ -40,8 +40,8 @@ int cmd_eval(const EvalArgs& a) {
   const nlohmann::json rq = parse_json_strict(text, "request");
   if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
   const auto c = rq.find("component");
-  if (c == rq.end()) throw InputError("component", "missing (one of plant, performance, rcac_step, igrf, orbit, dipole_allocation)");
-  if (!c->is_string()) throw InputError("component", "expected a string (plant, performance, rcac_step, igrf, orbit, dipole_allocation)");
+  if (c == rq.end()) throw InputError("component", "missing (one of plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant)");
+  if (!c->is_string()) throw InputError("component", "expected a string (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant)");
   const Scenario s = request_scenario(rq);
   nlohmann::json out = eval_engine(path, precision, rq, s);
   out["component"] = *c;

@@ -264,7 +264,7 @@ expect_error 2 component "$RCAC" eval --request "$TMP/req.json"
 case "$ERR" in *"plant, performance, rcac_step, igrf, orbit, dipole_allocation"*) ;; *) fail "unknown component message: $ERR" ;; esac
 # --help lists the components.
 expect_status 0 "$RCAC" eval --help
-for word in plant performance rcac_step igrf orbit dipole_allocation decimal_year geodetic epoch_jd; do
+for word in plant performance rcac_step igrf orbit dipole_allocation magnetic_plant decimal_year geodetic epoch_jd dipole_Am2; do
   printf '%s' "$OUT" | grep -q -- "$word" || fail "rcac eval --help lacks '$word'"
 done
 echo "eval_magnetic.sh: ok"

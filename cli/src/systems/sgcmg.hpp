@@ -115,7 +115,7 @@ template <class T, class PlantEval> nlohmann::json eval(const nlohmann::json& rq
     out["u"] = vector_json(r.u);
   } else {
     throw InputError("component", "unknown component \"" + component + "\" (known: plant, performance, rcac_step, " +
-                                      magnetic_field::component_names() + ")");
+                                      magnetic_field::component_names() + "; magnetic_plant with a System B scenario)");
   }
   return out;
 }
