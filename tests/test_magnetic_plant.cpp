@@ -53,10 +53,13 @@ template <class A, class B, class F> double worst(const std::vector<A>& a, const
 // bounds are about 100 times what the runs show (R: 1.9e-13 and 2.9e-13; ω: 3.7e-18 and 1.6e-16
 // rad/s; dipole: 0 and 3e-14 A·m²).
 TEST(MagneticLoop, FastPathAgreesWithTheLongDoubleReference) {
-  for (const char* name : {"orbit-uncontrolled", "orbit-pd"}) {
-    SCOPED_TRACE(name);
+  for (const auto& [name, hold] : {std::pair{"orbit-uncontrolled", rcac::magnetic::ActuationHold::Dipole},
+                                   {"orbit-pd", rcac::magnetic::ActuationHold::Dipole},
+                                   {"orbit-pd", rcac::magnetic::ActuationHold::Torque}}) {
+    SCOPED_TRACE(std::string(name) + ", actuation_hold " + rcac::magnetic::to_string(hold));
     Scenario sc = builtin_scenario(name);
     sc.duration_s = 5620;
+    sc.magnetic().actuation_hold = hold;
     const auto ref = refm::simulate<LD>(sc).result;
     const auto fast = fast::magnetic::simulate(sc).result;
     ASSERT_FALSE(ref.diverged);
@@ -70,7 +73,8 @@ TEST(MagneticLoop, FastPathAgreesWithTheLongDoubleReference) {
     const double dd = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
       return (r.dipole_Am2.template cast<double>() - f.dipole_Am2).cwiseAbs().maxCoeff();
     });
-    std::printf("%s: max |dR| %.3g, max |d omega| %.3g rad/s, max |d dipole| %.3g A m^2\n", name, dR, dw, dd);
+    std::printf("%s, hold %s: max |dR| %.3g, max |d omega| %.3g rad/s, max |d dipole| %.3g A m^2\n", name,
+                rcac::magnetic::to_string(hold).c_str(), dR, dw, dd);
     EXPECT_LE(dR, 3e-11);
     EXPECT_LE(dw, 3e-14);
     EXPECT_LE(dd, 3e-12);
@@ -97,6 +101,37 @@ TEST(MagneticLoop, TheDipoleIsHeldOverTheIntervalWhileTheFieldChanges) {
   EXPECT_EQ(from_loop, from_plant);
   const Vec3<LD> b_mid = system.plant().body_field_nT(t_mid, refm::state_R(x)) * refm::tesla_per_nT<LD>();
   EXPECT_GT(norm(Vec3<LD>(refm::magnetic_torque(s.dipole_Am2, b_mid) - s.torque_Nm)), 1e-4L * norm(s.torque_Nm));
+}
+
+// The other reading of (B.54) (actuation_hold "torque"): u_k is held and re-allocated to the field
+// at every instant, so the applied torque inside the interval is B_SC(t) u_k, the projection of u_k
+// on the plane normal to the current field; the two readings give different closed loops.
+TEST(MagneticLoop, TheTorqueHeldReadingAppliesTheProjectionOfUOnTheCurrentField) {
+  Scenario sc = builtin_scenario("orbit-pd");
+  sc.magnetic().actuation_hold = rcac::magnetic::ActuationHold::Torque;
+  using System = refm::LoopSystem<LD, refm::Environment<LD>, VecX<LD>>;
+  System system(sc, refm::Environment<LD>(sc.magnetic()));
+  const VecX<LD> x = system.initial_state();
+  refm::Sample<LD> s = system.sample(0, 0, x);
+  system.control(0, s);
+  const LD t_mid = 5;
+  VecX<LD> xdot;
+  system.rhs(t_mid, x, s, xdot);
+  const Mat3<LD> J = system.plant().J();
+  const Vec3<LD> omega = refm::state_omega(x);
+  const Vec3<LD> applied = J * Vec3<LD>(refm::state_omega(xdot)) - Vec3<LD>((J * omega).cross(omega));
+  const Vec3<LD> b_mid = system.plant().body_field_nT(t_mid, refm::state_R(x)) * refm::tesla_per_nT<LD>();
+  const Vec3<LD> projected = refm::torque_projector(b_mid) * s.u;
+  EXPECT_LE(norm(Vec3<LD>(applied - projected)), 1e-15L * norm(s.u));
+  // The dipole-held reading applies d_k × b(t) instead, which is not B_SC(t) u_k.
+  const Vec3<LD> held = refm::magnetic_torque(s.dipole_Am2, b_mid);
+  EXPECT_GT(norm(Vec3<LD>(held - projected)), 1e-4L * norm(s.u));
+
+  sc.duration_s = 5620;
+  const auto torque_run = fast::magnetic::simulate(sc).result;
+  sc.magnetic().actuation_hold = rcac::magnetic::ActuationHold::Dipole;
+  const auto dipole_run = fast::magnetic::simulate(sc).result;
+  EXPECT_GT((torque_run.samples.back().R - dipole_run.samples.back().R).cwiseAbs().maxCoeff(), 1e-6);
 }
 
 // Field noise: b_meas − b is N(0, σ²) per axis (sample standard deviation within 8 % of σ over
@@ -173,6 +208,11 @@ TEST(MagneticScenario, BadInputNamesTheField) {
       {"dipole_limit_Am2", [](Scenario& s) { s.magnetic().dipole_limit_Am2 = 0.0; }},
       {"dipole_limit_Am2", [](Scenario& s) { s.magnetic().dipole_limit_Am2 = std::nan(""); }},
       {"field_noise_std_nT", [](Scenario& s) { s.magnetic().field_noise_std_nT = -1; }},
+      {"field_noise_std_nT",
+       [](Scenario& s) {
+         s.magnetic().field_noise_std_nT = 10;
+         s.magnetic().actuation_hold = rcac::magnetic::ActuationHold::Torque;
+       }},
       {"orbit_period_s", [](Scenario& s) { s.magnetic().orbit_period_s = 3000; }},
       {"orbit_period_s", [](Scenario& s) { s.magnetic().orbit_period_s = INFINITY; }},
       {"inclination_deg", [](Scenario& s) { s.magnetic().inclination_deg = 181; }},

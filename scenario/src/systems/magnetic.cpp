@@ -112,6 +112,11 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
       {"dipole_clip",
        [](const json& v, Path p, P& s) { s.dipole_clip = schema::enum_value(v, p, {DipoleClip::PerCoil, DipoleClip::ScaleVector}); },
        [](const P& s) { return json(to_string(s.dipole_clip)); }},
+      {"actuation_hold",
+       [](const json& v, Path p, P& s) {
+         s.actuation_hold = schema::enum_value(v, p, {ActuationHold::Dipole, ActuationHold::Torque});
+       },
+       [](const P& s) { return json(to_string(s.actuation_hold)); }},
       {"controller",
        [](const json& v, Path p, P& s) { s.controller = schema::enum_value(v, p, {Controller::None, Controller::Pd}); },
        [](const P& s) { return json(to_string(s.controller)); }},
@@ -139,6 +144,10 @@ void validate(const Scenario& s, const Parameters& p) {
   require(y0 >= 1900 && y1 <= 2030, "epoch_utc",
           std::string("the run must lie within the IGRF-14 model's 1900.0 to 2030.0") + range);
   require(finite(p.field_noise_std_nT) && p.field_noise_std_nT >= 0, "field_noise_std_nT", "must be finite and >= 0");
+  // The torque-held reading re-allocates with the true field between samples: a noisy measurement
+  // at the samples would make it neither reading.
+  require(p.actuation_hold == ActuationHold::Dipole || p.field_noise_std_nT == 0, "field_noise_std_nT",
+          "must be 0 with actuation_hold \"torque\" (that reading allocates with the true field)");
   if (p.dipole_limit_Am2)
     require(finite(*p.dipole_limit_Am2) && *p.dipole_limit_Am2 > 0, "dipole_limit_Am2",
             "must be null (no saturation) or finite and > 0");
@@ -184,8 +193,11 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
       {"epoch_utc", p.epoch_utc},
       {"field", "IGRF-14, degree 13, coefficients interpolated at the epoch and held for the run "
                 "(secular variation over the run neglected)"},
-      {"allocation", "d = b_meas^x u / (b_meas^T b_meas) (B.53) at the sample, held; applied torque "
-                     "d x b(t) with the true field along the interval"},
+      {"allocation", p.actuation_hold == ActuationHold::Dipole
+                         ? "actuation_hold = dipole: d = b_meas^x u / (b_meas^T b_meas) (B.53) at the sample, held; "
+                           "applied torque d x b(t) with the true field along the interval"
+                         : "actuation_hold = torque: u_k held and re-allocated to the true field at every instant, "
+                           "torque B_SC(t) u_k (B.54 read in continuous time)"},
       {"controller", to_string(p.controller) +
                          (p.controller == Controller::Pd ? " (test controller u = -k_S S - k_omega omega_tilde, not the paper's)" : "")},
       {"dipole_saturation", p.dipole_limit_Am2 ? "limit " + shortest(*p.dipole_limit_Am2) + " A m^2 per coil, " +
@@ -199,6 +211,13 @@ std::string to_string(Controller c) {
   switch (c) {
     case Controller::None: return "none";
     case Controller::Pd: return "pd";
+  }
+  return "?";
+}
+std::string to_string(ActuationHold h) {
+  switch (h) {
+    case ActuationHold::Dipole: return "dipole";
+    case ActuationHold::Torque: return "torque";
   }
   return "?";
 }

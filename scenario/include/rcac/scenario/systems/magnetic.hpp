@@ -34,6 +34,13 @@ enum class DipoleClip {
   ScaleVector,  ///< d ← d · m_max / max_i |d_i|: keeps the torque's direction, shrinks its size.
 };
 
+/// What is held over a sample interval (ERRATA.md, System B "sampled-data actuation").
+enum class ActuationHold {
+  Dipole,  ///< d_k from the field at the sample, held; the torque d_k × b(t) follows the field. Default.
+  Torque,  ///< (B.54) read in continuous time: u_k held, re-allocated to the field at every instant,
+           ///< so the torque is B_SC(t) u_k (the coils are assumed to know the true field).
+};
+
 /// The epoch of t = 0, a UTC date and time ("YYYY-MM-DDTHH:MM:SS[.fff][Z]"), split so that every
 /// precision converts the same decimals: JD(UTC) = julian_day_number − ½ + seconds_of_day / 86400.
 struct Epoch {
@@ -67,6 +74,7 @@ struct Parameters {
   double field_noise_std_nT = 0;           ///< Gaussian noise per axis on the measured body-frame field; 0 = none
   std::optional<double> dipole_limit_Am2;  ///< per-coil limit m_max (A·m²); null = no saturation
   DipoleClip dipole_clip = DipoleClip::PerCoil;
+  ActuationHold actuation_hold = ActuationHold::Dipole;
 
   // ---- Controller ----
   Controller controller = Controller::None;
@@ -95,6 +103,7 @@ nlohmann::json noise_json(const Parameters& p);
 
 std::string to_string(Controller);
 std::string to_string(DipoleClip);
+std::string to_string(ActuationHold);
 
 /// The name of System B in scenario files and manifests.
 constexpr const char* system_name_of(const Parameters&) { return "magnetic"; }

@@ -42,4 +42,11 @@ Vec3<T> saturate_dipole(const Vec3<T>& d, const std::optional<double>& limit_Am2
   return clamp(Vec3<T>(d * (m / largest)));
 }
 
+/// The coils' dipole for the desired torque u in the field b (T): the allocation (B.53), then the
+/// saturation of the scenario. InputError(field_name) for a zero field.
+template <class T>
+Vec3<T> coil_dipole_Am2(const rcac::magnetic::Parameters& p, const Vec3<T>& u, const Vec3<T>& b_T, const std::string& field_name) {
+  return saturate_dipole<T>(dipole_for_torque<T>(u, b_T, field_name), p.dipole_limit_Am2, p.dipole_clip);
+}
+
 }  // namespace rcac::reference::magnetic

@@ -43,9 +43,14 @@ template <class T, class Environment> class Plant {
 
   /// ẋ = f(t, x, d) of (B.1–B.2) with the torque of the held dipole d in the field at t.
   template <class State> void rhs(const T& t_s, const State& x, const Vec3<T>& dipole_Am2, State& xdot) const {
+    rhs_in_field(x, dipole_Am2, Vec3<T>(body_field_nT(t_s, state_R(x)) * tesla_per_nT<T>()), xdot);
+  }
+
+  /// The same, given the body-frame field b (T) at the state's time.
+  template <class State>
+  void rhs_in_field(const State& x, const Vec3<T>& dipole_Am2, const Vec3<T>& b_T, State& xdot) const {
     const Mat3<T> R = state_R(x);
     const Vec3<T> omega = state_omega(x);
-    const Vec3<T> b_T = body_field_nT(t_s, R) * tesla_per_nT<T>();
     const Vec3<T> tau = magnetic_torque(dipole_Am2, b_T);
     xdot.resize(kStateDim);
     Eigen::Map<Mat3<T>>(xdot.data()) = R * cross_matrix(omega);              // (B.2)

@@ -77,7 +77,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
 
   LoopSystem(const Scenario& sc, Env environment)
       : sc_(sc), p_(sc.magnetic()), plant_(exact_cast<T>(p_.J_kgm2), std::move(environment)), command_(sc),
-        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()) {}
+        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {}
 
   State initial_state() const {
     return pack_state<State>(
@@ -115,13 +115,22 @@ template <class T, class Env, class StateVector> class LoopSystem {
   void control(int, Sample& s) {
     s.u = desired_torque_Nm<T>(p_, error_);
     const T nT = tesla_per_nT<T>();
-    s.dipole_Am2 = saturate_dipole<T>(dipole_for_torque<T>(s.u, Vec3<T>(s.b_meas_nT * nT), "b_meas_nT"),
-                                      p_.dipole_limit_Am2, p_.dipole_clip);
+    s.dipole_Am2 = coil_dipole_Am2<T>(p_, s.u, Vec3<T>(s.b_meas_nT * nT), "b_meas_nT");
     s.torque_Nm = magnetic_torque<T>(s.dipole_Am2, Vec3<T>(s.b_nT * nT));
     held_dipole_Am2_ = s.dipole_Am2;
+    held_u_Nm_ = s.u;
   }
 
-  void rhs(const T& t, const State& x, const Sample&, State& xdot) const { plant_.rhs(t, x, held_dipole_Am2_, xdot); }
+  /// f(t, x, ·) over the interval: the held dipole in the field at t (default), or u_k re-allocated
+  /// to the field at t (actuation_hold "torque": the torque is B_SC(t) u_k).
+  void rhs(const T& t, const State& x, const Sample&, State& xdot) const {
+    if (p_.actuation_hold == rcac::magnetic::ActuationHold::Dipole) {
+      plant_.rhs(t, x, held_dipole_Am2_, xdot);
+      return;
+    }
+    const Vec3<T> b_T = plant_.body_field_nT(t, state_R(x)) * tesla_per_nT<T>();
+    plant_.rhs_in_field(x, coil_dipole_Am2<T>(p_, held_u_Nm_, b_T, "b_nT"), b_T, xdot);
+  }
 
   T omega_norm(const State& x) const {
     using std::sqrt;
@@ -138,7 +147,8 @@ template <class T, class Env, class StateVector> class LoopSystem {
   NoiseStream noise_;
   Vec3<T> a_;
   Performance<T> error_;      ///< of the last sample, for its control step
-  Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval
+  Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval (actuation_hold "dipole")
+  Vec3<T> held_u_Nm_;         ///< u_k, held over the interval (actuation_hold "torque")
 };
 
 struct RunSettings {
