@@ -158,3 +158,82 @@ template <class T> void allocation_and_saturation() {
 }
 
 }  // namespace rcac::testing::magnetic_plant
+
+namespace rcac::testing::magnetic_plant {
+
+/// The retrospective control of one block (reference/.../magnetic/rcac.hpp) is the exact minimizer
+/// of (z − H u_prev + H û)ᵀ R_Z (…) + ûᵀ R_U û: it solves the normal equations
+/// (Hᵀ R_Z H + R_U) û = −Hᵀ R_Z (z − H u_prev) (B.23–B.26), and any perturbation raises the cost.
+/// Weights from the paper's scale (ε = 1e-5, ε²) to 1.
+template <class T> void retrospective_control_is_the_minimizer() {
+  const int l_u = *rc::gen::element(1, 3), l_z = 2 * l_u;
+  MatX<T> H(l_z, l_u);
+  for (int i = 0; i < l_z; ++i)
+    for (int j = 0; j < l_u; ++j) H(i, j) = T(grid(-10, 10));
+  VecX<T> z(l_z), u_prev(l_u), R_Z(l_z), R_U(l_u);
+  const double eps = std::pow(10.0, -grid(0, 5));
+  for (int i = 0; i < l_z; ++i) {
+    z(i) = T(grid(-1, 1));
+    R_Z(i) = T(i < l_z / 2 ? eps : eps * eps);
+  }
+  for (int i = 0; i < l_u; ++i) {
+    u_prev(i) = T(grid(-1e-3, 1e-3));
+    R_U(i) = T(std::pow(10.0, -grid(0, 6)));
+  }
+  const VecX<T> u_hat = refm::retrospective_control<T>(H, z, u_prev, R_Z, R_U);
+  const MatX<T> A = H.transpose() * R_Z.asDiagonal() * H + MatX<T>(R_U.asDiagonal());
+  const VecX<T> b = -(H.transpose() * R_Z.asDiagonal() * (z - H * u_prev));
+  const VecX<T> residual = A * u_hat - b;
+  RC_ASSERT(residual.cwiseAbs().maxCoeff() <= ulps<T>(1e4, T(A.cwiseAbs().maxCoeff() * u_hat.cwiseAbs().maxCoeff() +
+                                                            b.cwiseAbs().maxCoeff())));
+  const auto cost = [&](const VecX<T>& v) {
+    const VecX<T> r = z - H * u_prev + H * v;
+    return T(r.dot(R_Z.asDiagonal() * r) + v.dot(R_U.asDiagonal() * v));
+  };
+  const T J0 = cost(u_hat);
+  for (int i = 0; i < l_u; ++i) {
+    VecX<T> d = VecX<T>::Zero(l_u);
+    d(i) = T(1e-3) * (abs(u_hat(i)) + T(1e-6));
+    RC_ASSERT(cost(VecX<T>(u_hat + d)) >= J0);
+    RC_ASSERT(cost(VecX<T>(u_hat - d)) >= J0);
+  }
+}
+
+}  // namespace rcac::testing::magnetic_plant
+
+namespace rcac::testing::magnetic_plant {
+
+/// The RLS step with the unit term, applied to a sequence (φ_j, û_j) from Θ₀ = 0, P₀ = p₀ I, gives
+/// the batch minimizer Θ = (Σ û_j φ_jᵀ)(P₀⁻¹ + Σ φ_j φ_jᵀ)⁻¹ and P = (P₀⁻¹ + Σ φ_j φ_jᵀ)⁻¹ (B.31–B.33,
+/// B-1 default); the printed normalization is a projection: Θφ = û and Pφ = 0 after the step.
+template <class T> void rls_is_the_batch_minimizer() {
+  const int l_u = *rc::gen::inRange(1, 4), n_phi = *rc::gen::inRange(2, 7), N = *rc::gen::inRange(1, 9);
+  const T p0 = T(std::pow(10.0, grid(-1, 2)));
+  MatX<T> Theta = MatX<T>::Zero(l_u, n_phi), P = MatX<T>(MatX<T>::Identity(n_phi, n_phi) * p0);
+  MatX<T> info = MatX<T>(MatX<T>::Identity(n_phi, n_phi) / p0), cross = MatX<T>::Zero(l_u, n_phi);
+  for (int j = 0; j < N; ++j) {
+    VecX<T> phi(n_phi), u_hat(l_u);
+    for (int i = 0; i < n_phi; ++i) phi(i) = T(grid(-1, 1));
+    for (int i = 0; i < l_u; ++i) u_hat(i) = T(grid(-1, 1));
+    refm::rls_step<T>(Theta, P, phi, u_hat, rcac::magnetic::RlsNormalization::UnitTerm);
+    info += phi * phi.transpose();
+    cross += u_hat * phi.transpose();
+  }
+  const MatX<T> batch_P = info.ldlt().solve(MatX<T>(MatX<T>::Identity(n_phi, n_phi)));
+  const MatX<T> batch_Theta = cross * batch_P;
+  const T scale = T(1) + batch_Theta.cwiseAbs().maxCoeff();
+  RC_ASSERT((Theta - batch_Theta).cwiseAbs().maxCoeff() <= ulps<T>(1e5, T(scale * p0 * T(100))));
+  RC_ASSERT((P - batch_P).cwiseAbs().maxCoeff() <= ulps<T>(1e5, T(p0 * T(100))));
+
+  // B-1 as printed: a projection onto û along φ.
+  VecX<T> phi(n_phi), u_hat(l_u);
+  for (int i = 0; i < n_phi; ++i) phi(i) = T(grid(-1, 1));
+  for (int i = 0; i < l_u; ++i) u_hat(i) = T(grid(-1, 1));
+  RC_PRE(phi.squaredNorm() > T(1e-3));
+  MatX<T> Theta2 = Theta, P2 = MatX<T>(MatX<T>::Identity(n_phi, n_phi) * p0);
+  refm::rls_step<T>(Theta2, P2, phi, u_hat, rcac::magnetic::RlsNormalization::Printed);
+  RC_ASSERT((Theta2 * phi - u_hat).cwiseAbs().maxCoeff() <= ulps<T>(1e4, T(scale * n_phi)));
+  RC_ASSERT((P2 * phi).cwiseAbs().maxCoeff() <= ulps<T>(1e4, T(p0 * n_phi)));
+}
+
+}  // namespace rcac::testing::magnetic_plant

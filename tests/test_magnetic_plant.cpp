@@ -15,12 +15,18 @@
 namespace rcac::testing::magnetic_plant {
 namespace {
 
+// Measured (one orbit, R_U = 1e-4): averaged |dR| 2.4e-12, |du| 1.2e-15 N·m of |u| ≤ 1.0e-4;
+// decentralized |dR| 2.1e-10, |du| 1.3e-13 N·m of |u| ≤ 4.9e-4 (2.6e-10 relative). Bounds ~100×.
+constexpr double RCAC_DR_BOUND = 3e-8, RCAC_DU_BOUND = 3e-8;
+
 using LD = long double;
 
 RC_GTEST_PROP(MagneticPlantLongDouble, EnergyAndMomentumRatesMatchTheTorque, ()) { energy_and_momentum_rates<LD>(); }
 RC_GTEST_PROP(MagneticPlantLongDouble, MotionDoesNotDependOnTheBodyAxes, ()) { body_axes_invariance<LD>(); }
 RC_GTEST_PROP(MagneticPlantLongDouble, TorqueIsPerpendicularAndTheFieldIsOnlyRotated, ()) { torque_and_field_geometry<LD>(); }
 RC_GTEST_PROP(MagneticPlantLongDouble, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<LD>(); }
+RC_GTEST_PROP(MagneticRcacLongDouble, RetrospectiveControlIsTheExactMinimizer, ()) { retrospective_control_is_the_minimizer<LD>(); }
+RC_GTEST_PROP(MagneticRcacLongDouble, RlsIsTheBatchMinimizerAndThePrintedFormAProjection, ()) { rls_is_the_batch_minimizer<LD>(); }
 
 // The fast environment (GeographicLib, ERFA, double orbit) and the reference one (own code, long
 // double) at random dates, times and orbits: the two field evaluations along the orbit agree to
@@ -78,6 +84,35 @@ TEST(MagneticLoop, FastPathAgreesWithTheLongDoubleReference) {
     EXPECT_LE(dR, 3e-11);
     EXPECT_LE(dw, 3e-14);
     EXPECT_LE(dd, 3e-12);
+  }
+}
+
+// The paper's RCAC controllers in the two paths over one orbit, at a weight that moves the body
+// (R_U = 1e-4: the published 10 leaves the retrospective controls near 1e-9 N·m). The paths differ
+// by their fields (≤ 1e-9 relative) and their integrators; the bounds are about 100 times the
+// differences the runs show (printed).
+TEST(MagneticRcacLoop, FastPathAgreesWithTheLongDoubleReference) {
+  for (const char* name : {"M2R-arbitrary-averaged", "M2S-cylinder-decentralized"}) {
+    SCOPED_TRACE(name);
+    Scenario sc = builtin_scenario(name);
+    sc.duration_s = 5620;
+    sc.magnetic().R_U = 1e-4;
+    const auto ref = refm::simulate<LD>(sc).result;
+    const auto fast = fast::magnetic::simulate(sc).result;
+    ASSERT_FALSE(ref.diverged);
+    ASSERT_FALSE(fast.diverged);
+    const double dR = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
+      return (r.R.template cast<double>() - f.R).cwiseAbs().maxCoeff();
+    });
+    double du = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
+      return (r.u.template cast<double>() - f.u).cwiseAbs().maxCoeff();
+    });
+    double u_max = 0;
+    for (const auto& r : ref.samples) u_max = std::max(u_max, static_cast<double>(r.u.cwiseAbs().maxCoeff()));
+    std::printf("%s: max |dR| %.3g, max |du| %.3g N m (max |u| %.3g N m)\n", name, dR, du, u_max);
+    EXPECT_GT(u_max, 1e-7);  // the controller acts
+    EXPECT_LE(dR, RCAC_DR_BOUND);
+    EXPECT_LE(du, RCAC_DU_BOUND * u_max);
   }
 }
 

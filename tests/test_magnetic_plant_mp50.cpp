@@ -11,6 +11,8 @@ RC_GTEST_PROP(MagneticPlantMp50, EnergyAndMomentumRatesMatchTheTorque, ()) { ene
 RC_GTEST_PROP(MagneticPlantMp50, MotionDoesNotDependOnTheBodyAxes, ()) { body_axes_invariance<mp50>(); }
 RC_GTEST_PROP(MagneticPlantMp50, TorqueIsPerpendicularAndTheFieldIsOnlyRotated, ()) { torque_and_field_geometry<mp50>(); }
 RC_GTEST_PROP(MagneticPlantMp50, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<mp50>(); }
+RC_GTEST_PROP(MagneticRcacMp50, RetrospectiveControlIsTheExactMinimizer, ()) { retrospective_control_is_the_minimizer<mp50>(); }
+RC_GTEST_PROP(MagneticRcacMp50, RlsIsTheBatchMinimizerAndThePrintedFormAProjection, ()) { rls_is_the_batch_minimizer<mp50>(); }
 
 }  // namespace
 }  // namespace rcac::testing::magnetic_plant

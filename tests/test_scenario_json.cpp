@@ -222,7 +222,7 @@ TEST(ScenarioJson, TheSystemKeyNamesTheSystemOfTheBase) {
   for (const auto& name : rcac::builtin_scenario_names()) {
     SCOPED_TRACE(name);
     const Scenario s = rcac::builtin_scenario(name);
-    const std::string expected = name.rfind("orbit-", 0) == 0 ? "magnetic" : "sgcmg";
+    const std::string expected = name.rfind("orbit-", 0) == 0 || name.rfind("M2", 0) == 0 ? "magnetic" : "sgcmg";
     EXPECT_EQ(rcac::system_name(s.system), expected);
     EXPECT_EQ(rcac::scenario_to_json(s)["system"], expected);
   }

@@ -115,6 +115,14 @@ expect_error 2 J_kgm2 "$RCAC" run --scenario orbit-uncontrolled --set 'J_kgm2=[[
 expect_error 2 dipole_limit_Am2 "$RCAC" run --scenario orbit-uncontrolled --set dipole_limit_Am2=-1
 expect_error 2 dipole_clip "$RCAC" run --scenario orbit-uncontrolled --set dipole_clip=wrap
 expect_error 2 J_B_kgm2 "$RCAC" run --scenario orbit-uncontrolled --set 'J_B_kgm2=[[1,0,0],[0,1,0],[0,0,1]]'
+# Every built-in scenario of System B runs in the fast path (shortened), with its controller named.
+for n in M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-cylinder-decentralized \
+         M2R-arbitrary-averaged M2R-arbitrary-decentralized M2S-sphere-averaged M2S-sphere-decentralized \
+         M2S-cylinder-averaged M2S-cylinder-decentralized M2S-arbitrary-averaged M2S-arbitrary-decentralized; do
+  expect_status 0 "$RCAC" run --scenario "$n" --path fast --set duration_s=600 --json
+  case "$n" in *averaged) want=rcac_averaged ;; *) want=rcac_decentralized ;; esac
+  printf '%s' "$OUT" | grep -q "rcac update *$want/retrospective-qr/rls-unit_term/q_g=1" || fail "$n: controller line: $OUT"
+done
 # A golden dataset of System B generates and verifies (short run, long double).
 expect_status 0 "$RCAC" golden generate --scenario orbit-pd --set duration_s=200 --precision long-double --out "$TMP/golden"
 expect_status 0 "$RCAC" golden verify --precision double "$TMP/golden"

@@ -19,9 +19,11 @@ template <class T> void add_samples(RunOutcome& o, const Scenario& sc, const std
   add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
 }
 
-/// What the controller line of the summary says: System B has no RCAC until issue 9.
+/// What the controller line of the summary says.
 inline std::string controller_text(const rcac::magnetic::Parameters& p) {
-  return "no RCAC (System B, controller " + rcac::magnetic::to_string(p.controller) + ")";
+  if (!rcac::magnetic::is_rcac(p.controller)) return "no RCAC (System B, controller " + rcac::magnetic::to_string(p.controller) + ")";
+  return rcac::magnetic::to_string(p.controller) + "/retrospective-qr/rls-" + rcac::magnetic::to_string(p.rls_normalization) +
+         "/q_g=" + std::to_string(p.q_g);
 }
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {

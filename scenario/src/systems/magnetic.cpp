@@ -118,10 +118,26 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
        },
        [](const P& s) { return json(to_string(s.actuation_hold)); }},
       {"controller",
-       [](const json& v, Path p, P& s) { s.controller = schema::enum_value(v, p, {Controller::None, Controller::Pd}); },
+       [](const json& v, Path p, P& s) {
+         s.controller = schema::enum_value(
+             v, p, {Controller::None, Controller::Pd, Controller::RcacAveraged, Controller::RcacDecentralized});
+       },
        [](const P& s) { return json(to_string(s.controller)); }},
       number_field("pd_k_S_Nm", &P::pd_k_S_Nm),
       number_field("pd_k_omega_Nms", &P::pd_k_omega_Nms),
+      {"n_c", [](const json& v, Path p, P& s) { s.n_c = schema::int_value(v, p); }, [](const P& s) { return json(s.n_c); }},
+      number_field("P0", &P::P0),
+      number_field("R_U", &P::R_U),
+      number_field("epsilon", &P::epsilon),
+      number_field("alpha", &P::alpha),
+      {"q_g", [](const json& v, Path p, P& s) { s.q_g = schema::int_value(v, p); }, [](const P& s) { return json(s.q_g); }},
+      {"rls_normalization",
+       [](const json& v, Path p, P& s) {
+         s.rls_normalization = schema::enum_value(v, p, {RlsNormalization::UnitTerm, RlsNormalization::Printed});
+       },
+       [](const P& s) { return json(to_string(s.rls_normalization)); }},
+      number_field("averaging_window_s", &P::averaging_window_s),
+      number_field("averaging_step_s", &P::averaging_step_s),
   };
   return f;
 }
@@ -153,9 +169,36 @@ void validate(const Scenario& s, const Parameters& p) {
             "must be null (no saturation) or finite and > 0");
   require(finite(p.pd_k_S_Nm) && p.pd_k_S_Nm >= 0, "pd_k_S_Nm", "must be finite and >= 0");
   require(finite(p.pd_k_omega_Nms) && p.pd_k_omega_Nms >= 0, "pd_k_omega_Nms", "must be finite and >= 0");
+  require(p.n_c >= 1 && p.n_c <= 50, "n_c", "must be an integer in [1, 50]");
+  require(finite(p.P0) && p.P0 > 0, "P0", "must be finite and > 0");
+  require(finite(p.R_U) && p.R_U > 0, "R_U", "must be finite and > 0 (the retrospective problem needs it)");
+  require(finite(p.epsilon) && p.epsilon > 0, "epsilon", "must be finite and > 0");
+  require(finite(p.alpha) && p.alpha > 0, "alpha", "must be finite and > 0");
+  require(p.q_g >= 1 && p.q_g <= 10, "q_g", "must be an integer in [1, 10]");
+  require(finite(p.averaging_step_s) && p.averaging_step_s > 0, "averaging_step_s", "must be finite and > 0");
+  require(finite(p.averaging_window_s) && p.averaging_window_s >= p.averaging_step_s && p.averaging_window_s <= 1e7,
+          "averaging_window_s", "must be finite, at least averaging_step_s and at most 1e7 s");
 }
 
-std::vector<std::string> builtin_names(const Parameters&) { return {"orbit-uncontrolled", "orbit-pd"}; }
+namespace {
+// The paper's scenarios (section VI): manoeuvre × inertia × controller.
+const char* const kManoeuvres[] = {"M2R", "M2S"};
+const char* const kInertias[] = {"sphere", "cylinder", "arbitrary"};
+const char* const kMethods[] = {"averaged", "decentralized"};
+Eigen::Matrix3d inertia_named(const std::string& n) {
+  if (n == "sphere") return Eigen::Vector3d(10, 10, 10).asDiagonal();
+  if (n == "cylinder") return Eigen::Vector3d(10, 10, 5).asDiagonal();
+  return Parameters{}.J_kgm2;  // arbitrary
+}
+}  // namespace
+
+std::vector<std::string> builtin_names(const Parameters&) {
+  std::vector<std::string> names = {"orbit-uncontrolled", "orbit-pd"};
+  for (const char* m : kManoeuvres)
+    for (const char* i : kInertias)
+      for (const char* c : kMethods) names.push_back(std::string(m) + "-" + i + "-" + c);
+  return names;
+}
 
 std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
   Scenario s;
@@ -174,7 +217,22 @@ std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
     p.controller = Controller::Pd;
     s.duration_s = 3 * 5620;
   } else {
-    return std::nullopt;
+    bool found = false;
+    for (const char* m : kManoeuvres)
+      for (const char* i : kInertias)
+        for (const char* c : kMethods)
+          if (name == std::string(m) + "-" + i + "-" + c) {
+            found = true;
+            const bool spin = std::string(m) == "M2S";
+            p.J_kgm2 = inertia_named(i);
+            p.controller = std::string(c) == "averaged" ? Controller::RcacAveraged : Controller::RcacDecentralized;
+            s.duration_s = 56150;  // 10 orbits: 5615 samples of 10 s
+            if (spin)  // ω_d = 0.001 [0, −1, 0] rad/s from t = 0 (R_d from Poisson's equation, exactly)
+              s.command_rate = {RateSegment{0, 1e7, Eigen::Vector3d(0, -0.001, 0)}};
+            s.description = std::string("System B (B, VI): ") + (spin ? "motion-to-spin" : "motion-to-rest") + ", " + i +
+                            " inertia, " + c + " RCAC, published tuning (Table 2), 10 orbits.";
+          }
+    if (!found) return std::nullopt;
   }
   s.system = p;
   return s;
@@ -204,6 +262,14 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
                                                      to_string(p.dipole_clip)
                                                : std::string("none")},
       {"run", "duration_s = " + shortest(s.duration_s) + ", integrator tolerance " + integrator_tolerance},
+      {"B-1", "rls_normalization = " + to_string(p.rls_normalization) + (is_rcac(p.controller) ? "" : " (not used)")},
+      {"B-2", "q_g = " + std::to_string(p.q_g) + (is_rcac(p.controller) ? "" : " (not used)")},
+      {"B-3", "fixed: the newest retrospective control is fitted each step (the per-step problems decouple)"},
+      {"B-4", "R_U = " + shortest(p.R_U) + " I, epsilon = " + shortest(p.epsilon) + ", alpha = " + shortest(p.alpha)},
+      {"B-5", "averaging window " + shortest(p.averaging_window_s) + " s, step " + shortest(p.averaging_step_s) + " s (trapezoid)"},
+      {"B-7", "fixed: R_a of (B.38) block diagonal 9 x 9"},
+      {"retrospective", "fixed: (B.20) read with H before U_hat, (B.21) without the stray Z(k) factor; per-step problem "
+                        "solved by QR of [R_Z^1/2 H; R_U^1/2]; H of the current sample"},
   };
 }
 
@@ -211,6 +277,15 @@ std::string to_string(Controller c) {
   switch (c) {
     case Controller::None: return "none";
     case Controller::Pd: return "pd";
+    case Controller::RcacAveraged: return "rcac_averaged";
+    case Controller::RcacDecentralized: return "rcac_decentralized";
+  }
+  return "?";
+}
+std::string to_string(RlsNormalization n) {
+  switch (n) {
+    case RlsNormalization::UnitTerm: return "unit_term";
+    case RlsNormalization::Printed: return "printed";
   }
   return "?";
 }

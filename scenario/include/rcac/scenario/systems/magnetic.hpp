@@ -24,8 +24,16 @@ namespace rcac::magnetic {
 /// Which controller computes the desired torque u. The paper's RCAC controllers are issue 9's;
 /// until then the loop runs the uncontrolled plant or a test controller.
 enum class Controller {
-  None,  ///< u = 0: the uncontrolled plant (d = 0, τ = 0)
-  Pd,    ///< u = −k_S S − k_ω ω̃ (N·m): a textbook test controller, not the paper's
+  None,               ///< u = 0: the uncontrolled plant (d = 0, τ = 0)
+  Pd,                 ///< u = −k_S S − k_ω ω̃ (N·m): a textbook test controller, not the paper's
+  RcacAveraged,       ///< the paper's RCAC with the averaged Markov parameter H̃ (B.56–B.60)
+  RcacDecentralized,  ///< the paper's three single-output RCAC controllers with H_i′ (B.61–B.67)
+};
+
+/// B-1: the normalization of the RLS step (B.32–B.33).
+enum class RlsNormalization {
+  UnitTerm,  ///< g = 1 + φᵀPφ: the standard RLS step toward û (default)
+  Printed,   ///< g = φᵀPφ as printed (sign corrected): a projection; P becomes singular along φ
 };
 
 /// How a dipole beyond the per-coil limit m_max is brought within it.
@@ -80,6 +88,17 @@ struct Parameters {
   Controller controller = Controller::None;
   double pd_k_S_Nm = 1e-6;           ///< k_S of the PD test controller, N·m per unit of S
   double pd_k_omega_Nms = 5e-3;      ///< k_ω of the PD test controller, N·m per rad/s of ω̃
+
+  // ---- RCAC (B, Table 2; docs/MODEL.md §8.8–§8.10) ----
+  int n_c = 10;                     ///< controller order (B.27)
+  double P0 = 100;                  ///< P(0) = P0 I
+  double R_U = 10;                  ///< R_U = R_U I₃ per step (B-4: the published value; a result to report)
+  double epsilon = 1e-5;            ///< R_Z = diag(ε I₃, ε² I₃) (decentralized: diag(ε, ε²))
+  double alpha = 0.1;               ///< α of (B.50), (B.60), 1/(kg·m²) (not in (B.67), as printed)
+  int q_g = 1;                      ///< B-2: û(k − q_g) is paired with φ(k − q_g − 1)
+  RlsNormalization rls_normalization = RlsNormalization::UnitTerm;  ///< B-1
+  double averaging_window_s = 84225;  ///< B-5: window of (B.57), 15 orbits (~ one sidereal day)
+  double averaging_step_s = 10;       ///< B-5: its sampling step (trapezoid)
 };
 
 /// The epoch of this part, parsed (the text is checked by validate()).
@@ -104,6 +123,9 @@ nlohmann::json noise_json(const Parameters& p);
 std::string to_string(Controller);
 std::string to_string(DipoleClip);
 std::string to_string(ActuationHold);
+std::string to_string(RlsNormalization);
+/// True for the paper's controllers (the ones with an RLS state).
+inline bool is_rcac(Controller c) { return c == Controller::RcacAveraged || c == Controller::RcacDecentralized; }
 
 /// The name of System B in scenario files and manifests.
 constexpr const char* system_name_of(const Parameters&) { return "magnetic"; }

@@ -12,7 +12,9 @@
 #include "rcac/reference/sampled_data_loop.hpp"
 #include "rcac/reference/systems/magnetic/actuation.hpp"
 #include "rcac/reference/systems/magnetic/environment.hpp"
+#include "rcac/reference/systems/magnetic/markov.hpp"
 #include "rcac/reference/systems/magnetic/plant.hpp"
+#include "rcac/reference/systems/magnetic/rcac.hpp"
 #include "rcac/reference/trace_column.hpp"
 #include "rcac/scenario/scenario.hpp"
 
@@ -77,7 +79,24 @@ template <class T, class Env, class StateVector> class LoopSystem {
 
   LoopSystem(const Scenario& sc, Env environment)
       : sc_(sc), p_(sc.magnetic()), plant_(exact_cast<T>(p_.J_kgm2), std::move(environment)), command_(sc),
-        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {}
+        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {
+    using rcac::magnetic::Controller;
+    const T eps = T(p_.epsilon);
+    if (p_.controller == Controller::RcacAveraged) {
+      // (B.57) once per run, from the environment's own field along the orbit.
+      averaged_inertial_ = averaged_input_matrix<T>(plant_.environment(),
+                                                     AveragingWindow{p_.averaging_window_s, p_.averaging_step_s});
+      blocks_.emplace_back(3, 6, p_);
+      R_Z_diag_ = VecX<T>(6);
+      R_Z_diag_ << eps, eps, eps, T(eps * eps), T(eps * eps), T(eps * eps);
+      R_U_diag_ = VecX<T>::Constant(3, T(p_.R_U));
+    } else if (p_.controller == Controller::RcacDecentralized) {
+      for (int i = 0; i < 3; ++i) blocks_.emplace_back(1, 2, p_);
+      R_Z_diag_ = VecX<T>(2);
+      R_Z_diag_ << eps, T(eps * eps);
+      R_U_diag_ = VecX<T>::Constant(1, T(p_.R_U));
+    }
+  }
 
   State initial_state() const {
     return pack_state<State>(
@@ -113,7 +132,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
   /// The controller's torque, its dipole (B.53) from the measured field, the coils' saturation,
   /// and the torque that dipole applies at the sample.
   void control(int, Sample& s) {
-    s.u = desired_torque_Nm<T>(p_, error_);
+    s.u = rcac::magnetic::is_rcac(p_.controller) ? rcac_torque_Nm(s) : desired_torque_Nm<T>(p_, error_);
     const T nT = tesla_per_nT<T>();
     s.dipole_Am2 = coil_dipole_Am2<T>(p_, s.u, Vec3<T>(s.b_meas_nT * nT), "b_meas_nT");
     s.torque_Nm = magnetic_torque<T>(s.dipole_Am2, Vec3<T>(s.b_nT * nT));
@@ -132,6 +151,26 @@ template <class T, class Env, class StateVector> class LoopSystem {
     plant_.rhs_in_field(x, coil_dipole_Am2<T>(p_, held_u_Nm_, b_T, "b_nT"), b_T, xdot);
   }
 
+  /// The RCAC blocks' u(k) from z(k): averaged, H̃ of (B.60) with B̃_SC = Rᵀ B̃′ R at the sample's
+  /// attitude; decentralized, H_i′ of (B.67) with B_SC of the measured field, z_i = [ω̃_i; S_i].
+  Vec3<T> rcac_torque_Nm(const Sample& s) {
+    const T h = T(sc_.sample_time_s);
+    if (p_.controller == rcac::magnetic::Controller::RcacAveraged) {
+      const Mat63<T> H = markov_parameter(body_averaged_input_matrix(averaged_inertial_, s.R), a_, h, T(p_.alpha));
+      return Vec3<T>(blocks_[0].step(VecX<T>(s.z), MatX<T>(H), R_Z_diag_, R_U_diag_));
+    }
+    const Mat3<T> B_SC = torque_projector(Vec3<T>(s.b_meas_nT), "b_meas_nT");
+    Vec3<T> u;
+    for (int i = 0; i < 3; ++i) {
+      VecX<T> z_i(2);
+      z_i << s.z(i), s.z(3 + i);  // (B.61–B.62)
+      u(i) = blocks_[i].step(z_i, MatX<T>(decentralized_markov_parameter(B_SC, a_, h, i)), R_Z_diag_, R_U_diag_)(0);
+    }
+    return u;
+  }
+  const std::vector<RcacBlock<T>>& rcac_blocks() const { return blocks_; }
+  const Mat3<T>& averaged_input_matrix_inertial() const { return averaged_inertial_; }
+
   T omega_norm(const State& x) const {
     using std::sqrt;
     return sqrt(state_omega(x).squaredNorm());
@@ -149,6 +188,9 @@ template <class T, class Env, class StateVector> class LoopSystem {
   Performance<T> error_;      ///< of the last sample, for its control step
   Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval (actuation_hold "dipole")
   Vec3<T> held_u_Nm_;         ///< u_k, held over the interval (actuation_hold "torque")
+  std::vector<RcacBlock<T>> blocks_;  ///< the RCAC controllers: 1 averaged or 3 decentralized
+  Mat3<T> averaged_inertial_ = Mat3<T>::Zero();  ///< B̃′ of (B.57)
+  VecX<T> R_Z_diag_, R_U_diag_;
 };
 
 struct RunSettings {
