@@ -241,6 +241,18 @@ void BM_FastMagneticPdOrbit(benchmark::State& st) {
 }
 BENCHMARK(BM_FastMagneticPdOrbit)->Unit(benchmark::kMillisecond);
 
+// The paper's controllers over 10 orbits (5615 samples of 10 s), fast path: the averaged RLS is
+// 90×90, the decentralized 3 × 30×30. (Issue 9's target: 50 ms.)
+void magnetic_rcac_10_orbits(benchmark::State& st, const char* name) {
+  Scenario sc = builtin_scenario(name);
+  sc.magnetic().R_U = 1e-4;
+  for (auto _ : st) benchmark::DoNotOptimize(fast::magnetic::simulate(sc));
+}
+void BM_FastMagneticRcacAveraged10Orbits(benchmark::State& st) { magnetic_rcac_10_orbits(st, "M2R-arbitrary-averaged"); }
+void BM_FastMagneticRcacDecentralized10Orbits(benchmark::State& st) { magnetic_rcac_10_orbits(st, "M2R-arbitrary-decentralized"); }
+BENCHMARK(BM_FastMagneticRcacAveraged10Orbits)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMagneticRcacDecentralized10Orbits)->Unit(benchmark::kMillisecond);
+
 void BM_ReferenceMagneticUncontrolledOrbitLongDouble(benchmark::State& st) {
   const Scenario sc = builtin_scenario("orbit-uncontrolled");
   for (auto _ : st) benchmark::DoNotOptimize(reference::magnetic::simulate<LD>(sc));
