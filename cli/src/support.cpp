@@ -177,6 +177,7 @@ nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_t
   j["rcac_update"] = o.rcac_update;
   j["wall_time_s"] = wall_time_s;
   j["version"] = RCAC_VERSION;
+  if (o.system_report.is_object()) j.update(o.system_report);
   return j;
 }
 
@@ -213,6 +214,18 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
   line("rcac update", o.rcac_update);
   line("wall time", format_g(j["wall_time_s"].get<double>(), 4) + " s");
   line("diverged", o.diverged ? "yes: " + o.divergence_reason : "no");
+  if (j.contains("per_orbit") && j["per_orbit"].is_array()) {
+    t += "  per orbit           end t (s)   phi_eig at end (deg)   max |omega~| (rad/s)   max |d_i| (A m^2)\n";
+    for (const auto& r : j["per_orbit"]) {
+      // A number, or the "nan" / "inf" of a value that is not finite (JSON output policy).
+      const auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
+      char row[160];
+      std::snprintf(row, sizeof row, "    orbit %-3d       %10.1f   %20.6g   %20.6g   %17.6g\n", r["orbit"].get<int>(),
+                    num(r["t_end_s"]), num(r["phi_eig_deg_at_end"]), num(r["max_omega_tilde_rad_s"]),
+                    num(r["max_dipole_Am2"]));
+      t += row;
+    }
+  }
   return t;
 }
 

@@ -123,6 +123,19 @@ for n in M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-
   case "$n" in *averaged) want=rcac_averaged ;; *) want=rcac_decentralized ;; esac
   printf '%s' "$OUT" | grep -q "rcac update *$want/retrospective-qr/rls-unit_term/q_g=1" || fail "$n: controller line: $OUT"
 done
+# The per-orbit report of a System B run: one entry per orbit (the last possibly partial), in the
+# JSON summary and in the printed summary.
+expect_status 0 "$RCAC" run --scenario M2R-sphere-averaged --path fast --set R_U=1e-4 --set duration_s=11240 --json
+python3 - "$OUT" <<'PY' || fail "per-orbit report"
+import json, sys
+text = sys.argv[1]
+j = json.loads(text.splitlines()[-1])
+p = j["per_orbit"]
+assert [r["orbit"] for r in p] == [1, 2, 3], p
+assert p[0]["t_end_s"] == 5610 and p[1]["t_end_s"] == 11230 and p[2]["t_end_s"] == 11240, p
+assert all(r["max_dipole_Am2"] > 0.01 and r["max_omega_tilde_rad_s"] > 0 for r in p), p
+assert "per orbit" in text and "orbit 2" in text, text
+PY
 # A golden dataset of System B generates and verifies (short run, long double).
 expect_status 0 "$RCAC" golden generate --scenario orbit-pd --set duration_s=200 --precision long-double --out "$TMP/golden"
 expect_status 0 "$RCAC" golden verify --precision double "$TMP/golden"

@@ -5,18 +5,49 @@
 
 #include "../run_support.hpp"
 #include "magnetic_field.hpp"
+#include "rcac/common/json.hpp"
 #include "rcac/reference/systems/magnetic/system.hpp"
 
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace rcac::cli::magnetic {
 
 namespace ref = rcac::reference::magnetic;
 
-/// The trace layout and metric series of a run of System B, from either path's samples.
+/// Per orbit of the scenario's period (the last one possibly partial): φ_eig at its last sample,
+/// the largest |ω̃| and the largest coil dipole |d_i| over it.
+template <class T> nlohmann::json per_orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+  nlohmann::json rows = nlohmann::json::array();
+  const double period = sc.magnetic().orbit_period_s;
+  size_t i = 0;
+  for (int n = 1; i < samples.size(); ++n) {
+    double max_w = 0, max_d = 0, t_end = 0, phi_end = 0;
+    bool any = false;
+    for (; i < samples.size() && static_cast<double>(samples[i].t_s) <= n * period; ++i, any = true) {
+      max_w = std::max(max_w, static_cast<double>(samples[i].omega_tilde_norm_rad_s));
+      for (int c = 0; c < 3; ++c) max_d = std::max(max_d, std::abs(static_cast<double>(samples[i].dipole_Am2(c))));
+      t_end = static_cast<double>(samples[i].t_s);
+      phi_end = static_cast<double>(samples[i].phi_eig_deg);
+    }
+    if (any)
+      rows.push_back({{"orbit", n},
+                      {"t_end_s", rcac::json_number(t_end)},
+                      {"phi_eig_deg_at_end", rcac::json_number(phi_end)},
+                      {"max_omega_tilde_rad_s", rcac::json_number(max_w)},
+                      {"max_dipole_Am2", rcac::json_number(max_d)}});
+  }
+  return rows;
+}
+
+/// The trace layout and metric series of a run of System B, from either path's samples, and its
+/// per-orbit report.
 template <class T> void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
   add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
+  o.system_report = {{"per_orbit", per_orbit_report(sc, samples)}};
 }
 
 /// What the controller line of the summary says.

@@ -40,6 +40,8 @@ struct RunOutcome {
   std::map<int, std::vector<std::string>> Theta_snapshots;  ///< k → Θ_{k+1} as decimal strings
   int Theta_dim = 0;          ///< l_Θ
   std::string rcac_update;    ///< which RCAC update ran
+  /// Results of the system's own, merged into the run summary (System B: "per_orbit"); null if none.
+  nlohmann::json system_report;
 };
 
 /// The trace columns of docs/TRACE_FORMAT.md for this scenario's system.
