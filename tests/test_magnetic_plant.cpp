@@ -46,12 +46,29 @@ RC_GTEST_PROP(MagneticEnvironment, FastAndReferenceAgreeAlongTheOrbit, ()) {
   RC_ASSERT((fast::magnetic::Environment(p).field_inertial_nT(t) - f.B_I_nT).norm() == 0.0);
 }
 
-/// Largest |difference| of one channel between two runs' samples.
-template <class A, class B, class F> double worst(const std::vector<A>& a, const std::vector<B>& b, F&& channel) {
-  EXPECT_EQ(a.size(), b.size());
-  double w = 0;
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) w = std::max(w, channel(a[i], b[i]));
-  return w;
+/// The scenario run in the fast path and in the long-double reference, and the largest differences
+/// of R, ω (rad/s), the dipole (A·m²) and u between the two, with the largest |u| of the reference.
+struct PathDifferences {
+  double R = 0, omega = 0, dipole = 0, u = 0, u_max = 0;
+};
+PathDifferences fast_against_long_double(const Scenario& sc) {
+  const auto ref = refm::simulate<LD>(sc).result;
+  const auto fast = fast::magnetic::simulate(sc).result;
+  EXPECT_FALSE(ref.diverged);
+  EXPECT_FALSE(fast.diverged);
+  EXPECT_EQ(ref.samples.size(), fast.samples.size());
+  PathDifferences d;
+  const auto worst = [](double& w, const auto& r, const auto& f) { w = std::max(w, (r.template cast<double>() - f).cwiseAbs().maxCoeff()); };
+  for (size_t i = 0; i < std::min(ref.samples.size(), fast.samples.size()); ++i) {
+    const auto& r = ref.samples[i];
+    const auto& f = fast.samples[i];
+    worst(d.R, r.R, f.R);
+    worst(d.omega, r.omega_rad_s, f.omega_rad_s);
+    worst(d.dipole, r.dipole_Am2, f.dipole_Am2);
+    worst(d.u, r.u, f.u);
+    d.u_max = std::max(d.u_max, static_cast<double>(r.u.cwiseAbs().maxCoeff()));
+  }
+  return d;
 }
 
 // The fast loop against the reference loop in long double: uncontrolled over one orbit, and the
@@ -66,24 +83,12 @@ TEST(MagneticLoop, FastPathAgreesWithTheLongDoubleReference) {
     Scenario sc = builtin_scenario(name);
     sc.duration_s = 5620;
     sc.magnetic().actuation_hold = hold;
-    const auto ref = refm::simulate<LD>(sc).result;
-    const auto fast = fast::magnetic::simulate(sc).result;
-    ASSERT_FALSE(ref.diverged);
-    ASSERT_FALSE(fast.diverged);
-    const double dR = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
-      return (r.R.template cast<double>() - f.R).cwiseAbs().maxCoeff();
-    });
-    const double dw = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
-      return (r.omega_rad_s.template cast<double>() - f.omega_rad_s).cwiseAbs().maxCoeff();
-    });
-    const double dd = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
-      return (r.dipole_Am2.template cast<double>() - f.dipole_Am2).cwiseAbs().maxCoeff();
-    });
+    const PathDifferences d = fast_against_long_double(sc);
     std::printf("%s, hold %s: max |dR| %.3g, max |d omega| %.3g rad/s, max |d dipole| %.3g A m^2\n", name,
-                rcac::magnetic::to_string(hold).c_str(), dR, dw, dd);
-    EXPECT_LE(dR, 3e-11);
-    EXPECT_LE(dw, 3e-14);
-    EXPECT_LE(dd, 3e-12);
+                rcac::magnetic::to_string(hold).c_str(), d.R, d.omega, d.dipole);
+    EXPECT_LE(d.R, 3e-11);
+    EXPECT_LE(d.omega, 3e-14);
+    EXPECT_LE(d.dipole, 3e-12);
   }
 }
 
@@ -97,22 +102,11 @@ TEST(MagneticRcacLoop, FastPathAgreesWithTheLongDoubleReference) {
     Scenario sc = builtin_scenario(name);
     sc.duration_s = 5620;
     sc.magnetic().R_U = 1e-4;
-    const auto ref = refm::simulate<LD>(sc).result;
-    const auto fast = fast::magnetic::simulate(sc).result;
-    ASSERT_FALSE(ref.diverged);
-    ASSERT_FALSE(fast.diverged);
-    const double dR = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
-      return (r.R.template cast<double>() - f.R).cwiseAbs().maxCoeff();
-    });
-    double du = worst(ref.samples, fast.samples, [](const auto& r, const auto& f) {
-      return (r.u.template cast<double>() - f.u).cwiseAbs().maxCoeff();
-    });
-    double u_max = 0;
-    for (const auto& r : ref.samples) u_max = std::max(u_max, static_cast<double>(r.u.cwiseAbs().maxCoeff()));
-    std::printf("%s: max |dR| %.3g, max |du| %.3g N m (max |u| %.3g N m)\n", name, dR, du, u_max);
-    EXPECT_GT(u_max, 1e-7);  // the controller acts
-    EXPECT_LE(dR, RCAC_DR_BOUND);
-    EXPECT_LE(du, RCAC_DU_BOUND * u_max);
+    const PathDifferences d = fast_against_long_double(sc);
+    std::printf("%s: max |dR| %.3g, max |du| %.3g N m (max |u| %.3g N m)\n", name, d.R, d.u, d.u_max);
+    EXPECT_GT(d.u_max, 1e-7);  // the controller acts
+    EXPECT_LE(d.R, RCAC_DR_BOUND);
+    EXPECT_LE(d.u, RCAC_DU_BOUND * d.u_max);
   }
 }
 
