@@ -253,6 +253,19 @@ void BM_FastMagneticRcacDecentralized10Orbits(benchmark::State& st) { magnetic_r
 BENCHMARK(BM_FastMagneticRcacAveraged10Orbits)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastMagneticRcacDecentralized10Orbits)->Unit(benchmark::kMillisecond);
 
+// The 12 built-in scenarios of section VI as published (Table 2 tuning, 10 orbits each), one
+// after another. (Issue 9's target: 2 s.)
+void BM_FastMagnetic12PublishedScenarios(benchmark::State& st) {
+  std::vector<Scenario> scenarios;
+  for (const char* m : {"M2R", "M2S"})
+    for (const char* i : {"sphere", "cylinder", "arbitrary"})
+      for (const char* c : {"averaged", "decentralized"})
+        scenarios.push_back(builtin_scenario(std::string(m) + "-" + i + "-" + c));
+  for (auto _ : st)
+    for (const Scenario& sc : scenarios) benchmark::DoNotOptimize(fast::magnetic::simulate(sc));
+}
+BENCHMARK(BM_FastMagnetic12PublishedScenarios)->Unit(benchmark::kMillisecond);
+
 void BM_ReferenceMagneticUncontrolledOrbitLongDouble(benchmark::State& st) {
   const Scenario sc = builtin_scenario("orbit-uncontrolled");
   for (auto _ : st) benchmark::DoNotOptimize(reference::magnetic::simulate<LD>(sc));

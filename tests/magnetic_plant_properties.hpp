@@ -224,6 +224,7 @@ template <class T> void rls_is_the_batch_minimizer() {
   const T scale = T(1) + batch_Theta.cwiseAbs().maxCoeff();
   RC_ASSERT((Theta - batch_Theta).cwiseAbs().maxCoeff() <= ulps<T>(1e5, T(scale * p0 * T(100))));
   RC_ASSERT((P - batch_P).cwiseAbs().maxCoeff() <= ulps<T>(1e5, T(p0 * T(100))));
+  RC_ASSERT(P == MatX<T>(P.transpose()));  // the mirrored downdate keeps P exactly symmetric
 
   // B-1 as printed: a projection onto û along φ.
   VecX<T> phi(n_phi), u_hat(l_u);
@@ -234,6 +235,36 @@ template <class T> void rls_is_the_batch_minimizer() {
   refm::rls_step<T>(Theta2, P2, phi, u_hat, rcac::magnetic::RlsNormalization::Printed);
   RC_ASSERT((Theta2 * phi - u_hat).cwiseAbs().maxCoeff() <= ulps<T>(1e4, T(scale * n_phi)));
   RC_ASSERT((P2 * phi).cwiseAbs().maxCoeff() <= ulps<T>(1e4, T(p0 * n_phi)));
+}
+
+}  // namespace rcac::testing::magnetic_plant
+
+namespace rcac::testing::magnetic_plant {
+
+/// B-3: with a constant H and a horizon longer than the run, "refit_all" (every retrospective
+/// control refitted by the batch solve) and the default "newest" (the RLS step with the unit term)
+/// minimize the same cost, so the two blocks give the same Θ and u at every step.
+template <class T> void refit_all_with_a_constant_H_is_the_rls() {
+  const int l_u = *rc::gen::element(1, 3), l_z = 2 * l_u, N = *rc::gen::inRange(2, 25);
+  rcac::magnetic::Parameters p;
+  p.n_c = *rc::gen::inRange(1, 4);
+  p.P0 = std::pow(10.0, grid(-1, 2));
+  p.R_U = std::pow(10.0, -grid(0, 3));
+  rcac::magnetic::Parameters q = p;
+  q.retrospective_fit = rcac::magnetic::RetrospectiveFit::RefitAll;
+  refm::RcacBlock<T> newest(l_u, l_z, p, 1000), refit(l_u, l_z, q, 1000);
+  MatX<T> H(l_z, l_u);
+  for (int i = 0; i < l_z; ++i)
+    for (int j = 0; j < l_u; ++j) H(i, j) = T(grid(-1, 1));
+  const VecX<T> R_Z = VecX<T>::Ones(l_z), R_U = VecX<T>::Constant(l_u, T(p.R_U));
+  for (int k = 0; k < N; ++k) {
+    VecX<T> z(l_z);
+    for (int i = 0; i < l_z; ++i) z(i) = T(grid(-1, 1));
+    const VecX<T> u1 = newest.step(z, H, R_Z, R_U), u2 = refit.step(z, H, R_Z, R_U);
+    const T scale = T(1) + newest.Theta().cwiseAbs().maxCoeff();
+    RC_ASSERT((newest.Theta() - refit.Theta()).cwiseAbs().maxCoeff() <= ulps<T>(1e6, T(scale * T(p.P0) * T(100))));
+    RC_ASSERT((u1 - u2).cwiseAbs().maxCoeff() <= ulps<T>(1e7, T(scale * T(p.P0) * T(100) * (T(1) + u1.cwiseAbs().maxCoeff()))));
+  }
 }
 
 }  // namespace rcac::testing::magnetic_plant

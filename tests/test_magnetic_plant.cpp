@@ -27,6 +27,7 @@ RC_GTEST_PROP(MagneticPlantLongDouble, TorqueIsPerpendicularAndTheFieldIsOnlyRot
 RC_GTEST_PROP(MagneticPlantLongDouble, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<LD>(); }
 RC_GTEST_PROP(MagneticRcacLongDouble, RetrospectiveControlIsTheExactMinimizer, ()) { retrospective_control_is_the_minimizer<LD>(); }
 RC_GTEST_PROP(MagneticRcacLongDouble, RlsIsTheBatchMinimizerAndThePrintedFormAProjection, ()) { rls_is_the_batch_minimizer<LD>(); }
+RC_GTEST_PROP(MagneticRcacLongDouble, RefitAllWithAConstantHIsTheRls, ()) { refit_all_with_a_constant_H_is_the_rls<LD>(); }
 
 // The fast environment (GeographicLib, ERFA, double orbit) and the reference one (own code, long
 // double) at random dates, times and orbits: the two field evaluations along the orbit agree to

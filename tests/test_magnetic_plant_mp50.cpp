@@ -13,6 +13,7 @@ RC_GTEST_PROP(MagneticPlantMp50, TorqueIsPerpendicularAndTheFieldIsOnlyRotated, 
 RC_GTEST_PROP(MagneticPlantMp50, SaturationKeepsEveryCoilWithinItsLimit, ()) { allocation_and_saturation<mp50>(); }
 RC_GTEST_PROP(MagneticRcacMp50, RetrospectiveControlIsTheExactMinimizer, ()) { retrospective_control_is_the_minimizer<mp50>(); }
 RC_GTEST_PROP(MagneticRcacMp50, RlsIsTheBatchMinimizerAndThePrintedFormAProjection, ()) { rls_is_the_batch_minimizer<mp50>(); }
+RC_GTEST_PROP(MagneticRcacMp50, RefitAllWithAConstantHIsTheRls, ()) { refit_all_with_a_constant_H_is_the_rls<mp50>(); }
 
 }  // namespace
 }  // namespace rcac::testing::magnetic_plant

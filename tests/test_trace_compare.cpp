@@ -632,6 +632,17 @@ TEST(Accuracy, AFamilyIsMeasuredAgainstItsLargestValueAtLeastTheFloor) {
   EXPECT_GT(rcac::family_scales<long double>(fine).at("x"), 1.0L);
 }
 
+TEST(Accuracy, TorqueAndDipoleFamiliesHaveFloorsInTheirUnits) {
+  // System B's u at the published tuning is ~1e-9 N m: measured against itself, not against 1e-3.
+  const rcac::Table t{{"u_1_Nm", "torque_1_Nm", "d_1_Am2", "b_1_nT"}, {{"2e-9", "0", "0", "0"}}};
+  const auto s = rcac::family_scales<double>(t);
+  EXPECT_EQ(s.at("u_Nm"), 2e-9);
+  EXPECT_EQ(s.at("torque_Nm"), 1e-12);
+  EXPECT_EQ(s.at("d_Am2"), 1e-8);
+  EXPECT_EQ(s.at("b_nT"), rcac::kFamilyScaleFloor);
+  EXPECT_EQ(rcac::family_scale_floor("omega_rad_s"), rcac::kFamilyScaleFloor);
+}
+
 TEST(Accuracy, OmegaMeasDoesNotCountTowardTheSmallestDigits) {
   EXPECT_FALSE(rcac::counts_toward_min_digits("omega_meas_2_rad_s"));
   EXPECT_TRUE(rcac::counts_toward_min_digits("omega_2_rad_s"));

@@ -68,7 +68,7 @@ int run_app(int argc, char** argv) {
       "  run        one closed-loop run of a scenario: summary (settling time, final error, min singular value of "
       "B_CMG), optional trace and manifest\n"
       "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
-      "  eval       evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant) for a JSON request on stdin\n"
+      "  eval       evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant, magnetic_retrospective_control, magnetic_rls_step) for a JSON request on stdin\n"
       "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
       "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n\n"
       "Examples:\n"
@@ -148,7 +148,7 @@ int run_app(int argc, char** argv) {
 
   // ---- eval ----
   EvalArgs ea;
-  CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant): JSON in, JSON out");
+  CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant, magnetic_retrospective_control, magnetic_rls_step): JSON in, JSON out");
   const std::string eval_details =
       "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
       "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"gimbal_angle\":[4]}, \"u\":[4]}\n"
@@ -167,6 +167,10 @@ int run_app(int argc, char** argv) {
       "(relative to the Earth: R3(ERA) (v - w_E z x r)), era_rad, earth_rotation_rate_rad_s   (Table 1 circular orbit)\n"
       "  {\"component\":\"dipole_allocation\", \"u\":[3] (desired torque, N m), \"b\":[3] (body-frame field, T)}\n"
       "     -> d_Am2 = b x u / |b|^2 (B.53), B_SC = -b^x b^x / |b|^2 (B.55), torque_Nm = d x b = B_SC u (B.51-B.54)\n"
+      "  {\"component\":\"magnetic_retrospective_control\", \"H\":[l_z x l_u], \"z\":[l_z], \"u_prev\":[l_u], \"R_Z\":[l_z] (diagonal), \"R_U\":[l_u] (diagonal)}\n"
+      "     -> u_hat = argmin (z - H u_prev + H u)^T R_Z (..) + u^T R_U u (B.21-B.26, one step, by QR), z_hat, cost\n"
+      "  {\"component\":\"magnetic_rls_step\", \"Theta\":[l_u x n], \"P\":[n x n], \"phi\":[n], \"u_hat\":[l_u], \"normalization\":\"unit_term\"|\"printed\"}\n"
+      "     -> Theta_next, P_next (B.32-B.33 with B-1: g = 1 + phi^T P phi, or phi^T P phi as printed)\n"
       "System B's plant (needs a System B scenario, e.g. \"scenario\":\"orbit-uncontrolled\"):\n"
       "  {\"component\":\"magnetic_plant\", \"t_s\":t, \"state\":{\"R\":3x3, \"omega\":[3]}, \"dipole_Am2\":[3]}\n"
       "     -> R_dot, omega_dot (B.1-B.2), b_nT (body field), torque_Nm = d x b, B_inertial_nT, position_inertial_m, era_rad, J\n"

@@ -200,7 +200,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     if (a.certify_precision != "none") cert = certification(s, o, a, steps);
     const std::string trace = trace_csv_text(s, o);
     const std::string Theta = "# rcac " + std::string(RCAC_VERSION) + " golden, scenario " + s.name +
-                              ": row k holds Theta_{k+1}, the RCAC parameters after the update at step k (A-5 order)\n" +
+                              ": row k holds " + o.Theta_layout + "\n" +
                               table_to_csv(Theta_table(o));
     nlohmann::json m = make_manifest("golden", s, o, summary, {{"trace.csv", trace}, {"Theta.csv", Theta}});
     m["Theta_steps"] = steps;

@@ -198,14 +198,14 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
   line("final error", j["final_error_deg"].is_null() ? "n/a"
                                                       : value(j["final_error_deg"], 6) +
                                                             " deg (mean phi_eig over the last 1 s)");
-  if (j["min_singular_value"].is_null())
-    line("min sv of B_CMG", "n/a (" + std::string(!std::holds_alternative<sgcmg::Parameters>(s.system) ? "no CMGs in this system"
-                                                  : s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant"
-                                                                                                   : "no sample") +
-                                ")");
-  else
-    line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
-                                format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
+  if (std::holds_alternative<sgcmg::Parameters>(s.system)) {  // System B has no CMGs: no line
+    if (j["min_singular_value"].is_null())
+      line("min sv of B_CMG", std::string("n/a (") +
+                                  (s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant" : "no sample") + ")");
+    else
+      line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
+                                  format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
+  }
   const size_t rows = o.trace.rows.size();
   line("steps", std::to_string(rows) + " samples (k = 0.." + std::to_string(rows ? rows - 1 : 0) +
                     ", T_s = " + format_g(s.sample_time_s, 10) + " s, t_end = " +
@@ -215,16 +215,25 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
   line("wall time", format_g(j["wall_time_s"].get<double>(), 4) + " s");
   line("diverged", o.diverged ? "yes: " + o.divergence_reason : "no");
   if (j.contains("per_orbit") && j["per_orbit"].is_array()) {
-    t += "  per orbit           end t (s)   phi_eig at end (deg)   max |omega~| (rad/s)   max |d_i| (A m^2)\n";
+    t += "  per orbit           end t (s)   phi_eig at end (deg)   max phi_eig (deg)   max |omega~| (rad/s)   max |d_i| (A m^2)\n";
+    // A number, or the "nan" / "inf" of a value that is not finite (JSON output policy).
+    const auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
     for (const auto& r : j["per_orbit"]) {
-      // A number, or the "nan" / "inf" of a value that is not finite (JSON output policy).
-      const auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
-      char row[160];
-      std::snprintf(row, sizeof row, "    orbit %-3d       %10.1f   %20.6g   %20.6g   %17.6g\n", r["orbit"].get<int>(),
-                    num(r["t_end_s"]), num(r["phi_eig_deg_at_end"]), num(r["max_omega_tilde_rad_s"]),
-                    num(r["max_dipole_Am2"]));
+      char row[200];
+      std::snprintf(row, sizeof row, "    orbit %-3d       %10.1f   %20.6g   %17.6g   %20.6g   %17.6g\n", r["orbit"].get<int>(),
+                    num(r["t_end_s"]), num(r["phi_eig_deg_at_end"]), num(r["max_phi_eig_deg"]),
+                    num(r["max_omega_tilde_rad_s"]), num(r["max_dipole_Am2"]));
       t += row;
     }
+  }
+  if (j.contains("settling") && j["settling"].is_object()) {
+    const nlohmann::json& st = j["settling"];
+    const std::string bound = format_g(st["bound_deg"].get<double>(), 6) + " deg";
+    line("settling (orbits)", st["time_s"].is_null()
+                                  ? "never within " + bound + " (settling_bound_deg)"
+                                  : format_g(st["orbits"].get<double>(), 4) + " orbits = " +
+                                        format_g(st["time_s"].get<double>(), 10) + " s (phi_eig <= " + bound +
+                                        " from then on; settling_bound_deg)");
   }
   return t;
 }

@@ -18,6 +18,18 @@ std::string channel_family(const std::string& name) {
   return f;
 }
 
+namespace {
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}  // namespace
+
+double family_scale_floor(const std::string& family) {
+  if (ends_with(family, "_Nm")) return 1e-12;
+  if (ends_with(family, "_Am2")) return 1e-8;
+  return kFamilyScaleFloor;
+}
+
 template <class R> R column_max_abs(const Table& t, size_t column) {
   R m = 0;
   for (const auto& row : t.rows) {
@@ -33,8 +45,9 @@ template <class R> R column_max_abs(const Table& t, size_t column) {
 template <class R> std::map<std::string, R> family_scales(const Table& t) {
   std::map<std::string, R> scale;
   for (size_t c = 0; c < t.columns.size(); ++c) {
-    R& s = scale[channel_family(t.columns[c])];
-    s = std::max({s, column_max_abs<R>(t, c), static_cast<R>(kFamilyScaleFloor)});
+    const std::string family = channel_family(t.columns[c]);
+    R& s = scale[family];
+    s = std::max({s, column_max_abs<R>(t, c), static_cast<R>(family_scale_floor(family))});
   }
   return scale;
 }

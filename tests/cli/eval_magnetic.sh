@@ -258,13 +258,44 @@ ev_bad b '{"component":"dipole_allocation","u":[1,2,3]}'
 ev_bad u '{"component":"dipole_allocation","u":[1,2],"b":[1,0,0]}'
 ev_bad 'b[1]' '{"component":"dipole_allocation","u":[1,2,3],"b":[1,"nan",0]}'
 ev_bad extra '{"component":"dipole_allocation","u":[1,2,3],"b":[1,0,0],"extra":1}'
+# magnetic_retrospective_control and magnetic_rls_step (B.21-B.26, B.32-B.33): small cases whose
+# answers are exact in binary, in every path and precision.
+for path in "--path fast" "--path reference" "--path reference --precision mp50"; do
+  # shellcheck disable=SC2086
+  expect_status 0 "$RCAC" eval $path <<<'{"component":"magnetic_retrospective_control","H":[[2]],"z":[1],"u_prev":[0],"R_Z":[1],"R_U":[1]}'
+  # u_hat = -(H^T R_Z H + R_U)^-1 H^T R_Z z = -2/5; z_hat = 1 + 2 u_hat = 1/5; cost = 1/25 + 4/25.
+  python3 - "$OUT" <<'PY' || fail "magnetic_retrospective_control ($path)"
+import json, sys
+from fractions import Fraction as F
+r = json.loads(sys.argv[1])
+for got, want in ((r["u_hat"][0], F(-2, 5)), (r["z_hat"][0], F(1, 5)), (r["cost"], F(1, 5))):
+    assert abs(F(str(got)) - want) <= F(1, 10**14), (got, want)
+PY
+  # shellcheck disable=SC2086
+  expect_status 0 "$RCAC" eval $path <<<'{"component":"magnetic_rls_step","Theta":[[0,0]],"P":[[1,0],[0,1]],"phi":[1,0],"u_hat":[1]}'
+  # g = 1 + phi^T P phi = 2: Theta = [1/2, 0], P = diag(1/2, 1), exact in binary.
+  pyjson "$OUT" '[float(x) for x in j["Theta_next"][0]] == [0.5, 0.0]' | grep -qx True ||
+    fail "magnetic_rls_step Theta ($path): $OUT"
+  pyjson "$OUT" '[[float(x) for x in row] for row in j["P_next"]] == [[0.5, 0.0], [0.0, 1.0]]' | grep -qx True ||
+    fail "magnetic_rls_step P ($path): $OUT"
+  # shellcheck disable=SC2086
+  expect_status 0 "$RCAC" eval $path <<<'{"component":"magnetic_rls_step","Theta":[[0,0]],"P":[[1,0],[0,1]],"phi":[1,0],"u_hat":[1],"normalization":"printed"}'
+  pyjson "$OUT" '[float(x) for x in j["Theta_next"][0]] == [1.0, 0.0] and [[float(x) for x in r] for r in j["P_next"]] == [[0.0, 0.0], [0.0, 1.0]]' |
+    grep -qx True || fail "magnetic_rls_step printed ($path): $OUT"
+done
+ev_bad 'R_U[0]' '{"component":"magnetic_retrospective_control","H":[[2]],"z":[1],"u_prev":[0],"R_Z":[1],"R_U":[0]}'
+ev_bad z '{"component":"magnetic_retrospective_control","H":[[2],[1]],"z":[1],"u_prev":[0],"R_Z":[1,1],"R_U":[1]}'
+ev_bad H '{"component":"magnetic_retrospective_control","H":[],"z":[1],"u_prev":[0],"R_Z":[1],"R_U":[1]}'
+ev_bad 'H[1]' '{"component":"magnetic_retrospective_control","H":[[2],[1,3]],"z":[1,1],"u_prev":[0],"R_Z":[1,1],"R_U":[1]}'
+ev_bad P '{"component":"magnetic_rls_step","Theta":[[0,0]],"P":[[1,0]],"phi":[1,0],"u_hat":[1]}'
+ev_bad normalization '{"component":"magnetic_rls_step","Theta":[[0,0]],"P":[[1,0],[0,1]],"phi":[1,0],"u_hat":[1],"normalization":"literal"}'
 # The unknown-component error lists every component.
 printf '%s' '{"component":"nope"}' > "$TMP/req.json"
 expect_error 2 component "$RCAC" eval --request "$TMP/req.json"
 case "$ERR" in *"plant, performance, rcac_step, igrf, orbit, dipole_allocation"*) ;; *) fail "unknown component message: $ERR" ;; esac
 # --help lists the components.
 expect_status 0 "$RCAC" eval --help
-for word in plant performance rcac_step igrf orbit dipole_allocation magnetic_plant decimal_year geodetic epoch_jd dipole_Am2; do
+for word in plant performance rcac_step igrf orbit dipole_allocation magnetic_plant magnetic_retrospective_control magnetic_rls_step decimal_year geodetic epoch_jd dipole_Am2; do
   printf '%s' "$OUT" | grep -q -- "$word" || fail "rcac eval --help lacks '$word'"
 done
 echo "eval_magnetic.sh: ok"

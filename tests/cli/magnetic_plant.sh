@@ -134,8 +134,49 @@ p = j["per_orbit"]
 assert [r["orbit"] for r in p] == [1, 2, 3], p
 assert p[0]["t_end_s"] == 5610 and p[1]["t_end_s"] == 11230 and p[2]["t_end_s"] == 11240, p
 assert all(r["max_dipole_Am2"] > 0.01 and r["max_omega_tilde_rad_s"] > 0 for r in p), p
+assert all(r["max_phi_eig_deg"] >= r["phi_eig_deg_at_end"] for r in p), p
 assert "per orbit" in text and "orbit 2" in text, text
+# Settling to the stated bound: never within 2 orbits at the default 3 deg (phi_eig 4.1 deg at the
+# end of orbit 2), so null; the report names the bound.
+s = j["settling"]
+assert s["bound_deg"] == 3 and s["time_s"] is None and s["orbits"] is None, s
+assert "never within 3 deg" in text, text
 PY
+# With a bound it meets (settling_bound_deg = 10): the time is the first sample from which phi_eig
+# stays within it, in seconds and orbits, and the trace agrees.
+expect_status 0 "$RCAC" run --scenario M2R-sphere-averaged --path fast --set R_U=1e-4 --set duration_s=11240 \
+  --set settling_bound_deg=10 --out "$TMP/settle" --json
+python3 - "$OUT" "$TMP/settle/trace.csv" <<'PY' || fail "settling to settling_bound_deg"
+import csv, json, sys
+s = json.loads(sys.argv[1].splitlines()[-1])["settling"]
+rows = list(csv.DictReader(l for l in open(sys.argv[2]) if not l.startswith("#")))
+t = [float(r["t_s"]) for r in rows]; phi = [float(r["phi_eig_deg"]) for r in rows]
+first = next(i for i in range(len(t)) if all(p <= 10 for p in phi[i:]))
+assert s["bound_deg"] == 10 and s["time_s"] == t[first] and abs(s["orbits"] - t[first] / 5615) < 1e-12, (s, t[first])
+assert first > 0 and phi[first - 1] > 10, first
+PY
+expect_error 2 settling_bound_deg "$RCAC" run --scenario M2R-sphere-averaged --set settling_bound_deg=0
+# B-3: refit_all runs (fast path and long double, shortened), is named in the summary and the manifest.
+for path in fast reference; do
+  expect_status 0 "$RCAC" run --scenario M2R-sphere-averaged --path "$path" --set R_U=1e-4 --set retrospective_fit=refit_all \
+    --set horizon_samples=30 --set duration_s=400 --out "$TMP/refit_$path" --json
+  printf '%s' "$OUT" | grep -q "rcac update *rcac_averaged/retrospective-qr/refit_all-batch-qr/q_g=1" || fail "refit_all summary ($path): $OUT"
+  python3 - "$TMP/refit_$path/manifest.json" <<'PY' || fail "refit_all manifest ($path)"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["scenario"]["retrospective_fit"] == "refit_all" and m["scenario"]["horizon_samples"] == 30, m["scenario"]
+assert "refit_all: the last 30 retrospective controls" in m["errata"]["B-3"], m["errata"]["B-3"]
+PY
+done
+expect_error 2 horizon_samples "$RCAC" run --scenario M2R-sphere-averaged --set horizon_samples=-1
+expect_error 2 retrospective_fit "$RCAC" run --scenario M2R-sphere-averaged --set retrospective_fit=all
+# Theta snapshots of System B: 270 entries (averaged, n_c = 10), 90 (decentralized).
+for n in M2R-sphere-averaged:270 M2R-sphere-decentralized:90; do
+  expect_status 0 "$RCAC" golden generate --scenario "${n%%:*}" --set R_U=1e-4 --set duration_s=100 --precision double \
+    --Theta-steps 5,10 --out "$TMP/theta_${n%%:*}"
+  head -3 "$TMP/theta_${n%%:*}/Theta.csv" | sed -n 2p | tr ',' '\n' | grep -c Theta_ | grep -qx "${n##*:}" || fail "Theta columns of $n"
+  grep -q "row k holds vec Theta after the update at sample k" "$TMP/theta_${n%%:*}/Theta.csv" || fail "Theta.csv header of $n"
+done
 # A golden dataset of System B generates and verifies (short run, long double).
 expect_status 0 "$RCAC" golden generate --scenario orbit-pd --set duration_s=200 --precision long-double --out "$TMP/golden"
 expect_status 0 "$RCAC" golden verify --precision double "$TMP/golden"

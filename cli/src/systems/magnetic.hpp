@@ -12,22 +12,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rcac::cli::magnetic {
 
 namespace ref = rcac::reference::magnetic;
 
-/// Per orbit of the scenario's period (the last one possibly partial): φ_eig at its last sample,
-/// the largest |ω̃| and the largest coil dipole |d_i| over it.
-template <class T> nlohmann::json per_orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+/// The settling time to the scenario's settling_bound_deg: the first sample time after which
+/// φ_eig stays within the bound to the end of the run; NaN if the last sample is beyond it.
+template <class T> double settling_time_s(const std::vector<ref::Sample<T>>& samples, double bound_deg) {
+  double t = std::numeric_limits<double>::quiet_NaN();
+  for (auto s = samples.rbegin(); s != samples.rend() && static_cast<double>(s->phi_eig_deg) <= bound_deg; ++s)
+    t = static_cast<double>(s->t_s);
+  return t;
+}
+
+/// Per orbit of the scenario's period (the last one possibly partial): φ_eig at its last sample and
+/// its largest value over it, the largest |ω̃| and the largest coil dipole |d_i| over it; then the
+/// settling time to settling_bound_deg, in seconds and orbits (null if it never settles).
+template <class T> nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
   nlohmann::json rows = nlohmann::json::array();
   const double period = sc.magnetic().orbit_period_s;
   size_t i = 0;
   for (int n = 1; i < samples.size(); ++n) {
-    double max_w = 0, max_d = 0, t_end = 0, phi_end = 0;
+    double max_w = 0, max_d = 0, max_phi = 0, t_end = 0, phi_end = 0;
     bool any = false;
     for (; i < samples.size() && static_cast<double>(samples[i].t_s) <= n * period; ++i, any = true) {
       max_w = std::max(max_w, static_cast<double>(samples[i].omega_tilde_norm_rad_s));
+      max_phi = std::max(max_phi, static_cast<double>(samples[i].phi_eig_deg));
       for (int c = 0; c < 3; ++c) max_d = std::max(max_d, std::abs(static_cast<double>(samples[i].dipole_Am2(c))));
       t_end = static_cast<double>(samples[i].t_s);
       phi_end = static_cast<double>(samples[i].phi_eig_deg);
@@ -36,25 +48,43 @@ template <class T> nlohmann::json per_orbit_report(const Scenario& sc, const std
       rows.push_back({{"orbit", n},
                       {"t_end_s", rcac::json_number(t_end)},
                       {"phi_eig_deg_at_end", rcac::json_number(phi_end)},
+                      {"max_phi_eig_deg", rcac::json_number(max_phi)},
                       {"max_omega_tilde_rad_s", rcac::json_number(max_w)},
                       {"max_dipole_Am2", rcac::json_number(max_d)}});
   }
-  return rows;
+  const double bound = sc.magnetic().settling_bound_deg, ts = settling_time_s(samples, bound);
+  nlohmann::json settling = {{"bound_deg", bound}, {"time_s", nullptr}, {"orbits", nullptr}};
+  if (std::isfinite(ts)) settling["time_s"] = ts, settling["orbits"] = ts / period;
+  return {{"per_orbit", rows}, {"settling", settling}};
 }
 
-/// The trace layout and metric series of a run of System B, from either path's samples, and its
-/// per-orbit report.
-template <class T> void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+/// vec Θ has l_u n_c (l_u + l_z) entries: 3 · 9 n_c averaged, 3 · 3 n_c decentralized, none otherwise.
+inline int Theta_dim(const rcac::magnetic::Parameters& p) {
+  using rcac::magnetic::Controller;
+  return p.controller == Controller::RcacAveraged ? 27 * p.n_c : p.controller == Controller::RcacDecentralized ? 9 * p.n_c : 0;
+}
+
+/// The trace layout and metric series of a run of System B, from either path's result, its Θ
+/// snapshots and its per-orbit report.
+template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
-  add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
-  o.system_report = {{"per_orbit", per_orbit_report(sc, samples)}};
+  add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
+  o.system_report = orbit_report(sc, result.samples);
+  o.Theta_dim = Theta_dim(sc.magnetic());
+  o.Theta_layout = "vec Theta after the update at sample k, the parameters that computed u_k (B.28), column-major; "
+                   "decentralized: Theta_1, Theta_2, Theta_3 concatenated";
+  add_Theta_snapshots(o, result.Theta_snapshots);
+  o.diverged = result.diverged;
+  o.divergence_reason = result.divergence_reason;
 }
 
 /// What the controller line of the summary says.
 inline std::string controller_text(const rcac::magnetic::Parameters& p) {
   if (!rcac::magnetic::is_rcac(p.controller)) return "no RCAC (System B, controller " + rcac::magnetic::to_string(p.controller) + ")";
-  return rcac::magnetic::to_string(p.controller) + "/retrospective-qr/rls-" + rcac::magnetic::to_string(p.rls_normalization) +
-         "/q_g=" + std::to_string(p.q_g);
+  const std::string fit = p.retrospective_fit == rcac::magnetic::RetrospectiveFit::Newest
+                              ? "rls-" + rcac::magnetic::to_string(p.rls_normalization)
+                              : std::string("refit_all-batch-qr");
+  return rcac::magnetic::to_string(p.controller) + "/retrospective-qr/" + fit + "/q_g=" + std::to_string(p.q_g);
 }
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
@@ -63,13 +93,12 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   ref::RunSettings st;
   st.max_intervals = rq.max_intervals;
   st.progress = rq.progress;
+  st.Theta_snapshot_steps = rq.Theta_steps;
   const ref::ReferenceRun<T> r = ref::simulate<T>(sc, tol, st);
 
   RunOutcome o;
   set_precision<T>(o, "reference");
-  add_samples(o, sc, r.result.samples);
-  o.diverged = r.result.diverged;
-  o.divergence_reason = r.result.divergence_reason;
+  add_run(o, sc, r.result);
   o.tolerance = static_cast<double>(r.integrator_tolerance);
   o.tolerance_text = to_decimal(r.integrator_tolerance);
   o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,

@@ -11,13 +11,12 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   st.rtol = st.atol = requested_tolerance<double>(rq, sc, "use --path reference");  // one number: rtol = atol
   st.run.max_intervals = rq.max_intervals;
   st.run.progress = rq.progress;
+  st.run.Theta_snapshot_steps = rq.Theta_steps;
   const fast::magnetic::FastRunResult r = fast::magnetic::simulate(sc, st);
 
   RunOutcome o;
   set_precision<double>(o, "fast");
-  add_samples(o, sc, r.result.samples);
-  o.diverged = r.result.diverged;
-  o.divergence_reason = r.result.divergence_reason;
+  add_run(o, sc, r.result);
   o.tolerance = r.rtol;
   o.tolerance_text = to_decimal(r.rtol);
   o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);

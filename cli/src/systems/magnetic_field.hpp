@@ -1,6 +1,8 @@
-// System B's physics behind `rcac eval`: the components `igrf` (the IGRF-14 field at a point) and
-// `orbit` (the Table 1 orbit and the Earth rotation at a time), docs/CLI.md. They need no scenario:
-// cli/src/systems/registry.hpp dispatches to them before the scenario's system.
+// System B behind `rcac eval`, the components that need no scenario: `igrf` (the IGRF-14 field at a
+// point), `orbit` (the Table 1 orbit and the Earth rotation at a time), `dipole_allocation`, and
+// the two halves of its RCAC step, `magnetic_retrospective_control` (B.21–B.26) and
+// `magnetic_rls_step` (B.32–B.33), docs/CLI.md. cli/src/systems/registry.hpp dispatches to them
+// before the scenario's system.
 //
 // The request is read here once, in T, for both paths; the evaluation is the path's own code: the
 // reference templates (reference/.../systems/magnetic/{igrf,orbit,earth_rotation}.hpp) at T in
@@ -13,6 +15,7 @@
 #include "rcac/reference/systems/magnetic/earth_rotation.hpp"
 #include "rcac/reference/systems/magnetic/igrf.hpp"
 #include "rcac/reference/systems/magnetic/orbit.hpp"
+#include "rcac/reference/systems/magnetic/rcac.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,10 +28,14 @@ namespace rcac::cli::magnetic_field {
 namespace refm = rcac::reference::magnetic;
 
 /// The components served here, as listed in the "unknown component" error.
-inline const char* component_names() { return "igrf, orbit, dipole_allocation"; }
+inline const char* component_names() {
+  return "igrf, orbit, dipole_allocation, magnetic_retrospective_control, magnetic_rls_step";
+}
 inline bool is_component(const nlohmann::json& rq) {
   const auto c = rq.find("component");
-  return c != rq.end() && c->is_string() && (*c == "igrf" || *c == "orbit" || *c == "dipole_allocation");
+  return c != rq.end() && c->is_string() &&
+         (*c == "igrf" || *c == "orbit" || *c == "dipole_allocation" || *c == "magnetic_retrospective_control" ||
+          *c == "magnetic_rls_step");
 }
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).
@@ -164,12 +171,75 @@ template <class T> nlohmann::json eval_dipole_allocation(const nlohmann::json& r
   return out;
 }
 
+/// The rows and columns of a matrix given as a list of rows (at least 1 × 1, at most 2000 × 2000);
+/// parse_matrix checks that every row has as many entries.
+inline std::pair<Eigen::Index, Eigen::Index> matrix_shape(const nlohmann::json& j, const std::string& field) {
+  if (!j.is_array() || j.empty() || !j[0].is_array() || j[0].empty())
+    throw InputError(field, "expected a matrix as a non-empty list of non-empty rows of numbers");
+  if (j.size() > 2000 || j[0].size() > 2000) throw InputError(field, "at most 2000 x 2000 entries");
+  return {static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j[0].size())};
+}
+
+/// A vector of weights, each finite and > 0.
+template <class T> VecX<T> parse_weights(const nlohmann::json& j, const std::string& field, Eigen::Index n) {
+  const VecX<T> w = parse_vector<T>(j, field, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(w(i) > T(0))) throw InputError(field + "[" + std::to_string(i) + "]", "a weight must be > 0");
+  return w;
+}
+
+/// `magnetic_retrospective_control` (B.21–B.26, per step): H (l_z × l_u), z (l_z), u_prev (l_u) and
+/// the diagonals of R_Z and R_U → û = argmin (z − H u_prev + H û)ᵀ R_Z (…) + ûᵀ R_U û, and the cost.
+template <class T> nlohmann::json eval_retrospective_control(const nlohmann::json& rq) {
+  const std::string c = "magnetic_retrospective_control";
+  check_request_keys(rq, {"H", "z", "u_prev", "R_Z", "R_U"}, c);
+  const auto [l_z, l_u] = matrix_shape(require_key(rq, "H", c), "H");
+  const MatX<T> H = parse_matrix<T>(rq["H"], "H", l_z, l_u);
+  const VecX<T> z = parse_vector<T>(require_key(rq, "z", c), "z", l_z);
+  const VecX<T> u_prev = parse_vector<T>(require_key(rq, "u_prev", c), "u_prev", l_u);
+  const VecX<T> R_Z = parse_weights<T>(require_key(rq, "R_Z", c), "R_Z", l_z);
+  const VecX<T> R_U = parse_weights<T>(require_key(rq, "R_U", c), "R_U", l_u);
+  const VecX<T> u_hat = refm::retrospective_control<T>(H, z, u_prev, R_Z, R_U);
+  const VecX<T> z_hat = z - H * u_prev + H * u_hat;
+  nlohmann::json out;
+  out["u_hat"] = vector_json(u_hat);
+  out["z_hat"] = vector_json(z_hat);
+  out["cost"] = number_json(T(z_hat.dot(R_Z.asDiagonal() * z_hat) + u_hat.dot(R_U.asDiagonal() * u_hat)));
+  return out;
+}
+
+/// `magnetic_rls_step` (B.32–B.33 with B-1): Θ (l_u × n), P (n × n), φ (n), û (l_u) and
+/// `normalization` ("unit_term", default, or "printed") → Θ and P after the step (unchanged while
+/// φᵀPφ is not positive).
+template <class T> nlohmann::json eval_rls_step(const nlohmann::json& rq) {
+  const std::string c = "magnetic_rls_step";
+  check_request_keys(rq, {"Theta", "P", "phi", "u_hat", "normalization"}, c);
+  const auto [l_u, n] = matrix_shape(require_key(rq, "Theta", c), "Theta");
+  MatX<T> Theta = parse_matrix<T>(rq["Theta"], "Theta", l_u, n);
+  MatX<T> P = parse_matrix<T>(require_key(rq, "P", c), "P", n, n);
+  const VecX<T> phi = parse_vector<T>(require_key(rq, "phi", c), "phi", n);
+  const VecX<T> u_hat = parse_vector<T>(require_key(rq, "u_hat", c), "u_hat", l_u);
+  rcac::magnetic::RlsNormalization norm = rcac::magnetic::RlsNormalization::UnitTerm;
+  if (rq.contains("normalization")) {
+    const nlohmann::json& v = rq["normalization"];
+    if (v == "printed") norm = rcac::magnetic::RlsNormalization::Printed;
+    else if (v != "unit_term") throw InputError("normalization", "expected \"unit_term\" or \"printed\" (B-1)");
+  }
+  refm::rls_step<T>(Theta, P, phi, u_hat, norm);
+  nlohmann::json out;
+  out["Theta_next"] = matrix_json(Theta);
+  out["P_next"] = matrix_json(P);
+  return out;
+}
+
 /// The reference path: the reference templates at T.
 template <class T> nlohmann::json eval_reference(const nlohmann::json& rq) {
   using std::cos;
   using std::sin;
   const std::string component = rq.at("component").get<std::string>();
   if (component == "dipole_allocation") return eval_dipole_allocation<T>(rq);
+  if (component == "magnetic_retrospective_control") return eval_retrospective_control<T>(rq);
+  if (component == "magnetic_rls_step") return eval_rls_step<T>(rq);
   if (component == "igrf") {
     const IgrfRequest<T> r = parse_igrf<T>(rq);
     const refm::GaussCoefficients<T> k = refm::igrf14_at<T>(r.decimal_year);

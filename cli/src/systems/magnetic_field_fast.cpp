@@ -19,7 +19,11 @@ constexpr double kDegToRad = M_PI / 180.0;
 nlohmann::json eval_fast(const nlohmann::json& rq) {
   namespace f = rcac::fast::magnetic;
   const std::string component = rq.at("component").get<std::string>();
-  if (component == "dipole_allocation") return eval_dipole_allocation<double>(rq);  // the reference at double
+  // The reference templates at double: a handful of flops (allocation) or the same QR and RLS step
+  // the fast path's closed loop runs.
+  if (component == "dipole_allocation") return eval_dipole_allocation<double>(rq);
+  if (component == "magnetic_retrospective_control") return eval_retrospective_control<double>(rq);
+  if (component == "magnetic_rls_step") return eval_rls_step<double>(rq);
   if (component == "igrf") {
     const IgrfRequest<double> r = parse_igrf<double>(rq);
     const f::IgrfField field(r.decimal_year);

@@ -11,6 +11,9 @@
 
 namespace rcac::cli::sgcmg {
 
+/// What row k of a System A Theta.csv holds.
+inline constexpr const char* kThetaLayout = "Theta_{k+1}, the RCAC parameters after the update at step k (A-5 order)";
+
 namespace ref = rcac::reference::sgcmg;
 using rcac::sgcmg::Variant;
 
@@ -39,6 +42,7 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
                                            r.integrator_max_rows, r.integrator);
   o.Theta_dim = ref::make_rcac_config<T>(sc).Theta_dim();
+  o.Theta_layout = kThetaLayout;
   const auto& options = sc.sgcmg().options;
   o.rcac_update = "dense/" + to_string(options.covariance_update) + "/" + to_string(options.control_term);
   add_Theta_snapshots(o, r.Theta_snapshots);

@@ -26,6 +26,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
   o.rcac_update = r.rcac_update;
   o.Theta_dim = ref::make_rcac_config<double>(sc).Theta_dim();
+  o.Theta_layout = kThetaLayout;
   add_Theta_snapshots(o, r.Theta_snapshots);
   return o;
 }

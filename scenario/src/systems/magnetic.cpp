@@ -4,6 +4,7 @@
 #include "rcac/common/calendar.hpp"
 #include "rcac/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -130,6 +131,8 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
       number_field("R_U", &P::R_U),
       number_field("epsilon", &P::epsilon),
       number_field("alpha", &P::alpha),
+      {"alpha_in_decentralized", [](const json& v, Path p, P& s) { s.alpha_in_decentralized = schema::bool_value(v, p); },
+       [](const P& s) { return json(s.alpha_in_decentralized); }},
       {"q_g", [](const json& v, Path p, P& s) { s.q_g = schema::int_value(v, p); }, [](const P& s) { return json(s.q_g); }},
       {"rls_normalization",
        [](const json& v, Path p, P& s) {
@@ -138,6 +141,14 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
        [](const P& s) { return json(to_string(s.rls_normalization)); }},
       number_field("averaging_window_s", &P::averaging_window_s),
       number_field("averaging_step_s", &P::averaging_step_s),
+      {"retrospective_fit",
+       [](const json& v, Path p, P& s) {
+         s.retrospective_fit = schema::enum_value(v, p, {RetrospectiveFit::Newest, RetrospectiveFit::RefitAll});
+       },
+       [](const P& s) { return json(to_string(s.retrospective_fit)); }},
+      {"horizon_samples", [](const json& v, Path p, P& s) { s.horizon_samples = schema::int_value(v, p); },
+       [](const P& s) { return json(s.horizon_samples); }},
+      number_field("settling_bound_deg", &P::settling_bound_deg),
   };
   return f;
 }
@@ -178,6 +189,15 @@ void validate(const Scenario& s, const Parameters& p) {
   require(finite(p.averaging_step_s) && p.averaging_step_s > 0, "averaging_step_s", "must be finite and > 0");
   require(finite(p.averaging_window_s) && p.averaging_window_s >= p.averaging_step_s && p.averaging_window_s <= 1e7,
           "averaging_window_s", "must be finite, at least averaging_step_s and at most 1e7 s");
+  // refit_all solves a (horizon + n_c(l_u + l_z)) x n_c(l_u + l_z) least-squares problem per sample.
+  require(p.horizon_samples >= 0 && p.horizon_samples <= 5000, "horizon_samples",
+          "must be an integer in [0, 5000] (0: one orbit of samples)");
+  require(finite(p.settling_bound_deg) && p.settling_bound_deg > 0 && p.settling_bound_deg < 180, "settling_bound_deg",
+          "must be finite and in (0, 180) deg");
+}
+
+int horizon_of(const Parameters& p, double sample_time_s) {
+  return p.horizon_samples > 0 ? p.horizon_samples : std::max(1, static_cast<int>(std::floor(p.orbit_period_s / sample_time_s)));
 }
 
 namespace {
@@ -264,8 +284,12 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
       {"run", "duration_s = " + shortest(s.duration_s) + ", integrator tolerance " + integrator_tolerance},
       {"B-1", "rls_normalization = " + to_string(p.rls_normalization) + (is_rcac(p.controller) ? "" : " (not used)")},
       {"B-2", "q_g = " + std::to_string(p.q_g) + (is_rcac(p.controller) ? "" : " (not used)")},
-      {"B-3", "fixed: the newest retrospective control is fitted each step (the per-step problems decouple)"},
-      {"B-4", "R_U = " + shortest(p.R_U) + " I, epsilon = " + shortest(p.epsilon) + ", alpha = " + shortest(p.alpha)},
+      {"B-3", p.retrospective_fit == RetrospectiveFit::Newest
+                  ? std::string("retrospective_fit = newest: the newest retrospective control is fitted each step by RLS")
+                  : "retrospective_fit = refit_all: the last " + std::to_string(horizon_of(p, s.sample_time_s)) +
+                        " retrospective controls, recomputed with the current H, fitted by batch least squares"},
+      {"B-4", "R_U = " + shortest(p.R_U) + " I, epsilon = " + shortest(p.epsilon) + ", alpha = " + shortest(p.alpha) +
+                  (p.alpha_in_decentralized ? ", alpha also in (B.67) (alpha_in_decentralized)" : ", (B.67) without alpha as printed")},
       {"B-5", "averaging window " + shortest(p.averaging_window_s) + " s, step " + shortest(p.averaging_step_s) + " s (trapezoid)"},
       {"B-7", "fixed: R_a of (B.38) block diagonal 9 x 9"},
       {"retrospective", "fixed: (B.20) read with H before U_hat, (B.21) without the stray Z(k) factor; per-step problem "
@@ -279,6 +303,13 @@ std::string to_string(Controller c) {
     case Controller::Pd: return "pd";
     case Controller::RcacAveraged: return "rcac_averaged";
     case Controller::RcacDecentralized: return "rcac_decentralized";
+  }
+  return "?";
+}
+std::string to_string(RetrospectiveFit f) {
+  switch (f) {
+    case RetrospectiveFit::Newest: return "newest";
+    case RetrospectiveFit::RefitAll: return "refit_all";
   }
   return "?";
 }

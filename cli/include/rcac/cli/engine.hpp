@@ -39,6 +39,7 @@ struct RunOutcome {
   std::string tolerance_text; ///< the same, in the working precision
   std::map<int, std::vector<std::string>> Theta_snapshots;  ///< k → Θ_{k+1} as decimal strings
   int Theta_dim = 0;          ///< l_Θ
+  std::string Theta_layout;   ///< what row k of Theta.csv holds, for its header line
   std::string rcac_update;    ///< which RCAC update ran
   /// Results of the system's own, merged into the run summary (System B: "per_orbit"); null if none.
   nlohmann::json system_report;

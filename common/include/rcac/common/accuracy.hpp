@@ -33,12 +33,17 @@ std::string channel_family(const std::string& column);
 /// gimbal lock the whole ω family is zero in exact arithmetic (docs/ERRATA.md A-13), and is then
 /// compared absolutely, in units of 1e-3.
 constexpr double kFamilyScaleFloor = 1e-3;
+/// The floor of a family by the unit its name ends in (docs/TRACE_FORMAT.md): torques in N·m
+/// (`_Nm`) 1e-12 and coil dipoles in A·m² (`_Am2`) 1e-8, below which System B's controls are
+/// physically nil (the published tuning commands ~1e-9 N·m, which a 1e-3 floor would call
+/// noise); every other unit kFamilyScaleFloor.
+double family_scale_floor(const std::string& family);
 
 /// The largest finite |value| of a column of t (0 if none), read in R (strtod or strtold).
 template <class R> R column_max_abs(const Table& t, size_t column);
 
 /// Per family of t's columns (t is the reference): the largest finite |value| of the family, at
-/// least kFamilyScaleFloor.
+/// least its family_scale_floor.
 template <class R> std::map<std::string, R> family_scales(const Table& t);
 
 /// False for the omega_meas_i channels: they are omega_i plus noise drawn identically in every

@@ -33,13 +33,20 @@ reference::magnetic::OrbitPoint<double> Environment::at(double t_s) const {
   o.r_I_m = orbit_.position_m(t_s);
   o.v_I_m_s = orbit_.velocity_m_s(t_s);
   o.era_rad = era_rad(t_s);
-  const Eigen::Matrix3d to_E = inertial_to_earth_fixed(o.era_rad);
-  o.r_E_m = to_E * o.r_I_m;
-  o.B_I_nT = to_E.transpose() * field_.earth_fixed_nT(o.r_E_m);
+  o.r_E_m = inertial_to_earth_fixed(o.era_rad) * o.r_I_m;
+  o.B_I_nT = field_inertial_nT(t_s);
   return o;
 }
 
 Eigen::Vector3d Environment::field_inertial_nT(double t_s) const {
+  for (const Remembered& r : remembered_)
+    if (r.t_s == t_s) return r.B_I_nT;
+  newest_ ^= 1;
+  remembered_[newest_] = {t_s, evaluate_field_inertial_nT(t_s)};
+  return remembered_[newest_].B_I_nT;
+}
+
+Eigen::Vector3d Environment::evaluate_field_inertial_nT(double t_s) const {
   const Eigen::Matrix3d to_E = inertial_to_earth_fixed(era_rad(t_s));
   return to_E.transpose() * field_.earth_fixed_nT(to_E * orbit_.position_m(t_s));
 }

@@ -36,6 +36,13 @@ enum class RlsNormalization {
   Printed,   ///< g = φᵀPφ as printed (sign corrected): a projection; P becomes singular along φ
 };
 
+/// B-3: which retrospective controls the RLS fits at each sample.
+enum class RetrospectiveFit {
+  Newest,    ///< the newest û only, by the recursive step (B.31–B.33) (default: the per-step problems decouple)
+  RefitAll,  ///< all û of the last horizon_samples samples, recomputed with the current H and fitted by a
+             ///< batch regularized least-squares solve (no recursion; P unused)
+};
+
 /// How a dipole beyond the per-coil limit m_max is brought within it.
 enum class DipoleClip {
   PerCoil,      ///< d_i ← clamp(d_i, −m_max, m_max) per coil: what saturating coil drivers do. Default.
@@ -95,11 +102,20 @@ struct Parameters {
   double R_U = 10;                  ///< R_U = R_U I₃ per step (B-4: the published value; a result to report)
   double epsilon = 1e-5;            ///< R_Z = diag(ε I₃, ε² I₃) (decentralized: diag(ε, ε²))
   double alpha = 0.1;               ///< α of (B.50), (B.60), 1/(kg·m²) (not in (B.67), as printed)
+  bool alpha_in_decentralized = false;  ///< (B.67) as printed has no α; true: H_i′ scaled by α as (B.50), (B.60) are
   int q_g = 1;                      ///< B-2: û(k − q_g) is paired with φ(k − q_g − 1)
   RlsNormalization rls_normalization = RlsNormalization::UnitTerm;  ///< B-1
   double averaging_window_s = 84225;  ///< B-5: window of (B.57), 15 orbits (~ one sidereal day)
   double averaging_step_s = 10;       ///< B-5: its sampling step (trapezoid)
+  RetrospectiveFit retrospective_fit = RetrospectiveFit::Newest;  ///< B-3
+  int horizon_samples = 0;  ///< B-3: s of (B.15), samples; 0 = one orbit, floor(orbit_period_s / h) (Table 2)
+
+  // ---- Report ----
+  double settling_bound_deg = 3;  ///< the per-orbit report's settling bound on φ_eig, deg
 };
+
+/// s of (B.15): horizon_samples, or one orbit of samples when it is 0.
+int horizon_of(const Parameters& p, double sample_time_s);
 
 /// The epoch of this part, parsed (the text is checked by validate()).
 Epoch epoch_of(const Parameters& p);
@@ -124,6 +140,7 @@ std::string to_string(Controller);
 std::string to_string(DipoleClip);
 std::string to_string(ActuationHold);
 std::string to_string(RlsNormalization);
+std::string to_string(RetrospectiveFit);
 /// True for the paper's controllers (the ones with an RLS state).
 inline bool is_rcac(Controller c) { return c == Controller::RcacAveraged || c == Controller::RcacDecentralized; }
 

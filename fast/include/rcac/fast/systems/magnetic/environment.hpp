@@ -9,6 +9,8 @@
 #include "rcac/reference/systems/magnetic/environment.hpp"
 #include "rcac/scenario/systems/magnetic.hpp"
 
+#include <limits>
+
 namespace rcac::fast::magnetic {
 
 class Environment {
@@ -16,6 +18,10 @@ class Environment {
   explicit Environment(const rcac::magnetic::Parameters& p);
 
   reference::magnetic::OrbitPoint<double> at(double t_s) const;
+  /// B_I(t) is a function of time alone (the orbit is prescribed), and the loop asks for the same
+  /// instants twice: the sample and the integrator's first stage, the last stage and the next
+  /// sample. The two newest values are remembered, so a run's environment is not shared between
+  /// threads.
   Eigen::Vector3d field_inertial_nT(double t_s) const;
 
   const CircularOrbit& orbit() const { return orbit_; }
@@ -23,9 +29,16 @@ class Environment {
 
  private:
   double era_rad(double t_s) const;
+  Eigen::Vector3d evaluate_field_inertial_nT(double t_s) const;
   CircularOrbit orbit_;
   double jd_a_ = 0, jd_b_ = 0;  ///< epoch of t = 0, two-part Julian date (UTC = UT1)
   IgrfField field_;
+  struct Remembered {
+    double t_s = std::numeric_limits<double>::quiet_NaN();  // NaN: empty (never equal)
+    Eigen::Vector3d B_I_nT;
+  };
+  mutable Remembered remembered_[2];
+  mutable int newest_ = 0;
 };
 
 }  // namespace rcac::fast::magnetic

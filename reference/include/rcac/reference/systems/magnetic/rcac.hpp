@@ -4,7 +4,8 @@
 // decentralized one three blocks (l_u = 1, l_z = 2 each).
 //
 // At sample k, with z(k) and the Markov parameter H (l_z × l_u) of the sample:
-//  1. the newest retrospective control (B.26 per block; B-3 default: the newest only)
+//  1. the newest retrospective control (B.26 per block; B-3 default: the newest only; option
+//     refit_all: all of the last s, recomputed with the current H and fitted in one batch)
 //       û(k−q_g) = argmin ‖R_Z^{1/2} (z(k−q_g+1) − H u(k−q_g) + H û)‖² + ‖R_U^{1/2} û‖²,
 //     solved by Householder QR of the stacked [R_Z^{1/2} H; R_U^{1/2}] (no inverse, no normal
 //     equations: R_Z = diag(ε I, ε² I) with ε = 1e-5 would square a condition number of 1e5);
@@ -19,6 +20,7 @@
 #include <Eigen/Dense>
 
 #include <deque>
+#include <vector>
 
 namespace rcac::reference::magnetic {
 
@@ -45,25 +47,46 @@ VecX<T> retrospective_control(const MatX<T>& H, const VecX<T>& z, const VecX<T>&
 /// (B.32–B.33) with B-1: Θ ← Θ − (Θφ − û) φᵀP / g, P ← P − PφφᵀP / g, g = 1 + φᵀPφ (unit term,
 /// default: the exact recursive minimizer of Σ‖û_j − Θφ_j‖² + tr((Θ − Θ₀) P₀⁻¹ (Θ − Θ₀)ᵀ)) or
 /// g = φᵀPφ (printed, sign corrected: a projection, after which Θφ = û and Pφ = 0). No update
-/// while φᵀPφ is not positive (φ = 0 in the first samples). P is kept symmetric.
+/// while φᵀPφ is not positive (φ = 0 in the first samples). With v = Pφ / g the downdate
+/// (Pφ)_i v_j is computed for i ≥ j and mirrored, so P stays exactly symmetric without a
+/// temporary n × n matrix.
 template <class T>
 void rls_step(MatX<T>& Theta, MatX<T>& P, const VecX<T>& phi, const VecX<T>& u_hat, rcac::magnetic::RlsNormalization n) {
   const VecX<T> Pphi = P * phi;
   const T phiPphi = phi.dot(Pphi);
   if (!(phiPphi > T(0))) return;
   const T g = n == rcac::magnetic::RlsNormalization::UnitTerm ? T(T(1) + phiPphi) : phiPphi;
+  const VecX<T> v = Pphi / g;
   const VecX<T> e = Theta * phi - u_hat;
-  Theta -= (e * Pphi.transpose()) / g;
-  P -= (Pphi * Pphi.transpose()) / g;
-  P = ((P + P.transpose()) / T(2)).eval();
+  Theta.noalias() -= e * v.transpose();
+  const Eigen::Index dim = P.rows();
+  for (Eigen::Index j = 0; j < dim; ++j) {
+    P.col(j).tail(dim - j).noalias() -= Pphi.tail(dim - j) * v(j);
+    P.row(j).tail(dim - j - 1) = P.col(j).tail(dim - j - 1).transpose();
+  }
+}
+
+/// B-3 "refit_all": Θ = argmin Σ_j ‖û_j − Θφ_j‖² + tr(Θ P₀⁻¹ Θᵀ) over the given pairs (Θ₀ = 0), by
+/// Householder QR of the stacked [P₀^{-1/2} I; φ_jᵀ …] with right-hand sides [0; û_jᵀ …].
+template <class T>
+MatX<T> batch_fit(const std::vector<VecX<T>>& phis, const std::vector<VecX<T>>& u_hats, const T& P0, Eigen::Index l_u) {
+  using std::sqrt;
+  const Eigen::Index n = phis.empty() ? 0 : phis.front().size(), m = static_cast<Eigen::Index>(phis.size());
+  MatX<T> A = MatX<T>::Zero(n + m, n), B = MatX<T>::Zero(n + m, l_u);
+  A.topRows(n).diagonal().setConstant(T(1) / sqrt(P0));
+  for (Eigen::Index j = 0; j < m; ++j) {
+    A.row(n + j) = phis[static_cast<size_t>(j)].transpose();
+    B.row(n + j) = u_hats[static_cast<size_t>(j)].transpose();
+  }
+  return MatX<T>(Eigen::HouseholderQR<MatX<T>>(A).solve(B).transpose());
 }
 
 /// One RCAC controller (B.27–B.33).
 template <class T> class RcacBlock {
  public:
-  RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p)
-      : l_u_(l_u), l_z_(l_z), n_c_(p.n_c), q_g_(p.q_g), normalization_(p.rls_normalization),
-        Theta_(MatX<T>::Zero(l_u, p.n_c * (l_u + l_z))),
+  RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int horizon)
+      : l_u_(l_u), l_z_(l_z), n_c_(p.n_c), q_g_(p.q_g), horizon_(horizon), normalization_(p.rls_normalization),
+        fit_(p.retrospective_fit), P0_(T(p.P0)), Theta_(MatX<T>::Zero(l_u, p.n_c * (l_u + l_z))),
         P_(MatX<T>(MatX<T>::Identity(p.n_c * (l_u + l_z), p.n_c * (l_u + l_z)) * T(p.P0))) {}
 
   int phi_dim() const { return n_c_ * (l_u_ + l_z_); }
@@ -76,9 +99,14 @@ template <class T> class RcacBlock {
     // 1–2. û(k − q_g) from z(k − q_g + 1) and u(k − q_g), fitted by Θ φ(k − q_g − 1).
     const int j = q_g_;
     if (static_cast<int>(u_.size()) >= j && static_cast<int>(z_.size()) >= j && static_cast<int>(phi_.size()) >= j) {
-      const VecX<T> u_hat = retrospective_control<T>(H, z_[j - 1], u_[j - 1], R_Z_diag, R_U_diag);
-      rls_step<T>(Theta_, P_, phi_[j - 1], u_hat, normalization_);
-      last_u_hat_ = u_hat;
+      if (fit_ == rcac::magnetic::RetrospectiveFit::Newest) {
+        rls_step<T>(Theta_, P_, phi_[j - 1], retrospective_control<T>(H, z_[j - 1], u_[j - 1], R_Z_diag, R_U_diag),
+                    normalization_);
+      } else {
+        window_.push_front({phi_[j - 1], z_[j - 1], u_[j - 1]});
+        while (static_cast<int>(window_.size()) > horizon_) window_.pop_back();
+        refit_all(H, R_Z_diag, R_U_diag);
+      }
     }
     // 3. u(k) = Θ φ(k − 1).
     const VecX<T> phi = regressor();
@@ -92,9 +120,23 @@ template <class T> class RcacBlock {
     return u;
   }
 
-  const VecX<T>& last_retrospective_control() const { return last_u_hat_; }
-
  private:
+  /// One fitted pair's data: φ, and the z and u from which its retrospective control is computed.
+  struct Retrospect {
+    VecX<T> phi, z, u_prev;
+  };
+
+  /// B-3 refit_all: every û of the window recomputed with the current H, then the batch fit.
+  void refit_all(const MatX<T>& H, const VecX<T>& R_Z_diag, const VecX<T>& R_U_diag) {
+    std::vector<VecX<T>> phis, u_hats;
+    for (const Retrospect& r : window_) {
+      if (!(r.phi.squaredNorm() > T(0))) continue;  // φ = 0 constrains nothing, as in rls_step
+      phis.push_back(r.phi);
+      u_hats.push_back(retrospective_control<T>(H, r.z, r.u_prev, R_Z_diag, R_U_diag));
+    }
+    if (!phis.empty()) Theta_ = batch_fit<T>(phis, u_hats, P0_, l_u_);
+  }
+
   /// φ(k − 1) = [u(k−1); …; u(k−n_c); z(k−1); …; z(k−n_c)] (B.30), zeros before the first sample.
   /// Called after z(k) is pushed and before u(k) is: u_[i] = u(k−1−i), z_[i+1] = z(k−1−i).
   VecX<T> regressor() const {
@@ -106,11 +148,13 @@ template <class T> class RcacBlock {
     return phi;
   }
 
-  int l_u_, l_z_, n_c_, q_g_;
+  int l_u_, l_z_, n_c_, q_g_, horizon_;
   rcac::magnetic::RlsNormalization normalization_;
+  rcac::magnetic::RetrospectiveFit fit_;
+  T P0_;
   MatX<T> Theta_, P_;
   std::deque<VecX<T>> z_, u_, phi_;
-  VecX<T> last_u_hat_;
+  std::deque<Retrospect> window_;  ///< refit_all: the newest horizon_ pairs, newest first
 };
 
 }  // namespace rcac::reference::magnetic

@@ -18,7 +18,9 @@
 #include "rcac/reference/trace_column.hpp"
 #include "rcac/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -86,12 +88,12 @@ template <class T, class Env, class StateVector> class LoopSystem {
       // (B.57) once per run, from the environment's own field along the orbit.
       averaged_inertial_ = averaged_input_matrix<T>(plant_.environment(),
                                                      AveragingWindow{p_.averaging_window_s, p_.averaging_step_s});
-      blocks_.emplace_back(3, 6, p_);
+      blocks_.emplace_back(3, 6, p_, rcac::magnetic::horizon_of(p_, sc.sample_time_s));
       R_Z_diag_ = VecX<T>(6);
       R_Z_diag_ << eps, eps, eps, T(eps * eps), T(eps * eps), T(eps * eps);
       R_U_diag_ = VecX<T>::Constant(3, T(p_.R_U));
     } else if (p_.controller == Controller::RcacDecentralized) {
-      for (int i = 0; i < 3; ++i) blocks_.emplace_back(1, 2, p_);
+      for (int i = 0; i < 3; ++i) blocks_.emplace_back(1, 2, p_, rcac::magnetic::horizon_of(p_, sc.sample_time_s));
       R_Z_diag_ = VecX<T>(2);
       R_Z_diag_ << eps, T(eps * eps);
       R_U_diag_ = VecX<T>::Constant(1, T(p_.R_U));
@@ -164,12 +166,25 @@ template <class T, class Env, class StateVector> class LoopSystem {
     for (int i = 0; i < 3; ++i) {
       VecX<T> z_i(2);
       z_i << s.z(i), s.z(3 + i);  // (B.61–B.62)
-      u(i) = blocks_[i].step(z_i, MatX<T>(decentralized_markov_parameter(B_SC, a_, h, i)), R_Z_diag_, R_U_diag_)(0);
+      MatX<T> H_i = decentralized_markov_parameter(B_SC, a_, h, i);
+      if (p_.alpha_in_decentralized) H_i *= T(p_.alpha);  // the reading of (B.67) with (B.50)'s α
+      u(i) = blocks_[i].step(z_i, H_i, R_Z_diag_, R_U_diag_)(0);
     }
     return u;
   }
-  const std::vector<RcacBlock<T>>& rcac_blocks() const { return blocks_; }
-  const Mat3<T>& averaged_input_matrix_inertial() const { return averaged_inertial_; }
+  /// vec Θ after this sample's update (column-major, as System A's A-5), the decentralized
+  /// blocks' one-row Θ_i concatenated in order i = 1, 2, 3; empty without RCAC.
+  VecX<T> Theta_vec() const {
+    Eigen::Index n = 0;
+    for (const RcacBlock<T>& b : blocks_) n += b.Theta().size();
+    VecX<T> v(n);
+    Eigen::Index at = 0;
+    for (const RcacBlock<T>& b : blocks_) {
+      v.segment(at, b.Theta().size()) = b.Theta().reshaped();
+      at += b.Theta().size();
+    }
+    return v;
+  }
 
   T omega_norm(const State& x) const {
     using std::sqrt;
@@ -196,10 +211,12 @@ template <class T, class Env, class StateVector> class LoopSystem {
 struct RunSettings {
   int max_intervals = -1;                  ///< stop early; −1: all
   std::function<void(int, int)> progress;  ///< (k, N), once per sample
+  std::vector<int> Theta_snapshot_steps;   ///< samples k after whose update vec Θ is kept
 };
 
 template <class T> struct RunResult {
   std::vector<Sample<T>> samples;
+  std::map<int, VecX<T>> Theta_snapshots;  ///< k → vec Θ after the update at k (LoopSystem::Theta_vec)
   bool diverged = false;
   std::string divergence_reason;
 };
@@ -215,6 +232,9 @@ RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrato
   result.samples.reserve(static_cast<size_t>(N) + 1);
   const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& s) {
     result.samples.push_back(s);
+    if (std::find(settings.Theta_snapshot_steps.begin(), settings.Theta_snapshot_steps.end(), s.k) !=
+        settings.Theta_snapshot_steps.end())
+      result.Theta_snapshots[s.k] = system.Theta_vec();
     if (settings.progress) settings.progress(s.k, N);
   });
   result.diverged = outcome.diverged;
