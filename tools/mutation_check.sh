@@ -23,6 +23,8 @@ mutations=(
   "B1-gyroscopic-sign|reference/include/rcac/reference/systems/magnetic/plant.hpp|s/(J_ \* omega).cross(omega)/omega.cross(J_ * omega)/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Long*"
   "dipole-not-held|reference/include/rcac/reference/systems/magnetic/system.hpp|s/    held_dipole_Am2_ = s.dipole_Am2;//|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticLoop.*"
   "field-not-rotated-to-body|reference/include/rcac/reference/systems/magnetic/plant.hpp|s/return R.transpose() \* environment_.field_inertial_nT(t_s);/return R * environment_.field_inertial_nT(t_s);/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Long*"
+  "refit-regularization|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/setConstant(T(1) \/ sqrt(P0))/setConstant(T(1) \/ P0)/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Refit*"
+  "rls-mirror-dropped|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/    P.row(j).tail(dim - j - 1) = P.col(j).tail(dim - j - 1).transpose();//|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Rls*"
   "rls-weight|reference/include/rcac/reference/systems/sgcmg/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
 )
 
