@@ -243,15 +243,26 @@ BENCHMARK(BM_FastMagneticPdOrbit)->Unit(benchmark::kMillisecond);
 
 // The paper's controllers over 10 orbits (5615 samples of 10 s), fast path: the averaged RLS is
 // 90×90, the decentralized 3 × 30×30. (Issue 9's target: 50 ms.)
-void magnetic_rcac_10_orbits(benchmark::State& st, const char* name) {
+void magnetic_rcac_10_orbits(benchmark::State& st, const char* name, double R_U) {
   Scenario sc = builtin_scenario(name);
-  sc.magnetic().R_U = 1e-4;
+  sc.magnetic().R_U = R_U;
   for (auto _ : st) benchmark::DoNotOptimize(fast::magnetic::simulate(sc));
 }
-void BM_FastMagneticRcacAveraged10Orbits(benchmark::State& st) { magnetic_rcac_10_orbits(st, "M2R-arbitrary-averaged"); }
-void BM_FastMagneticRcacDecentralized10Orbits(benchmark::State& st) { magnetic_rcac_10_orbits(st, "M2R-arbitrary-decentralized"); }
+void BM_FastMagneticRcacAveraged10Orbits(benchmark::State& st) { magnetic_rcac_10_orbits(st, "M2R-arbitrary-averaged", 1e-4); }
+void BM_FastMagneticRcacDecentralized10Orbits(benchmark::State& st) {
+  magnetic_rcac_10_orbits(st, "M2R-arbitrary-decentralized", 1e-4);
+}
+// The tunings of the golden traces, where each controller settles (docs/ERRATA.md B-4).
+void BM_FastMagneticRcacAveragedSettling10Orbits(benchmark::State& st) {
+  magnetic_rcac_10_orbits(st, "M2R-arbitrary-averaged", 3e-4);
+}
+void BM_FastMagneticRcacDecentralizedSettling10Orbits(benchmark::State& st) {
+  magnetic_rcac_10_orbits(st, "M2S-cylinder-decentralized", 3e-3);
+}
 BENCHMARK(BM_FastMagneticRcacAveraged10Orbits)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastMagneticRcacDecentralized10Orbits)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMagneticRcacAveragedSettling10Orbits)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMagneticRcacDecentralizedSettling10Orbits)->Unit(benchmark::kMillisecond);
 
 // The 12 built-in scenarios of section VI as published (Table 2 tuning, 10 orbits each), one
 // after another. (Issue 9's target: 2 s.)
