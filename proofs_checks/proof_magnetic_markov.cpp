@@ -132,10 +132,10 @@ void discretization(proofs::Report& rep) {
     H_res = std::max(H_res, T(max_abs(H - markov_with_inertia(J, B_SC, a, h)) / max_abs(H)));
     const Mat63<T> H_I = discretized_model(Mat3<T>(Mat3<T>::Identity()), B_SC, a, h).E1 *
                          discretized_model(Mat3<T>(Mat3<T>::Identity()), B_SC, a, h).B;
-    H50_res = std::max(H50_res, T(max_abs(alpha * H_I - markov_parameter(B_SC, a, h, alpha)) / max_abs(H_I)));
+    H50_res = std::max(H50_res, T(max_abs(alpha * H_I - markov_parameter(B_SC, M_matrix(a), h, alpha)) / max_abs(H_I)));
     // (B.65–B.67): H_i′ = C_i′ E₁ B e_i with J = I, i.e. rows i and 3 + i of column i.
     for (int i = 0; i < 3; ++i) {
-      const Eigen::Matrix<T, 2, 1> Hi = decentralized_markov_parameter(B_SC, a, h, i);
+      const Eigen::Matrix<T, 2, 1> Hi = decentralized_markov_parameter(B_SC, M_matrix(a), h, i);
       Hi_res = std::max(Hi_res, T(std::max(abs(Hi(0) - H_I(i, i)), abs(Hi(1) - H_I(3 + i, i))) / max_abs(H_I)));
     }
   }

@@ -96,18 +96,20 @@ template <class T> Mat63<T> markov_with_inertia(const Mat3<T>& J, const Mat3<T>&
 }
 
 /// (B.50) H = α [h B_SC; ½ h² M B_SC] (the inertia removed); also (B.60) with B̃_SC for B_SC.
-template <class T> Mat63<T> markov_parameter(const Mat3<T>& B_SC, const Vec3<T>& a, const T& h, const T& alpha) {
+/// M = M_matrix(a), constant, which the loop computes once.
+template <class T> Mat63<T> markov_parameter(const Mat3<T>& B_SC, const Mat3<T>& M, const T& h, const T& alpha) {
   Mat63<T> H;
   H.template topRows<3>() = alpha * h * B_SC;
-  H.template bottomRows<3>() = alpha * (h * h / T(2)) * M_matrix(a) * B_SC;
+  H.template bottomRows<3>() = alpha * (h * h / T(2)) * M * B_SC;
   return H;
 }
 
-/// (B.67) H_i′ = [h e_iᵀ B_SC e_i; ½ h² e_iᵀ M B_SC e_i] ∈ R², for axis i = 0, 1, 2 (no α, as printed).
-template <class T> Eigen::Matrix<T, 2, 1> decentralized_markov_parameter(const Mat3<T>& B_SC, const Vec3<T>& a, const T& h, int i) {
+/// (B.67) H_i′ = [h e_iᵀ B_SC e_i; ½ h² e_iᵀ M B_SC e_i] ∈ R², for axis i = 0, 1, 2 (no α, as
+/// printed), with M = M_matrix(a).
+template <class T> Eigen::Matrix<T, 2, 1> decentralized_markov_parameter(const Mat3<T>& B_SC, const Mat3<T>& M, const T& h, int i) {
   Eigen::Matrix<T, 2, 1> H;
   H(0) = h * B_SC(i, i);
-  H(1) = (h * h / T(2)) * Mat3<T>(M_matrix(a) * B_SC)(i, i);
+  H(1) = (h * h / T(2)) * Mat3<T>(M * B_SC)(i, i);
   return H;
 }
 

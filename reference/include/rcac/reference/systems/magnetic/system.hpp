@@ -81,7 +81,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
 
   LoopSystem(const Scenario& sc, Env environment)
       : sc_(sc), p_(sc.magnetic()), plant_(exact_cast<T>(p_.J_kgm2), std::move(environment)), command_(sc),
-        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {
+        noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), M_(M_matrix(a_)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {
     using rcac::magnetic::Controller;
     const T eps = T(p_.epsilon);
     if (p_.controller == Controller::RcacAveraged) {
@@ -158,7 +158,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
   Vec3<T> rcac_torque_Nm(const Sample& s) {
     const T h = T(sc_.sample_time_s);
     if (p_.controller == rcac::magnetic::Controller::RcacAveraged) {
-      const Mat63<T> H = markov_parameter(body_averaged_input_matrix(averaged_inertial_, s.R), a_, h, T(p_.alpha));
+      const Mat63<T> H = markov_parameter(body_averaged_input_matrix(averaged_inertial_, s.R), M_, h, T(p_.alpha));
       return Vec3<T>(blocks_[0].step(VecX<T>(s.z), MatX<T>(H), R_Z_diag_, R_U_diag_));
     }
     const Mat3<T> B_SC = torque_projector(Vec3<T>(s.b_meas_nT), "b_meas_nT");
@@ -166,7 +166,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
     for (int i = 0; i < 3; ++i) {
       VecX<T> z_i(2);
       z_i << s.z(i), s.z(3 + i);  // (B.61–B.62)
-      MatX<T> H_i = decentralized_markov_parameter(B_SC, a_, h, i);
+      MatX<T> H_i = decentralized_markov_parameter(B_SC, M_, h, i);
       if (p_.alpha_in_decentralized) H_i *= T(p_.alpha);  // the reading of (B.67) with (B.50)'s α
       u(i) = blocks_[i].step(z_i, H_i, R_Z_diag_, R_U_diag_)(0);
     }
@@ -200,6 +200,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
   CommandSchedule<T> command_;
   NoiseStream noise_;
   Vec3<T> a_;
+  Mat3<T> M_;                 ///< M = M_a R_a M_aᵀ = tr(A) I − A of (B.49–B.50), constant
   Performance<T> error_;      ///< of the last sample, for its control step
   Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval (actuation_hold "dipole")
   Vec3<T> held_u_Nm_;         ///< u_k, held over the interval (actuation_hold "torque")
