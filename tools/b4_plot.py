@@ -15,7 +15,6 @@ Cells: a number = settling time in orbits; "-" (grey) = not settled within the r
 Usage: /usr/bin/python3 tools/b4_plot.py [--results docs/b4] [--figures docs/figures]
 """
 import argparse
-import json
 import os
 
 import matplotlib
@@ -25,27 +24,16 @@ import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-ORBIT_S = 5615.0
-INERTIAS = ("sphere", "cylinder", "arbitrary")
-MANEUVERS = ("M2R", "M2S")
-CONTROLLERS = ("averaged", "decentralized")
-SCENARIOS = [f"{m}-{i}-{c}" for m in MANEUVERS for i in INERTIAS for c in CONTROLLERS]
+from b4_results import CONTROLLERS, INERTIAS, MANEUVERS, ORBIT_S, SCENARIOS, key, load  # noqa: E402
+
 VMAX = 10.0
 CMAP = plt.get_cmap("viridis_r")
 NOT_SETTLED = "#d0d0d0"
 DIVERGED = "#000000"
 
 
-def key(x):
-    return float(f"{x:.12g}")
-
-
 def label_g(x):
     return f"{x:g}"
-
-
-def lookup(runs):
-    return {(r["scenario"], key(r["R_U"]), key(r["epsilon"]), key(r["alpha"])): r for r in runs}
 
 
 def cell(r, field):
@@ -151,10 +139,7 @@ def main():
     ap.add_argument("--results", default="docs/b4")
     ap.add_argument("--figures", default="docs/figures")
     a = ap.parse_args()
-    with open(os.path.join(a.results, "results.json")) as f:
-        res = json.load(f)
-    meta, runs = res["metadata"], res["runs"]
-    by = lookup(runs)
+    meta, runs, by = load(a.results)
     g = meta["grids"]
     P = meta["published"]
     E, AL = key(P["epsilon"]), key(P["alpha"])

@@ -13,17 +13,9 @@ Cell codes: a number = settling time in orbits (5615 s); "–" = not settled wit
 Usage: /usr/bin/python3 tools/b4_tables.py [--results docs/b4] [--write]
 """
 import argparse
-import json
 import os
 
-ORBIT_S = 5615.0
-INERTIAS = ("sphere", "cylinder", "arbitrary")
-MANEUVERS = ("M2R", "M2S")
-CONTROLLERS = ("averaged", "decentralized")
-
-
-def key(x):
-    return float(f"{x:.12g}")
+from b4_results import CONTROLLERS, INERTIAS, MANEUVERS, ORBIT_S, SCENARIOS, key, load
 
 
 def st(r, field="settling_time_s"):
@@ -35,15 +27,21 @@ def st(r, field="settling_time_s"):
     return "–" if v is None else f"{v / ORBIT_S:.2f}"
 
 
+def scenario_table(p, columns, cells_of):
+    """A Markdown table: one row per scenario (SCENARIOS order), the cells cells_of(scenario)."""
+    p("| scenario | " + " | ".join(columns) + " |")
+    p("|---|" + "---|" * len(columns))
+    for s in SCENARIOS:
+        p(f"| {s} | " + " | ".join(cells_of(s)) + " |")
+    p("")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default="docs/b4")
     ap.add_argument("--write", action="store_true")
     a = ap.parse_args()
-    with open(os.path.join(a.results, "results.json")) as f:
-        res = json.load(f)
-    meta, runs = res["metadata"], res["runs"]
-    by = {(r["scenario"], key(r["R_U"]), key(r["epsilon"]), key(r["alpha"])): r for r in runs}
+    meta, runs, by = load(a.results)
     g, P = meta["grids"], meta["published"]
     E, AL, RU0 = key(P["epsilon"]), key(P["alpha"]), key(P["R_U"])
     out = []
@@ -66,70 +64,37 @@ def main():
 
     RU = sorted(g["RU"], reverse=True)
     p(f"### 2. Settling time (orbits) to 3° / 1° over R_U (ε = {E:g}, α = {AL:g})\n")
-    p("| scenario | " + " | ".join(f"{x:g}" for x in RU) + " |")
-    p("|---|" + "---|" * len(RU))
-    for m in MANEUVERS:
-        for i in INERTIAS:
-            for c in CONTROLLERS:
-                s = f"{m}-{i}-{c}"
-                cells = []
-                for x in RU:
-                    r = by.get((s, key(x), E, AL))
-                    a3, a1 = st(r), st(r, "settling_1deg_s")
-                    cells.append(a3 if a3 in ("div", "–", "n/a") else f"{a3} / {a1}")
-                p(f"| {s} | " + " | ".join(cells) + " |")
-    p("")
+    def settling_3_1(r):
+        a3, a1 = st(r), st(r, "settling_1deg_s")
+        return a3 if a3 in ("div", "–", "n/a") else f"{a3} / {a1}"
+
+    def dipole(r):
+        return "n/a" if r is None else f"{r['max_dipole_Am2']:.2g}" + (" (div)" if r["diverged"] else "")
+
+    scenario_table(p, [f"{x:g}" for x in RU], lambda s: [settling_3_1(by.get((s, key(x), E, AL))) for x in RU])
     p(f"Largest coil dipole max |d_i| (A·m²) over the run, same runs:\n")
-    p("| scenario | " + " | ".join(f"{x:g}" for x in RU) + " |")
-    p("|---|" + "---|" * len(RU))
-    for m in MANEUVERS:
-        for i in INERTIAS:
-            for c in CONTROLLERS:
-                s = f"{m}-{i}-{c}"
-                cells = []
-                for x in RU:
-                    r = by.get((s, key(x), E, AL))
-                    cells.append("n/a" if r is None else (f"{r['max_dipole_Am2']:.2g}" + (" (div)" if r["diverged"] else "")))
-                p(f"| {s} | " + " | ".join(cells) + " |")
-    p("")
+    scenario_table(p, [f"{x:g}" for x in RU], lambda s: [dipole(by.get((s, key(x), E, AL))) for x in RU])
 
     for what, grid, rus in (("ε", g["eps"], g["eps_RU"]), ("α", g["alpha"], g["alpha_RU"])):
         cols = sorted(grid, reverse=(what == "ε"))
         rus = sorted(rus, reverse=True)
         p(f"### {3 if what == 'ε' else 4}. Settling time (orbits) to 3° over {what} "
           f"({'α = %g' % AL if what == 'ε' else 'ε = %g' % E}); column groups = R_U\n")
-        hdr = " | ".join(f"R_U={ru:g}, {what}={x:g}" for ru in rus for x in cols)
-        p("| scenario | " + hdr + " |")
-        p("|---|" + "---|" * (len(cols) * len(rus)))
-        for m in MANEUVERS:
-            for i in INERTIAS:
-                for c in CONTROLLERS:
-                    s = f"{m}-{i}-{c}"
-                    cells = []
-                    for ru in rus:
-                        for x in cols:
-                            k = (s, key(ru), key(x), AL) if what == "ε" else (s, key(ru), E, key(x))
-                            cells.append(st(by.get(k)))
-                    p(f"| {s} | " + " | ".join(cells) + " |")
-        p("")
+        def run_key(s, ru, x, what=what):
+            return (s, key(ru), key(x), AL) if what == "ε" else (s, key(ru), E, key(x))
+
+        scenario_table(p, [f"R_U={ru:g}, {what}={x:g}" for ru in rus for x in cols],
+                       lambda s, rus=rus, cols=cols, run_key=run_key: [st(by.get(run_key(s, ru, x))) for ru in rus for x in cols])
 
     reps = sorted(g["readings_eps"], reverse=True)
     p(f"### 5. Readings of Table 2 (α = {AL:g}): settling time (orbits) to 3° / max |d_i| (A·m²)\n")
-    hdr = " | ".join(f"{lab}, ε={e:g} (R_U={key(f(e)):g})" for lab, f in (("10ε", lambda e: 10 * e), ("10ε²", lambda e: 10 * e * e))
-                     for e in reps)
-    p("| scenario | " + hdr + " |")
-    p("|---|" + "---|" * (2 * len(reps)))
-    for m in MANEUVERS:
-        for i in INERTIAS:
-            for c in CONTROLLERS:
-                s = f"{m}-{i}-{c}"
-                cells = []
-                for f in (lambda e: 10 * e, lambda e: 10 * e * e):
-                    for e in reps:
-                        r = by.get((s, key(f(e)), key(e), AL))
-                        cells.append("n/a" if r is None else f"{st(r)} / {r['max_dipole_Am2']:.2g}")
-                p(f"| {s} | " + " | ".join(cells) + " |")
-    p("")
+    readings = (("10ε", lambda e: 10 * e), ("10ε²", lambda e: 10 * e * e))
+
+    def reading(r):
+        return "n/a" if r is None else f"{st(r)} / {r['max_dipole_Am2']:.2g}"
+
+    scenario_table(p, [f"{lab}, ε={e:g} (R_U={key(f(e)):g})" for lab, f in readings for e in reps],
+                   lambda s: [reading(by.get((s, key(f(e)), key(e), AL))) for _, f in readings for e in reps])
 
     p(f"### 6. Averaged vs decentralized at equal weights (ε = {E:g}, α = {AL:g}): settling (orbits, 3°) "
       "avg / dec, and the dipole ratio max|d_i|(dec) / max|d_i|(avg)\n")
