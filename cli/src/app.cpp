@@ -118,6 +118,10 @@ int run_app(int argc, char** argv) {
                   "DIR/manifest.json (scenario, options, errata choices, integrator, noise, version, checksums, "
                   "command line). DIR is created if missing; files are written atomically")
       ->type_name("DIR");
+  run->add_option("--orbits", ra.orbits,
+                  "System B: the run length in orbits (orbit_period_s, 5615 s by default), rounded up to whole "
+                  "samples: --orbits 10 gives duration_s = 56150, --orbits 1 gives 5620; applied after --set")
+      ->type_name("N");
   run->add_option("--tolerance", ra.tolerance,
                   "integrator tolerance (relative and absolute per component; decimal, parsed in the working "
                   "precision). Default: the scenario's integrator_tolerance if > 0, else the path's default "
@@ -211,6 +215,8 @@ int run_app(int argc, char** argv) {
       ->type_name("TOL");
   gen->add_option("--duration", ga.duration, "run length in seconds (whole samples), i.e. --set duration_s=S")
       ->type_name("S");
+  gen->add_option("--orbits", ga.orbits, "System B: run length in orbits, rounded up to whole samples (as for run)")
+      ->type_name("N");
   gen->add_option("--Theta-steps", ga.Theta_steps,
                   "steps k at which Theta_{k+1} (the RCAC parameters) is stored in Theta.csv; default: every tenth of the run")
       ->type_name("k1,k2,...");

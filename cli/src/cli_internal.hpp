@@ -58,8 +58,10 @@ nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const R
 /// Keys every manifest has (checked by `rcac golden verify`).
 const std::vector<std::string>& manifest_required_keys();
 
-/// load_scenario(name_or_path) then apply_overrides(sets).
-Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets);
+/// load_scenario(name_or_path) then apply_overrides(sets), then, if orbits is not empty (--orbits,
+/// System B only), duration_s = N orbits rounded up to whole samples.
+Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets,
+                                      const std::string& orbits = "");
 
 /// %.*g
 std::string format_g(double x, int digits = 6);
@@ -72,6 +74,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   std::string out;
   std::string tolerance;
+  std::string orbits;  ///< --orbits N (System B): the run length in orbits
   bool json = false;
 };
 int cmd_run(const RunArgs& a);
@@ -92,6 +95,7 @@ struct GoldenGenerateArgs {
   std::string precision = "mp50";
   std::string tolerance;
   std::string duration;
+  std::string orbits;       ///< --orbits N (System B): the run length in orbits
   std::string Theta_steps;  ///< --Theta-steps: steps k at which Θ_{k+1} is stored
   std::string certify_precision = "none";
   std::string certify_tolerance;

@@ -176,7 +176,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     throw InputError("certify-window", "must be > 0 seconds");
   std::vector<std::string> sets = a.sets;
   if (!a.duration.empty()) sets.push_back("duration_s=" + a.duration);
-  const Scenario s = load_scenario_with_overrides(a.scenario, sets);
+  const Scenario s = load_scenario_with_overrides(a.scenario, sets, a.orbits);
   const int N = sample_intervals(s);
   std::vector<int> steps;
   if (!a.Theta_steps.empty()) {

@@ -9,7 +9,7 @@ namespace rcac::cli {
 int cmd_run(const RunArgs& a) {
   std::string path = a.path, precision = a.precision;
   resolve_path_precision(path, precision, false);
-  const Scenario s = load_scenario_with_overrides(a.scenario, a.sets);
+  const Scenario s = load_scenario_with_overrides(a.scenario, a.sets, a.orbits);
   // Checked before the run, so a long run does not end in "cannot write".
   OutDir out;
   if (!a.out.empty()) out = prepare_out_dir(a.out);

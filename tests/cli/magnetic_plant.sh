@@ -156,6 +156,15 @@ assert s["bound_deg"] == 10 and s["time_s"] == t[first] and abs(s["orbits"] - t[
 assert first > 0 and phi[first - 1] > 10, first
 PY
 expect_error 2 settling_bound_deg "$RCAC" run --scenario M2R-sphere-averaged --set settling_bound_deg=0
+# --orbits N: the run length in orbits, rounded up to whole samples (1 orbit of 5615 s: 562 samples).
+for n in 1:5620 2.5:14040 10:56150; do
+  expect_status 0 "$RCAC" run --scenario M2R-sphere-averaged --path fast --orbits "${n%%:*}" --json
+  pyjson "$(json_last_line "$OUT")" 'j["t_end_s"] if "t_end_s" in j else j["per_orbit"][-1]["t_end_s"]' | grep -qx "${n##*:}\(\.0\)\?" ||
+    fail "--orbits ${n%%:*}: expected t_end ${n##*:}: $(json_last_line "$OUT" | cut -c1-200)"
+done
+expect_error 2 orbits "$RCAC" run --scenario nominal --orbits 1
+expect_error 2 orbits "$RCAC" run --scenario M2R-sphere-averaged --orbits 0
+expect_error 2 orbits "$RCAC" run --scenario M2R-sphere-averaged --orbits ten
 # B-3: refit_all runs (fast path and long double, shortened), is named in the summary and the manifest.
 for path in fast reference; do
   expect_status 0 "$RCAC" run --scenario M2R-sphere-averaged --path "$path" --set R_U=1e-4 --set retrospective_fit=refit_all \
