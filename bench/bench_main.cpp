@@ -283,18 +283,23 @@ void BM_ReferenceMagneticUncontrolledOrbitLongDouble(benchmark::State& st) {
 }
 BENCHMARK(BM_ReferenceMagneticUncontrolledOrbitLongDouble)->Unit(benchmark::kMillisecond);
 
-void BM_ReferenceIgrfEarthFixedLongDouble(benchmark::State& st) {
+// The reference recursion (reference/.../magnetic/igrf.hpp) at T, at the same points as the fast
+// field's benchmark: at double it is the candidate a faster fast-path field would have to beat.
+template <class T> void reference_igrf_earth_fixed(benchmark::State& st) {
   const OrbitPoints pts;
-  std::vector<Vec3<LD>> p;
-  for (const auto& q : pts.earth_fixed_m) p.push_back(q.cast<LD>());
-  const auto coef = reference::magnetic::igrf14_at(2010.0L);
+  std::vector<Vec3<T>> p;
+  for (const auto& q : pts.earth_fixed_m) p.push_back(q.cast<T>());
+  const auto coef = reference::magnetic::igrf14_at(T(2010));
   std::size_t k = 0;
   for (auto _ : st) {
     benchmark::DoNotOptimize(reference::magnetic::field_earth_fixed_nT(coef, p[k]));
     k = (k + 1) & 63;
   }
 }
+void BM_ReferenceIgrfEarthFixedLongDouble(benchmark::State& st) { reference_igrf_earth_fixed<LD>(st); }
+void BM_ReferenceIgrfEarthFixedDouble(benchmark::State& st) { reference_igrf_earth_fixed<double>(st); }
 BENCHMARK(BM_ReferenceIgrfEarthFixedLongDouble);
+BENCHMARK(BM_ReferenceIgrfEarthFixedDouble);
 
 void BM_ReferenceIgrfCoefficientsAtDateLongDouble(benchmark::State& st) {
   LD y = 2010.0L;
