@@ -11,7 +11,7 @@ Usage:
   /usr/bin/python3 magnetic_rcac.py --scenario M2R-arbitrary-averaged --set R_U=1e-4 \
       --set duration_s=11230 --out /tmp/ind/trace.csv [--dt 0.125] [--json]
 
-The scenario is the JSON of `rcac scenario show NAME` (taken from the frozen binary, as data),
+The scenario is the JSON of `rcac scenario show NAME` (taken from the rcac binary, as data),
 or a JSON file written by that command; `--set KEY=VALUE` overrides are applied here, to that JSON.
 
 Integrator: classical fourth-order Runge-Kutta with a fixed substep dt (default 0.125 s; it must

@@ -6,31 +6,25 @@
 #include "../run_support.hpp"
 #include "magnetic_field.hpp"
 #include "rcac/common/json.hpp"
+#include "rcac/common/metrics.hpp"
 #include "rcac/reference/systems/magnetic/system.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 
 namespace rcac::cli::magnetic {
 
 namespace ref = rcac::reference::magnetic;
 
-/// The settling time to the scenario's settling_bound_deg: the first sample time after which
-/// φ_eig stays within the bound to the end of the run; NaN if the last sample is beyond it.
-template <class T> double settling_time_s(const std::vector<ref::Sample<T>>& samples, double bound_deg) {
-  double t = std::numeric_limits<double>::quiet_NaN();
-  for (auto s = samples.rbegin(); s != samples.rend() && static_cast<double>(s->phi_eig_deg) <= bound_deg; ++s)
-    t = static_cast<double>(s->t_s);
-  return t;
-}
-
 /// Per orbit of the scenario's period (the last one possibly partial): φ_eig at its last sample and
 /// its largest value over it, the largest |ω̃| and the largest coil dipole |d_i| over it; then the
-/// settling time to settling_bound_deg, in seconds and orbits (null if it never settles).
-template <class T> nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+/// settling time to settling_bound_deg (rcac::settling_time_s over o's series, as the summary's at
+/// 3°), in seconds and orbits (null if it never settles or the run diverged).
+template <class T>
+nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>>& samples, const RunOutcome& o) {
   nlohmann::json rows = nlohmann::json::array();
   const double period = sc.magnetic().orbit_period_s;
   size_t i = 0;
@@ -52,16 +46,11 @@ template <class T> nlohmann::json orbit_report(const Scenario& sc, const std::ve
                       {"max_omega_tilde_rad_s", rcac::json_number(max_w)},
                       {"max_dipole_Am2", rcac::json_number(max_d)}});
   }
-  const double bound = sc.magnetic().settling_bound_deg, ts = settling_time_s(samples, bound);
+  const double bound = sc.magnetic().settling_bound_deg;
+  const std::optional<double> ts = o.diverged ? std::nullopt : rcac::settling_time_s(o.t_s, o.phi_eig_deg, bound);
   nlohmann::json settling = {{"bound_deg", bound}, {"time_s", nullptr}, {"orbits", nullptr}};
-  if (std::isfinite(ts)) settling["time_s"] = ts, settling["orbits"] = ts / period;
+  if (ts) settling["time_s"] = *ts, settling["orbits"] = *ts / period;
   return {{"per_orbit", rows}, {"settling", settling}};
-}
-
-/// vec Θ has l_u n_c (l_u + l_z) entries: 3 · 9 n_c averaged, 3 · 3 n_c decentralized, none otherwise.
-inline int Theta_dim(const rcac::magnetic::Parameters& p) {
-  using rcac::magnetic::Controller;
-  return p.controller == Controller::RcacAveraged ? 27 * p.n_c : p.controller == Controller::RcacDecentralized ? 9 * p.n_c : 0;
 }
 
 /// The trace layout and metric series of a run of System B, from either path's result, its Θ
@@ -69,13 +58,13 @@ inline int Theta_dim(const rcac::magnetic::Parameters& p) {
 template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
   add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
-  o.system_report = orbit_report(sc, result.samples);
-  o.Theta_dim = Theta_dim(sc.magnetic());
+  o.diverged = result.diverged;
+  o.divergence_reason = result.divergence_reason;
+  o.system_report = orbit_report(sc, result.samples, o);
+  o.Theta_dim = ref::rcac_block_layout(sc.magnetic().controller).Theta_dim(sc.magnetic().n_c);
   o.Theta_layout = "vec Theta after the update at sample k, the parameters that computed u_k (B.28), column-major; "
                    "decentralized: Theta_1, Theta_2, Theta_3 concatenated";
   add_Theta_snapshots(o, result.Theta_snapshots);
-  o.diverged = result.diverged;
-  o.divergence_reason = result.divergence_reason;
 }
 
 /// What the controller line of the summary says.

@@ -28,14 +28,20 @@ namespace rcac::cli::magnetic_field {
 namespace refm = rcac::reference::magnetic;
 
 /// The components served here, as listed in the "unknown component" error.
-inline const char* component_names() {
-  return "igrf, orbit, dipole_allocation, magnetic_retrospective_control, magnetic_rls_step";
+inline const std::vector<std::string>& components() {
+  static const std::vector<std::string> names = {"igrf", "orbit", "dipole_allocation", "magnetic_retrospective_control",
+                                                 "magnetic_rls_step"};
+  return names;
+}
+inline std::string component_names() {
+  std::string list;
+  for (const std::string& c : components()) list += (list.empty() ? "" : ", ") + c;
+  return list;
 }
 inline bool is_component(const nlohmann::json& rq) {
   const auto c = rq.find("component");
   return c != rq.end() && c->is_string() &&
-         (*c == "igrf" || *c == "orbit" || *c == "dipole_allocation" || *c == "magnetic_retrospective_control" ||
-          *c == "magnetic_rls_step");
+         std::find(components().begin(), components().end(), c->get<std::string>()) != components().end();
 }
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).

@@ -71,6 +71,20 @@ inline std::vector<std::string> trace_column_names(const rcac::magnetic::Paramet
   return names;
 }
 
+/// The RCAC blocks of a controller and each one's inputs l_u and performance components l_z: the
+/// averaged controller is one block with u ∈ R³ and z = [ω̃; S] ∈ R⁶, the decentralized one three
+/// with u_i and z_i = [ω̃_i; S_i] (B.61–B.62); no blocks without RCAC.
+struct RcacBlockLayout {
+  int blocks = 0, l_u = 0, l_z = 0;
+  /// Entries of vec Θ over all blocks: blocks · l_u · n_c (l_u + l_z) (B.29).
+  int Theta_dim(int n_c) const { return blocks * l_u * n_c * (l_u + l_z); }
+};
+inline RcacBlockLayout rcac_block_layout(rcac::magnetic::Controller c) {
+  if (c == rcac::magnetic::Controller::RcacAveraged) return {1, 3, 6};
+  if (c == rcac::magnetic::Controller::RcacDecentralized) return {3, 1, 2};
+  return {};
+}
+
 /// System B for the sampled-data loop: plant (B.1–B.2) in the environment Env, controller and
 /// allocation at the sample, dipole held over the interval.
 template <class T, class Env, class StateVector> class LoopSystem {
@@ -82,22 +96,20 @@ template <class T, class Env, class StateVector> class LoopSystem {
   LoopSystem(const Scenario& sc, Env environment)
       : sc_(sc), p_(sc.magnetic()), plant_(exact_cast<T>(p_.J_kgm2), std::move(environment)), command_(sc),
         noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), M_(M_matrix(a_)), held_dipole_Am2_(Vec3<T>::Zero()), held_u_Nm_(Vec3<T>::Zero()) {
-    using rcac::magnetic::Controller;
-    const T eps = T(p_.epsilon);
-    if (p_.controller == Controller::RcacAveraged) {
-      // (B.57) once per run, from the environment's own field along the orbit.
+    // The RCAC blocks (rcac_block_layout), each with R_Z = diag(ε I, ε² I) over its [ω̃; S] and
+    // R_U = R_U I (B.68); the averaged one needs B̃′ of (B.57), once per run, from the
+    // environment's own field along the orbit.
+    const RcacBlockLayout layout = rcac_block_layout(p_.controller);
+    if (layout.blocks == 0) return;
+    if (p_.controller == rcac::magnetic::Controller::RcacAveraged)
       averaged_inertial_ = averaged_input_matrix<T>(plant_.environment(),
                                                      AveragingWindow{p_.averaging_window_s, p_.averaging_step_s});
-      blocks_.emplace_back(3, 6, p_, rcac::magnetic::horizon_of(p_, sc.sample_time_s));
-      R_Z_diag_ = VecX<T>(6);
-      R_Z_diag_ << eps, eps, eps, T(eps * eps), T(eps * eps), T(eps * eps);
-      R_U_diag_ = VecX<T>::Constant(3, T(p_.R_U));
-    } else if (p_.controller == Controller::RcacDecentralized) {
-      for (int i = 0; i < 3; ++i) blocks_.emplace_back(1, 2, p_, rcac::magnetic::horizon_of(p_, sc.sample_time_s));
-      R_Z_diag_ = VecX<T>(2);
-      R_Z_diag_ << eps, T(eps * eps);
-      R_U_diag_ = VecX<T>::Constant(1, T(p_.R_U));
-    }
+    const int horizon = rcac::magnetic::horizon_of(p_, sc.sample_time_s);
+    for (int i = 0; i < layout.blocks; ++i) blocks_.emplace_back(layout.l_u, layout.l_z, p_, horizon);
+    const T eps = T(p_.epsilon);
+    R_Z_diag_ = VecX<T>(layout.l_z);
+    R_Z_diag_ << VecX<T>::Constant(layout.l_z / 2, eps), VecX<T>::Constant(layout.l_z / 2, T(eps * eps));
+    R_U_diag_ = VecX<T>::Constant(layout.l_u, T(p_.R_U));
   }
 
   State initial_state() const {
