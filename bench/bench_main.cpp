@@ -191,6 +191,18 @@ void BM_FastIgrfEarthFixedDegree13(benchmark::State& st) {
 }
 BENCHMARK(BM_FastIgrfEarthFixedDegree13);
 
+// The same field by GeographicLib's Clenshaw summation, which the fast path used before the recursion.
+void BM_FastIgrfEarthFixedClenshawDegree13(benchmark::State& st) {
+  const OrbitPoints pts;
+  const fast::magnetic::IgrfField field(2010.0);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(field.earth_fixed_clenshaw_nT(pts.earth_fixed_m[k]));
+    k = (k + 1) & 63;
+  }
+}
+BENCHMARK(BM_FastIgrfEarthFixedClenshawDegree13);
+
 void BM_FastIgrfGeodeticDegree13(benchmark::State& st) {
   const fast::magnetic::IgrfField field(2010.0);
   int k = 0;

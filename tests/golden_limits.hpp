@@ -32,9 +32,9 @@ inline const std::map<std::string, GoldenLimit>& golden_limits() {
       {"angle-sweep-noisy", {9, 12}},  // measured 10.17 / 13.77
       // System B (measured 2026-12-15): the loop's sensitivity grows over the two orbits (digits per
       // window fall by about two from the first orbit to the second, as the golden's certification does).
-      {"M2S-cylinder-decentralized-2orbits", {10, 13}},  // measured 11.33 / 14.44
-      {"M2R-arbitrary-averaged-2orbits", {9, 13}},  // measured 10.65 / 14.50
-      {"M2R-arbitrary-averaged-published-1orbit", {10, 14}},  // measured 11.89 / 15.87 (torques ~1e-9 N m, floor 1e-12)
+      {"M2S-cylinder-decentralized-2orbits", {10, 13}},  // measured 11.34 / 14.44 (11.33 before the fast RCAC block and field recursion)
+      {"M2R-arbitrary-averaged-2orbits", {9, 13}},  // measured 10.98 / 14.50 (10.65 before)
+      {"M2R-arbitrary-averaged-published-1orbit", {10, 14}},  // measured 12.29 / 15.87 (11.89 before; torques ~1e-9 N m, floor 1e-12)
   };
   return limits;
 }

@@ -181,7 +181,7 @@ TEST(MagneticField, PublishedCheckValuesThroughTheGeodeticInput) {
 // radii 6371–8000 km, through all three inputs.
 TEST(MagneticField, ReferenceAndFastAgreeAtRandomPoints) {
   NoiseStream rng(20261214);
-  double worst_geocentric = 0, worst_earth_fixed = 0, worst_geodetic = 0;
+  double worst_geocentric = 0, worst_earth_fixed = 0, worst_geodetic = 0, worst_clenshaw = 0;
   const int count = 1200;
   for (int k = 0; k < count; ++k) {
     const double year = 1900.0 + 130.0 * (rng.next_uniform() - 0x1.0p-53);  // [1900, 2030)
@@ -203,17 +203,22 @@ TEST(MagneticField, ReferenceAndFastAgreeAtRandomPoints) {
     const Vec3<LD> ae = ref::field_earth_fixed_nT(coef, Vec3<LD>(p_m.cast<LD>()));
     const Vec3<LD> be = field.earth_fixed_nT(p_m).cast<LD>();
     worst_earth_fixed = std::max(worst_earth_fixed, double((ae - be).norm() / ae.norm()));
+    // The fast path's two algorithms, Cunningham's recursion and GeographicLib's Clenshaw sum.
+    const Eigen::Vector3d ce = field.earth_fixed_clenshaw_nT(p_m);
+    worst_clenshaw = std::max(worst_clenshaw, (field.earth_fixed_nT(p_m) - ce).norm() / ce.norm());
 
     const double lat = M_PI / 2 - colat, h_km = r_km - 6371.0 - 10.0;  // heights −10 … 1619 km
     const Vec3<LD> ag = ref::field_xyz_geodetic_nT(coef, LD(lat), LD(lon), LD(h_km));
     const Vec3<LD> bg = field.xyz_geodetic_nT(lat, lon, h_km).cast<LD>();
     worst_geodetic = std::max(worst_geodetic, double((ag - bg).norm() / ag.norm()));
   }
-  EXPECT_LE(worst_geocentric, 1e-9);
-  EXPECT_LE(worst_earth_fixed, 1e-9);
-  EXPECT_LE(worst_geodetic, 1e-9);
-  std::printf("reference vs fast, %d points: max |dB|/|B| geocentric %.3g, Earth-fixed %.3g, geodetic %.3g\n", count,
-              worst_geocentric, worst_earth_fixed, worst_geodetic);
+  // Measured 1.5e-15, 1.4e-15, 1.8e-15 and 1.6e-15 (a few ulps: both paths sum in a stable order).
+  EXPECT_LE(worst_geocentric, 1e-13);
+  EXPECT_LE(worst_earth_fixed, 1e-13);
+  EXPECT_LE(worst_geodetic, 1e-13);
+  EXPECT_LE(worst_clenshaw, 1e-13);
+  std::printf("reference vs fast, %d points: max |dB|/|B| geocentric %.3g, Earth-fixed %.3g, geodetic %.3g; "
+              "fast recursion vs Clenshaw %.3g\n", count, worst_geocentric, worst_earth_fixed, worst_geodetic, worst_clenshaw);
 }
 
 // At the poles the east component is the limit of B_φ; the values there continue those nearby.

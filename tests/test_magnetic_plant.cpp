@@ -3,6 +3,7 @@
 // noise, the coils' saturation, divergence, and the scenario checks that name the bad field.
 #include "input_error_support.hpp"
 #include "magnetic_plant_properties.hpp"
+#include "rcac/fast/systems/magnetic/rcac_block.hpp"
 #include "rcac/fast/systems/magnetic/system.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace rcac::testing::magnetic_plant {
 namespace {
@@ -20,6 +22,7 @@ namespace {
 constexpr double RCAC_DR_BOUND = 3e-8, RCAC_DU_BOUND = 3e-8;
 
 using LD = long double;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 RC_GTEST_PROP(MagneticPlantLongDouble, EnergyAndMomentumRatesMatchTheTorque, ()) { energy_and_momentum_rates<LD>(); }
 RC_GTEST_PROP(MagneticPlantLongDouble, MotionDoesNotDependOnTheBodyAxes, ()) { body_axes_invariance<LD>(); }
@@ -28,6 +31,107 @@ RC_GTEST_PROP(MagneticPlantLongDouble, SaturationKeepsEveryCoilWithinItsLimit, (
 RC_GTEST_PROP(MagneticRcacLongDouble, RetrospectiveControlIsTheExactMinimizer, ()) { retrospective_control_is_the_minimizer<LD>(); }
 RC_GTEST_PROP(MagneticRcacLongDouble, RlsIsTheBatchMinimizerAndThePrintedFormAProjection, ()) { rls_is_the_batch_minimizer<LD>(); }
 RC_GTEST_PROP(MagneticRcacLongDouble, RefitAllWithAConstantHIsTheRls, ()) { refit_all_with_a_constant_H_is_the_rls<LD>(); }
+
+// The fast path's RCAC pieces (fast/.../magnetic/rcac_block.hpp) against the reference's at
+// double. One step from the same state: the lower-triangle RLS step and the fixed-capacity QR
+// differ from the reference only in the order of sums, so they agree to a few ulps per term of
+// those sums (the bounds: n ulps of each term's size, and the QR's condition number).
+RC_GTEST_PROP(MagneticRcacFast, RlsStepIsTheReferenceStep, ()) {
+  const int l_u = *rc::gen::element(1, 3), n = *rc::gen::inRange(1, 91);
+  Eigen::MatrixXd Theta(l_u, n), A(n, n);
+  Eigen::VectorXd phi(n);
+  fast::magnetic::Input u_hat(l_u);
+  for (int i = 0; i < l_u; ++i) u_hat(i) = grid(-1, 1);
+  for (int j = 0; j < n; ++j) {
+    phi(j) = grid(-1, 1);
+    for (int i = 0; i < l_u; ++i) Theta(i, j) = grid(-1, 1);
+    for (int i = 0; i < n; ++i) A(i, j) = grid(-1, 1);
+  }
+  const Eigen::MatrixXd P = A * A.transpose() / n + 1e-3 * Eigen::MatrixXd::Identity(n, n);  // SPD, symmetric
+  for (auto norm : {rcac::magnetic::RlsNormalization::UnitTerm, rcac::magnetic::RlsNormalization::Printed}) {
+    Eigen::MatrixXd Theta_ref = Theta, P_ref = P, Theta_fast = Theta, P_fast = P;
+    P_fast.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));  // must not be read
+    Eigen::VectorXd Pphi(n), v(n);
+    refm::rls_step<double>(Theta_ref, P_ref, phi, Eigen::VectorXd(u_hat), norm);
+    fast::magnetic::rls_step_lower(Theta_fast, P_fast, phi, u_hat, norm, Pphi, v);
+    const Eigen::VectorXd Pphi_exact = P * phi;
+    const double phiPphi = phi.dot(Pphi_exact);
+    const double g = norm == rcac::magnetic::RlsNormalization::UnitTerm ? 1 + phiPphi : phiPphi;
+    const double e_max = (Theta * phi - Eigen::VectorXd(u_hat)).cwiseAbs().maxCoeff();
+    // Terms of Pφ and Θφ are at most |P| |φ| and |Θ| |φ|; the update is e (Pφ)ᵀ / g and (Pφ)(Pφ)ᵀ / g.
+    const double Pphi_err = n * kEps * P.cwiseAbs().maxCoeff() * phi.cwiseAbs().sum();
+    const double Pphi_max = Pphi_exact.cwiseAbs().maxCoeff();
+    const double Theta_bound = 8 * (kEps * Theta.cwiseAbs().maxCoeff() +
+                                    (n * kEps * Theta.cwiseAbs().maxCoeff() * phi.cwiseAbs().sum() * Pphi_max + e_max * Pphi_err) / g +
+                                    e_max * Pphi_max * Pphi_err * n * kEps / (g * g));
+    const double P_bound = 8 * (kEps * P.cwiseAbs().maxCoeff() + 2 * Pphi_max * Pphi_err / g);
+    RC_ASSERT((Theta_ref - Theta_fast).cwiseAbs().maxCoeff() <= Theta_bound);
+    const Eigen::MatrixXd dP = Eigen::MatrixXd(P_ref.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(P_fast.triangularView<Eigen::Lower>());
+    RC_ASSERT(dP.cwiseAbs().maxCoeff() <= P_bound);
+    RC_ASSERT(fast::magnetic::RcacBlock::Input(u_hat).size() == l_u);
+  }
+}
+
+RC_GTEST_PROP(MagneticRcacFast, RetrospectiveControlIsTheReferenceOne, ()) {
+  const int l_u = *rc::gen::element(1, 3), l_z = 2 * l_u;
+  Eigen::MatrixXd H(l_z, l_u);
+  Eigen::VectorXd z(l_z), u_prev(l_u), R_Z(l_z), R_U(l_u);
+  for (int i = 0; i < l_z; ++i) {
+    z(i) = grid(-1, 1);
+    R_Z(i) = std::pow(10.0, -grid(0, 10));
+    for (int j = 0; j < l_u; ++j) H(i, j) = grid(-1, 1);
+  }
+  for (int i = 0; i < l_u; ++i) {
+    u_prev(i) = grid(-1, 1);
+    R_U(i) = std::pow(10.0, -grid(0, 6));
+  }
+  const Eigen::VectorXd ref = refm::retrospective_control<double>(H, z, u_prev, R_Z, R_U);
+  const Eigen::VectorXd fst = fast::magnetic::retrospective_control(H, z, u_prev, R_Z, R_U);
+  Eigen::MatrixXd stacked(l_z + l_u, l_u);
+  stacked << R_Z.cwiseSqrt().asDiagonal() * H, Eigen::MatrixXd(R_U.cwiseSqrt().asDiagonal());
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(stacked).singularValues();
+  const double cond = sv(0) / sv(sv.size() - 1);
+  RC_ASSERT((ref - fst).cwiseAbs().maxCoeff() <= 64 * kEps * cond * (1 + ref.cwiseAbs().maxCoeff()));
+}
+
+// The blocks over whole short runs, every layout, n_c, q_g, B-1 normalization and B-3 fit: this
+// checks the bookkeeping (which φ, z and u enter each step, the horizon), which a wrong index
+// would change at order one. The weights are kept well conditioned (R_U, P0 in [0.1, 1]) so that
+// the closed recursion (u(k) enters φ) does not amplify the rounding differences of the steps.
+RC_GTEST_PROP(MagneticRcacFast, BlockStepsAsTheReferenceBlock, ()) {
+  const bool averaged = *rc::gen::arbitrary<bool>();
+  const int l_u = averaged ? 3 : 1, l_z = averaged ? 6 : 2, N = *rc::gen::inRange(1, 16);
+  rcac::magnetic::Parameters p;
+  p.n_c = *rc::gen::inRange(1, 11);
+  p.q_g = *rc::gen::inRange(1, 4);
+  p.P0 = std::pow(10.0, -grid(0, 1));
+  p.R_U = std::pow(10.0, -grid(0, 1));
+  const bool printed = *rc::gen::arbitrary<bool>();
+  if (printed) p.rls_normalization = rcac::magnetic::RlsNormalization::Printed;
+  const bool refit = *rc::gen::inRange(0, 4) == 0;
+  if (refit) p.retrospective_fit = rcac::magnetic::RetrospectiveFit::RefitAll;
+  const int horizon = *rc::gen::inRange(1, 30);
+  refm::RcacBlock<double> reference(l_u, l_z, p, horizon);
+  fast::magnetic::RcacBlock fast(l_u, l_z, p, horizon);
+  const Eigen::VectorXd R_Z = Eigen::VectorXd::LinSpaced(l_z, 0.1, 1.0), R_U = Eigen::VectorXd::Constant(l_u, p.R_U);
+  for (int k = 0; k < N; ++k) {
+    // The printed normalization projects P onto ever smaller subspaces; once its rank is gone,
+    // φᵀPφ is rounding and both divide by noise (docs/ERRATA.md B-1). Compared while P keeps at
+    // least half its rank (the first update is at k = q_g).
+    if (printed && !refit && k - p.q_g >= p.n_c * (l_u + l_z) / 2) break;
+    Eigen::VectorXd z(l_z);
+    Eigen::MatrixXd H(l_z, l_u);
+    for (int i = 0; i < l_z; ++i) z(i) = grid(-1, 1);
+    for (int i = 0; i < l_z; ++i)
+      for (int j = 0; j < l_u; ++j) H(i, j) = grid(-1, 1);
+    const Eigen::VectorXd u_ref = reference.step(z, H, R_Z, R_U);
+    const Eigen::VectorXd u_fast = fast.step(z, H, R_Z, R_U);
+    const double scale = 1.0 + reference.Theta().cwiseAbs().maxCoeff();
+    RC_ASSERT((reference.Theta() - fast.Theta()).cwiseAbs().maxCoeff() <= 1e4 * kEps * scale);
+    RC_ASSERT((u_ref - u_fast).cwiseAbs().maxCoeff() <= 1e4 * kEps * scale * (1.0 + u_ref.cwiseAbs().maxCoeff()));
+    if (!refit) RC_ASSERT((reference.P() - fast.P()).cwiseAbs().maxCoeff() <= 1e4 * kEps * p.P0);
+  }
+}
 
 // The fast environment (GeographicLib, ERFA, double orbit) and the reference one (own code, long
 // double) at random dates, times and orbits: the two field evaluations along the orbit agree to

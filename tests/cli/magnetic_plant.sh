@@ -66,7 +66,7 @@ for args, digits in [((), 17), (("--precision", "mp50"), 45), (("--path", "fast"
             for j in range(3):
                 assert abs(F(str(r["R_dot"][i][j])) - Rdot[i][j]) <= F(10) ** -digits, (i, j, args)
         results[(args, t)] = [float(x) for x in r["b_nT"]]
-# The two field evaluations (own code, GeographicLib) agree to 1e-9 relative; the field changes along the orbit.
+# The two field evaluations (the reference recursion, the fast Cunningham recursion) agree to 1e-9 relative; the field changes along the orbit.
 for t in ["0", "1234.5"]:
     a, f = results[((), t)], results[(("--path", "fast"), t)]
     n = sum(x * x for x in a) ** 0.5

@@ -1,6 +1,7 @@
-// System B's `igrf` and `orbit` eval components in the fast path (double): the field by
-// GeographicLib (rcac::fast::magnetic::IgrfField), the Earth rotation angle by ERFA (eraEra00), the
-// orbit by rcac::fast::magnetic::CircularOrbit. The requests are read as in the reference path.
+// System B's `igrf` and `orbit` eval components in the fast path (double): the field by the fast
+// path's Cunningham recursion (rcac::fast::magnetic::IgrfField), the Earth rotation angle by ERFA
+// (eraEra00), the orbit by rcac::fast::magnetic::CircularOrbit. The requests are read as in the
+// reference path.
 #include "magnetic_field.hpp"
 
 #include "rcac/fast/systems/magnetic/field.hpp"

@@ -65,18 +65,56 @@ void require_finite(double v, const char* field) {
 
 }  // namespace
 
+// The recursion coefficients of Cunningham's V_nm, W_nm (Montenbruck & Gill, Satellite Orbits,
+// eqs. 3.29–3.31), n ≤ N + 1: V_nm = f_nm z0 V_{n−1,m} − g_nm ρ V_{n−2,m}, and the factors
+// k_nm = √(2 (n−m)! / (n+m)!) (1 for m = 0) that turn Schmidt semi-normalized Gauss
+// coefficients into unnormalized ones.
+struct Recursion {
+  double f[kN + 2][kN + 2] = {}, g[kN + 2][kN + 2] = {}, k[kN + 1][kN + 1] = {};
+  Recursion() {
+    for (int m = 0; m <= kN + 1; ++m)
+      for (int n = m + 1; n <= kN + 1; ++n) {
+        f[n][m] = double(2 * n - 1) / double(n - m);
+        g[n][m] = double(n + m - 1) / double(n - m);
+      }
+    for (int n = 0; n <= kN; ++n)
+      for (int m = 0; m <= n; ++m) {
+        long double ratio = 1.0L;  // (n−m)! / (n+m)! = 1 / ((n−m+1) ⋯ (n+m))
+        for (int j = n - m + 1; j <= n + m; ++j) ratio /= j;
+        k[n][m] = m == 0 ? 1.0 : static_cast<double>(std::sqrt(2.0L * ratio));
+      }
+  }
+};
+const Recursion& recursion() {
+  static const Recursion r;
+  return r;
+}
+
 struct IgrfField::Impl {
   double year = 0.0;
+  double g_unnorm[kN + 1][kN + 1] = {}, h_unnorm[kN + 1][kN + 1] = {};  ///< [n][m], nT, from C and S
   std::vector<double> C = std::vector<double>(kCSize, 0.0);
   std::vector<double> S = std::vector<double>(kSSize, 0.0);
   // Holds iterators into C and S: they are overwritten in place by set_year, never reallocated.
   GeographicLib::SphericalHarmonic harmonic{C, S, kN, kReferenceRadius_m, GeographicLib::SphericalHarmonic::SCHMIDT};
 
   Impl() = default;
-  Impl(const Impl& o) : year(o.year), C(o.C), S(o.S) {}  // the harmonic is rebuilt on the copy's vectors
+  Impl(const Impl& o) : year(o.year), C(o.C), S(o.S) { unnormalize(); }  // the harmonic is rebuilt on the copy's vectors
   Impl& operator=(const Impl&) = delete;
 
   void set_year(double y) {
+    interpolate(y);
+    unnormalize();
+  }
+  void unnormalize() {
+    const Recursion& r = recursion();
+    for (int n = 1; n <= kN; ++n)
+      for (int m = 0; m <= n; ++m) {
+        g_unnorm[n][m] = r.k[n][m] * C[c_index(n, m)];
+        h_unnorm[n][m] = m == 0 ? 0.0 : r.k[n][m] * S[s_index(n, m)];
+      }
+  }
+  void interpolate(double y) {
     const Table& t = table();
     if (!(y >= t.first && y <= t.last))  // also refuses NaN
       throw InputError("decimal_year", "IGRF-14 is defined for 1900.0 to 2030.0 only");
@@ -96,9 +134,54 @@ struct IgrfField::Impl {
     for (int k = 0; k < kSSize; ++k) S[k] = t.S[i][k] + f * (t.S[i + 1][k] - t.S[i][k]);
   }
 
-  // B = −∇V, V = a Σ (a/r)^{n+1} (…): GeographicLib sums Σ (a/r)^{n+1} (…) and its gradient (1/m),
-  // so B (nT) = −a ∇(that sum), with a in metres.
+  // B = −∇V with V = a Σ_n Σ_m (a/r)^{n+1} (g̃_nm cos mλ + h̃_nm sin mλ) P_nm(cos θ) = a Σ (g̃ V_nm + h̃ W_nm)
+  // in Cunningham's Cartesian form: V_nm, W_nm by recursion from the position alone (no angles, no
+  // pole singularity), and ∇ of each term from V, W of degree n + 1 (Montenbruck & Gill, eq. 3.33,
+  // with GM/R → a, so the gradient's prefactor is a/a = 1). Unnormalized coefficients g̃ = k g
+  // are safe in double to degree 14: |V_nm| ≤ (2m−1)!! ≈ 2e14 and k_nm ≥ 7e-14.
   Eigen::Vector3d field(double x_m, double y_m, double z_m) const {
+    constexpr int M = kN + 1;  // V, W to degree and order N + 1
+    constexpr double a = kReferenceRadius_m;
+    const Recursion& rc = recursion();
+    const double r2 = x_m * x_m + y_m * y_m + z_m * z_m;
+    const double x0 = a * x_m / r2, y0 = a * y_m / r2, z0 = a * z_m / r2, rho = a * a / r2;
+    double V[M + 1][M + 1], W[M + 1][M + 1];
+    V[0][0] = a / std::sqrt(r2);
+    W[0][0] = 0.0;
+    for (int m = 0; m <= M; ++m) {
+      if (m > 0) {
+        V[m][m] = (2 * m - 1) * (x0 * V[m - 1][m - 1] - y0 * W[m - 1][m - 1]);
+        W[m][m] = (2 * m - 1) * (x0 * W[m - 1][m - 1] + y0 * V[m - 1][m - 1]);
+      }
+      if (m < M) {
+        V[m + 1][m] = rc.f[m + 1][m] * z0 * V[m][m];
+        W[m + 1][m] = rc.f[m + 1][m] * z0 * W[m][m];
+      }
+      for (int n = m + 2; n <= M; ++n) {
+        V[n][m] = rc.f[n][m] * z0 * V[n - 1][m] - rc.g[n][m] * rho * V[n - 2][m];
+        W[n][m] = rc.f[n][m] * z0 * W[n - 1][m] - rc.g[n][m] * rho * W[n - 2][m];
+      }
+    }
+    double gx = 0.0, gy = 0.0, gz = 0.0;  // ∇V (nT)
+    for (int n = 1; n <= kN; ++n) {
+      const double C0 = g_unnorm[n][0];
+      gx -= C0 * V[n + 1][1];
+      gy -= C0 * W[n + 1][1];
+      gz -= (n + 1) * C0 * V[n + 1][0];
+      for (int m = 1; m <= n; ++m) {
+        const double C = g_unnorm[n][m], S = h_unnorm[n][m];
+        const double f = double((n - m + 2) * (n - m + 1));
+        gx += 0.5 * ((-C * V[n + 1][m + 1] - S * W[n + 1][m + 1]) + f * (C * V[n + 1][m - 1] + S * W[n + 1][m - 1]));
+        gy += 0.5 * ((-C * W[n + 1][m + 1] + S * V[n + 1][m + 1]) + f * (-C * W[n + 1][m - 1] + S * V[n + 1][m - 1]));
+        gz += (n - m + 1) * (-C * V[n + 1][m] - S * W[n + 1][m]);
+      }
+    }
+    return Eigen::Vector3d(-gx, -gy, -gz);
+  }
+
+  // The same field by GeographicLib's Clenshaw summation: it sums Σ (a/r)^{n+1} (…) and its
+  // gradient (1/m), so B (nT) = −a ∇(that sum), with a in metres.
+  Eigen::Vector3d field_clenshaw(double x_m, double y_m, double z_m) const {
     double gx, gy, gz;
     harmonic(x_m, y_m, z_m, gx, gy, gz);
     return Eigen::Vector3d(-kReferenceRadius_m * gx, -kReferenceRadius_m * gy, -kReferenceRadius_m * gz);
@@ -122,6 +205,12 @@ Eigen::Vector3d IgrfField::earth_fixed_nT(const Eigen::Vector3d& p) const {
   if (!p.allFinite()) throw InputError("position_m", "is not finite");
   if (!(p.squaredNorm() > 0.0)) throw InputError("position_m", "radius must be > 0");
   return impl_->field(p(0), p(1), p(2));
+}
+
+Eigen::Vector3d IgrfField::earth_fixed_clenshaw_nT(const Eigen::Vector3d& p) const {
+  if (!p.allFinite()) throw InputError("position_m", "is not finite");
+  if (!(p.squaredNorm() > 0.0)) throw InputError("position_m", "radius must be > 0");
+  return impl_->field_clenshaw(p(0), p(1), p(2));
 }
 
 Eigen::Vector3d IgrfField::xyz_geocentric_nT(double radius_km, double colatitude_rad, double longitude_rad) const {

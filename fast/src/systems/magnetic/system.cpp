@@ -1,5 +1,7 @@
 #include "rcac/fast/systems/magnetic/system.hpp"
 
+#include "rcac/fast/systems/magnetic/rcac_block.hpp"
+
 #include <cstdlib>
 
 namespace rcac::fast::magnetic {
@@ -59,7 +61,7 @@ FastRunResult simulate(const Scenario& sc, const FastSettings& settings) {
   opt.max_steps_per_interval = settings.max_steps_per_interval;
   Dopri5<reference::magnetic::kStateDim> integrator(opt);
   FastRunResult r;
-  r.result = reference::magnetic::run_loop<double, State>(sc, Environment(sc.magnetic()), integrator, settings.run);
+  r.result = reference::magnetic::run_loop<double, State, RcacBlock>(sc, Environment(sc.magnetic()), integrator, settings.run);
   r.integrator = integrator.stats();
   r.rtol = opt.rtol;
   r.atol = opt.atol;

@@ -1,7 +1,7 @@
 // What System B's spacecraft sees along its orbit, fast path: the same quantities as the reference
 // environment (reference/.../systems/magnetic/environment.hpp), from independent code: the field
-// summed by GeographicLib (field.hpp), the Earth rotation angle from ERFA's eraEra00, the orbit in
-// double (orbit.hpp).
+// by Cunningham's recursion (field.hpp; GeographicLib's summation is kept as its check), the Earth
+// rotation angle from ERFA's eraEra00, the orbit in double (orbit.hpp).
 #pragma once
 
 #include "rcac/fast/systems/magnetic/field.hpp"
@@ -25,7 +25,7 @@ class Environment {
   Eigen::Vector3d field_inertial_nT(double t_s) const;
 
   const CircularOrbit& orbit() const { return orbit_; }
-  static const char* method() { return "fast: GeographicLib SphericalHarmonic (IGRF-14), ERFA eraEra00, circular orbit"; }
+  static const char* method() { return "fast: Cunningham recursion (IGRF-14), ERFA eraEra00, circular orbit"; }
 
  private:
   double era_rad(double t_s) const;

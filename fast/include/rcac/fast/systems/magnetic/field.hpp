@@ -1,11 +1,13 @@
 // IGRF-14 field, orbit time and Earth rotation in the fast path (double), System B (docs/MODEL.md §8).
 //
 // The same model as reference/include/rcac/reference/systems/magnetic/igrf.hpp (see the
-// formulas there), evaluated with GeographicLib: the coefficients are interpolated to one date
-// once (set_decimal_year), and each evaluation is one Clenshaw summation of degree 13
-// (GeographicLib::SphericalHarmonic, Schmidt normalization) that gives the potential's gradient
-// in Earth-fixed Cartesian components directly. Geodetic input goes through
-// GeographicLib::Geocentric (WGS84); the Earth rotation angle is ERFA's eraEra00.
+// formulas there), by a different algorithm: the coefficients are interpolated to one date once
+// (set_decimal_year), and each evaluation is Cunningham's recursion of V_nm, W_nm in Earth-fixed
+// Cartesian coordinates with the gradient of Montenbruck & Gill (Satellite Orbits, §3.2.4), which
+// needs no angle and has no pole singularity. GeographicLib's Clenshaw summation
+// (SphericalHarmonic, Schmidt normalization) of the same coefficients is kept beside it as an
+// independent check (earth_fixed_clenshaw_nT; it is 3× slower, docs/SPEED.md). Geodetic input
+// goes through GeographicLib::Geocentric (WGS84); the Earth rotation angle is ERFA's eraEra00.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +33,8 @@ class IgrfField {
   /// Field (nT) in Earth-fixed Cartesian components at an Earth-fixed position (m).
   /// Throws rcac::InputError("position_m") for a non-finite position or radius 0.
   Eigen::Vector3d earth_fixed_nT(const Eigen::Vector3d& position_earth_fixed_m) const;
+  /// The same by GeographicLib's Clenshaw summation (an independent check of the recursion).
+  Eigen::Vector3d earth_fixed_clenshaw_nT(const Eigen::Vector3d& position_earth_fixed_m) const;
 
   /// (X north, Y east, Z down) in nT at geocentric radius (km), colatitude [0, π], east longitude.
   Eigen::Vector3d xyz_geocentric_nT(double radius_km, double colatitude_rad, double longitude_rad) const;

@@ -1,6 +1,7 @@
 // System B in the fast path (double): the one loop of reference/.../systems/magnetic/system.hpp
 // with the fast path's own environment (the field by GeographicLib, the Earth rotation angle by
-// ERFA; environment.hpp) and Dormand–Prince 5(4) on a fixed-size state.
+// ERFA; environment.hpp), its own RCAC block (rcac_block.hpp) and Dormand–Prince 5(4) on a
+// fixed-size state.
 #pragma once
 
 #include "rcac/fast/dopri5.hpp"

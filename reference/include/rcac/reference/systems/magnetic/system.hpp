@@ -86,8 +86,9 @@ inline RcacBlockLayout rcac_block_layout(rcac::magnetic::Controller c) {
 }
 
 /// System B for the sampled-data loop: plant (B.1–B.2) in the environment Env, controller and
-/// allocation at the sample, dipole held over the interval.
-template <class T, class Env, class StateVector> class LoopSystem {
+/// allocation at the sample, dipole held over the interval. Block is the RCAC controller of one
+/// block: the reference's RcacBlock<T> (rcac.hpp), or the fast path's own (same step, faster).
+template <class T, class Env, class StateVector, class Block = RcacBlock<T>> class LoopSystem {
  public:
   using Scalar = T;
   using State = StateVector;
@@ -171,14 +172,14 @@ template <class T, class Env, class StateVector> class LoopSystem {
     const T h = T(sc_.sample_time_s);
     if (p_.controller == rcac::magnetic::Controller::RcacAveraged) {
       const Mat63<T> H = markov_parameter(body_averaged_input_matrix(averaged_inertial_, s.R), M_, h, T(p_.alpha));
-      return Vec3<T>(blocks_[0].step(VecX<T>(s.z), MatX<T>(H), R_Z_diag_, R_U_diag_));
+      return Vec3<T>(blocks_[0].step(s.z, H, R_Z_diag_, R_U_diag_));
     }
     const Mat3<T> B_SC = torque_projector(Vec3<T>(s.b_meas_nT), "b_meas_nT");
     Vec3<T> u;
     for (int i = 0; i < 3; ++i) {
-      VecX<T> z_i(2);
+      Eigen::Matrix<T, 2, 1> z_i;
       z_i << s.z(i), s.z(3 + i);  // (B.61–B.62)
-      MatX<T> H_i = decentralized_markov_parameter(B_SC, M_, h, i);
+      Eigen::Matrix<T, 2, 1> H_i = decentralized_markov_parameter(B_SC, M_, h, i);
       if (p_.alpha_in_decentralized) H_i *= T(p_.alpha);  // the reading of (B.67) with (B.50)'s α
       u(i) = blocks_[i].step(z_i, H_i, R_Z_diag_, R_U_diag_)(0);
     }
@@ -188,10 +189,10 @@ template <class T, class Env, class StateVector> class LoopSystem {
   /// blocks' one-row Θ_i concatenated in order i = 1, 2, 3; empty without RCAC.
   VecX<T> Theta_vec() const {
     Eigen::Index n = 0;
-    for (const RcacBlock<T>& b : blocks_) n += b.Theta().size();
+    for (const Block& b : blocks_) n += b.Theta().size();
     VecX<T> v(n);
     Eigen::Index at = 0;
-    for (const RcacBlock<T>& b : blocks_) {
+    for (const Block& b : blocks_) {
       v.segment(at, b.Theta().size()) = b.Theta().reshaped();
       at += b.Theta().size();
     }
@@ -216,7 +217,7 @@ template <class T, class Env, class StateVector> class LoopSystem {
   Performance<T> error_;      ///< of the last sample, for its control step
   Vec3<T> held_dipole_Am2_;   ///< d_k, held over the interval (actuation_hold "dipole")
   Vec3<T> held_u_Nm_;         ///< u_k, held over the interval (actuation_hold "torque")
-  std::vector<RcacBlock<T>> blocks_;  ///< the RCAC controllers: 1 averaged or 3 decentralized
+  std::vector<Block> blocks_;  ///< the RCAC controllers: 1 averaged or 3 decentralized
   Mat3<T> averaged_inertial_ = Mat3<T>::Zero();  ///< B̃′ of (B.57)
   VecX<T> R_Z_diag_, R_U_diag_;
 };
@@ -234,11 +235,12 @@ template <class T> struct RunResult {
   std::string divergence_reason;
 };
 
-/// The closed loop of System B with a given environment and integrator (both paths call this).
-template <class T, class StateVector, class Env, class Integrator>
+/// The closed loop of System B with a given environment, integrator and RCAC block type (both
+/// paths call this).
+template <class T, class StateVector, class Block = RcacBlock<T>, class Env, class Integrator>
 RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrator, const RunSettings& settings) {
   validate(sc);
-  LoopSystem<T, Env, StateVector> system(sc, std::move(environment));
+  LoopSystem<T, Env, StateVector, Block> system(sc, std::move(environment));
   int N = sample_intervals(sc);
   if (settings.max_intervals >= 0) N = std::min(N, settings.max_intervals);
   RunResult<T> result;
