@@ -10,7 +10,8 @@ file(GLOB_RECURSE RCAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES})
 target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
-target_link_libraries(rcac_cli_lib PUBLIC rcac_reference rcac_fast rcac_common)
+find_package(Threads REQUIRED)
+target_link_libraries(rcac_cli_lib PUBLIC rcac_reference rcac_fast rcac_common Threads::Threads)
 
 add_executable(rcac main.cpp)
 target_link_libraries(rcac PRIVATE rcac_cli_lib)

@@ -70,7 +70,8 @@ int run_app(int argc, char** argv) {
       "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
       "  eval       evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant, magnetic_retrospective_control, magnetic_rls_step) for a JSON request on stdin\n"
       "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
-      "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n\n"
+      "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n"
+      "  sweep      a sweep of section VI (angle, inertia, rotated inertia, passthrough, misalignment) on every core\n\n"
       "Examples:\n"
       "  rcac run                                   # nominal scenario, reference path, long double\n"
       "  rcac run --scenario slew --path fast --json\n"
@@ -132,6 +133,40 @@ int run_app(int argc, char** argv) {
                 "never settles), final_error_deg, min_singular_value, min_singular_value_time_s, steps, diverged, "
                 "divergence_reason, path, precision, integrator, tolerance, wall_time_s, version, ...");
   run->footer(run_details + "\n\n" + exit_status_help());
+
+  // ---- sweep ----
+  SweepArgs sa;
+  CLI::App* sweep = app.add_subcommand("sweep", "a sweep of section VI (System A): one closed loop per grid point, table + manifest");
+  sweep->add_option("NAME", sa.name, "angle-sweep, inertia-grid, rotated-inertia, passthrough or misalignment")
+      ->required()
+      ->type_name("NAME");
+  sweep->add_option("--path", sa.path, "fast (default: double, Dormand-Prince 5(4)) or reference")->type_name("fast|reference");
+  sweep->add_option("--precision", sa.precision, kPrecisionHelp)->type_name("P");
+  sweep->add_option("--tolerance", sa.tolerance, "integrator tolerance, as for rcac run")->type_name("TOL");
+  sweep->add_option("--step", sa.step,
+                    "grid step (A-12; docs/SWEEPS.md): angle-sweep and misalignment 1 deg, rotated-inertia 5 deg, "
+                    "inertia-grid and passthrough 1 kg m^2 (defaults)")
+      ->type_name("STEP");
+  sweep->add_option("--set", sa.sets, "override a scenario key at every point, as for rcac run (the swept keys are set last)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  sweep->add_option("--jobs,-j", sa.jobs, "closed loops run at once, one thread each (default 1)")->type_name("N");
+  sweep->add_option("--out", sa.out,
+                    "DIR (default sweep-NAME): table.csv, timing.csv, manifest.json, and points/ (one file per "
+                    "finished point). Run the same command again to resume: finished points are skipped")
+      ->type_name("DIR");
+  sweep->footer(
+      "Grids (SPEC section 7; docs/SWEEPS.md): angle-sweep phi_C = -180..180 deg about [1 1 1], e1, e2, e3 (1444 points); "
+      "misalignment -40..25 deg about the same four axes (264); rotated-inertia -180..180 deg about [1 1 1], 300 s each "
+      "(73); inertia-grid lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, "
+      "lambda2 + lambda3 >= lambda1 (434); passthrough the inertia grid without noise, reporting every run with min "
+      "sv(B_CMG) < 0.1 and the smallest.\n"
+      "table.csv is the same bit for bit whatever --jobs; the wall times are in timing.csv.\n"
+      "Examples:\n"
+      "  rcac sweep angle-sweep --jobs 2\n"
+      "  rcac sweep inertia-grid --step 2 --out out/inertia\n"
+      "  rcac sweep misalignment --path reference --precision double --jobs 2\n\n" +
+      exit_status_help());
 
   // ---- scenario ----
   CLI::App* scen = app.add_subcommand("scenario", "built-in scenarios (docs/MODEL.md §7) as JSON files: list, show");
@@ -297,6 +332,7 @@ int run_app(int argc, char** argv) {
   if (*gen) return cmd_golden_generate(ga);
   if (*ver) return cmd_golden_verify(gv);
   if (*cmp) return cmd_compare(ca);
+  if (*sweep) return cmd_sweep(sa);
   print_error("usage: a command is required (see rcac --help)");
   return kExitBadInput;
 }

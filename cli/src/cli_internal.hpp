@@ -119,4 +119,16 @@ struct CompareArgs {
 };
 int cmd_compare(const CompareArgs& a);
 
+struct SweepArgs {
+  std::string name;       ///< angle-sweep, inertia-grid, rotated-inertia, passthrough, misalignment
+  std::string path = "fast";
+  std::string precision;  ///< empty: the path's default
+  std::string tolerance;
+  std::string step;       ///< empty: the sweep's default grid step (docs/SWEEPS.md)
+  std::vector<std::string> sets;
+  std::string out;        ///< empty: sweep-NAME
+  int jobs = 1;
+};
+int cmd_sweep(const SweepArgs& a);
+
 }  // namespace rcac::cli

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
 #include <iomanip>
 #include <limits>
@@ -35,16 +36,15 @@ template <class T> std::string to_decimal(const T& x) {
   using boost::multiprecision::isnan;
   using std::isnan;
   if (!is_finite(x)) return non_finite_text(isnan(x), x < T(0));
-  std::ostringstream os;
-  os.imbue(std::locale::classic());
   if constexpr (std::is_floating_point_v<T>) {
-    os << std::setprecision(std::numeric_limits<T>::max_digits10) << x;
-  } else {
-    // Boost.Multiprecision: str(significant digits, general format), correctly rounded; reads back
-    // to the same value (checked by tests/cli/eval.sh at 50 digits).
-    os << x.str(std::numeric_limits<T>::max_digits10, std::ios_base::fmtflags(0));
+    // As printf's %.{max_digits10}g (and as a stream with that precision), without a stream per value.
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, std::numeric_limits<T>::max_digits10);
+    return std::string(buf, r.ptr);
   }
-  return os.str();
+  // Boost.Multiprecision: str(significant digits, general format), correctly rounded; reads back
+  // to the same value (checked by tests/cli/eval.sh at 50 digits).
+  else return x.str(std::numeric_limits<T>::max_digits10, std::ios_base::fmtflags(0));
 }
 
 /// The one decimal grammar (rcac/common/decimal.hpp), also as cli::is_decimal_literal.

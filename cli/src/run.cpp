@@ -16,6 +16,7 @@ int cmd_run(const RunArgs& a) {
 
   RunRequest rq;
   rq.tolerance = a.tolerance;
+  rq.trace = !a.out.empty();  // the decimal trace only when it is written
   rq.progress = progress_printer("rcac run " + s.name);
   const auto t0 = std::chrono::steady_clock::now();
   RunOutcome o;

@@ -164,7 +164,7 @@ nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_t
   j["final_error_deg"] = o.t_s.empty() ? absent : json_number(final_error_deg(o.t_s, o.phi_eig_deg));
   j["min_singular_value"] = std::isnan(min_sv) ? absent : json_number(min_sv);
   j["min_singular_value_time_s"] = std::isnan(min_sv) ? absent : json_number(min_sv_t);
-  j["steps"] = o.trace.rows.size();
+  j["steps"] = o.t_s.size();  // one per sample, whether or not the trace rows were built
   j["t_end_s"] = o.t_s.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.t_s.back());
   j["duration_s"] = s.duration_s;
   j["sample_time_s"] = s.sample_time_s;
@@ -206,7 +206,7 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
       line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
                                   format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
   }
-  const size_t rows = o.trace.rows.size();
+  const size_t rows = o.t_s.size();
   line("steps", std::to_string(rows) + " samples (k = 0.." + std::to_string(rows ? rows - 1 : 0) +
                     ", T_s = " + format_g(s.sample_time_s, 10) + " s, t_end = " +
                     (o.t_s.empty() ? std::string("n/a") : format_g(o.t_s.back(), 10) + " s") + ")");

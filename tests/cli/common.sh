@@ -45,7 +45,7 @@ if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
   for word in --scenario --path --precision --set --out --json --tolerance settling "N m s/rad" "Exit status" long-double mp50; do
     printf '%s' "$OUT" | grep -q -- "$word" || fail "rcac run --help lacks '$word'"
   done
-  for cmd in "scenario" "scenario show" "scenario list" "eval" "golden" "golden generate" "golden verify" "compare"; do
+  for cmd in "scenario" "scenario show" "scenario list" "eval" "golden" "golden generate" "golden verify" "compare" "sweep"; do
     # shellcheck disable=SC2086
     expect_status 0 "$RCAC" $cmd --help
     printf '%s' "$OUT" | grep -q "Exit status" || fail "rcac $cmd --help lacks the exit statuses"

@@ -55,9 +55,9 @@ nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>
 
 /// The trace layout and metric series of a run of System B, from either path's result, its Θ
 /// snapshots and its per-orbit report.
-template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result) {
+template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
-  add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
+  add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
   o.diverged = result.diverged;
   o.divergence_reason = result.divergence_reason;
   o.system_report = orbit_report(sc, result.samples, o);
@@ -87,7 +87,7 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
 
   RunOutcome o;
   set_precision<T>(o, "reference");
-  add_run(o, sc, r.result);
+  add_run(o, sc, r.result, rq);
   o.tolerance = static_cast<double>(r.integrator_tolerance);
   o.tolerance_text = to_decimal(r.integrator_tolerance);
   o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,

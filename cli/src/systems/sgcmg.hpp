@@ -18,9 +18,10 @@ namespace ref = rcac::reference::sgcmg;
 using rcac::sgcmg::Variant;
 
 /// The trace layout and metric series of a run of System A, from either path's samples.
-template <class T> void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples) {
+template <class T>
+void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.sgcmg());
-  add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); });
+  add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
 }
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
@@ -34,7 +35,7 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
 
   RunOutcome o;
   set_precision<T>(o, "reference");
-  add_samples(o, sc, r.samples);
+  add_samples(o, sc, r.samples, rq);
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
   o.tolerance = static_cast<double>(r.integrator_tolerance);

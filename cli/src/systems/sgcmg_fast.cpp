@@ -18,7 +18,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
 
   RunOutcome o;
   set_precision<double>(o, "fast");
-  add_samples(o, sc, r.samples);
+  add_samples(o, sc, r.samples, rq);
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
   o.tolerance = r.rtol;

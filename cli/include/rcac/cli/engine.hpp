@@ -22,6 +22,7 @@ struct RunRequest {
   std::string tolerance;           ///< decimal string; empty: the scenario's, else the path's default
   int max_intervals = -1;          ///< stop after this many sample intervals; −1: the whole scenario
   std::vector<int> Theta_steps;    ///< keep Θ_{k+1} (the RCAC parameters) after these steps k
+  bool trace = true;               ///< build the decimal trace rows; false: the metric series only (a run with nothing to write)
   std::function<void(int, int)> progress;  ///< (k, N) once per sample, may be empty
 };
 
@@ -30,7 +31,7 @@ struct RunOutcome {
   std::string precision;  ///< "double", "long-double", "mp50", "mp100"
   int digits = 17;        ///< significant decimal digits written per value (max_digits10)
   int digits10 = 15;      ///< decimal digits the precision carries (numeric_limits::digits10)
-  Table trace;            ///< columns of docs/TRACE_FORMAT.md, values as decimal strings
+  Table trace;            ///< columns of docs/TRACE_FORMAT.md, values as decimal strings; no rows unless RunRequest::trace
   std::vector<double> t_s, phi_eig_deg, min_sv;  ///< for the metrics, converted from the samples
   bool diverged = false;
   std::string divergence_reason;

@@ -1,0 +1,396 @@
+// `rcac sweep NAME`: the System A study of section VI (SPEC §7, docs/SWEEPS.md) as one closed loop
+// per grid point, on every core, resumable.
+//
+// Layout of --out DIR:
+//   sweep.json         what the sweep is (name, grid, path, precision, --set): a resumed command must match it
+//   points/NNNNNN.json one finished point (its parameters and metrics), written atomically
+//   table.csv          every point's metrics, in grid order: bit for bit the same whatever --jobs
+//   timing.csv         every point's wall time (kept out of table.csv, which must not vary between runs)
+//   manifest.json      provenance (scenario, errata, integrator, seed, version) and the checksums
+// A point is computed, then its file renamed into place, so an interrupted sweep leaves whole point
+// files only; the same command then skips them. table.csv, timing.csv and manifest.json are written
+// at the end, atomically. A lock file keeps a second process out of the same DIR.
+#include "cli_internal.hpp"
+#include "numeric_io.hpp"
+
+#include "rcac/common/io.hpp"
+#include "rcac/common/json.hpp"
+#include "rcac/common/sha256.hpp"
+#include "rcac/scenario/scenario_json.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fcntl.h>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <sys/file.h>
+#include <thread>
+#include <unistd.h>
+
+namespace rcac::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Shortest decimal that reads back to the same double (deterministic, locale-free).
+std::string shortest(double x) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x < 0 ? "-inf" : "inf");
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+/// One grid point: the values that define it (table columns) and the --set overrides that make it.
+struct GridPoint {
+  std::vector<std::pair<std::string, std::string>> params;  ///< column name → value text
+  std::vector<std::string> sets;
+};
+
+struct SweepDefinition {
+  std::string name, base_scenario, step_meaning;
+  double step = 0;
+  std::vector<std::string> param_columns;
+  std::vector<GridPoint> points;
+};
+
+struct Axis {
+  const char* label;
+  const char* json;
+};
+const Axis kAxes[] = {{"111", "[1,1,1]"}, {"e1", "[1,0,0]"}, {"e2", "[0,1,0]"}, {"e3", "[0,0,1]"}};
+
+/// lo, lo + step, …, hi (as multiples of step, so no rounding accumulates); hi is included when the
+/// range is a whole number of steps.
+std::vector<double> range(double lo, double hi, double step) {
+  const long n = static_cast<long>(std::floor((hi - lo) / step * (1 + 1e-12))) + 1;
+  std::vector<double> v;
+  for (long i = 0; i < n; ++i) v.push_back(lo + static_cast<double>(i) * step);
+  return v;
+}
+
+/// The default step of each sweep and what it means (docs/SWEEPS.md; A-12: the paper publishes none).
+double default_step(const std::string& name) {
+  if (name == "angle-sweep" || name == "misalignment") return 1.0;
+  if (name == "rotated-inertia") return 5.0;
+  return 1.0;  // inertia-grid, passthrough: kg m^2
+}
+
+constexpr long kMaxPoints = 1000000;
+
+SweepDefinition define_sweep(const std::string& name, double step) {
+  SweepDefinition d;
+  d.name = name;
+  d.step = step;
+  if (!(std::isfinite(step) && step > 0)) throw InputError("step", "must be a finite number > 0, got " + shortest(step));
+  auto check_count = [&](double span) {
+    if (span / step + 1 > static_cast<double>(kMaxPoints) / 4)
+      throw InputError("step", shortest(step) + " gives more than " + std::to_string(kMaxPoints) +
+                                   " points; a sweep that large needs its own grid file");
+  };
+  if (name == "angle-sweep" || name == "misalignment") {
+    const bool angle = name == "angle-sweep";
+    const double lo = angle ? -180 : -40, hi = angle ? 180 : 25;
+    check_count(hi - lo);
+    d.base_scenario = name;
+    d.step_meaning = angle ? "command angle phi_C step, deg" : "misalignment angle step, deg";
+    const std::string key = angle ? "command_attitude" : "misalignment";
+    d.param_columns = {"axis", angle ? "command_angle_deg" : "misalignment_angle_deg"};
+    for (const Axis& ax : kAxes)
+      for (double a : range(lo, hi, step))
+        d.points.push_back({{{"axis", ax.label}, {d.param_columns[1], shortest(a)}},
+                            {key + ".axis=" + ax.json, key + ".angle_deg=" + shortest(a)}});
+    return d;
+  }
+  if (name == "rotated-inertia") {
+    check_count(360);
+    d.base_scenario = name;
+    d.step_meaning = "inertia rotation angle step about [1 1 1], deg";
+    d.param_columns = {"inertia_rotation_deg"};
+    for (double a : range(-180, 180, step)) d.points.push_back({{{"inertia_rotation_deg", shortest(a)}}, {"inertia_rotation.angle_deg=" + shortest(a)}});
+    return d;
+  }
+  if (name == "inertia-grid" || name == "passthrough") {
+    check_count(30.0 * 30.0 / step);
+    d.base_scenario = name;
+    d.step_meaning = "principal-moment grid spacing, kg m^2 (lambda2 from lambda1/2 up, lambda3 from lambda2 down)";
+    d.param_columns = {"lambda1_kgm2", "lambda2_kgm2", "lambda3_kgm2"};
+    const double tiny = 1e-9 * step;
+    for (double l1 : {8.0, 10.0, 20.0, 30.0})
+      for (double l2 : range(l1 / 2, l1, step))
+        for (long i = 0;; ++i) {
+          const double l3 = l2 - static_cast<double>(i) * step;
+          if (l3 <= tiny || l2 + l3 < l1 - tiny) break;  // λ₃ > 0, λ₂ + λ₃ ≥ λ₁
+          const std::string J = "[[" + shortest(l1) + ",0,0],[0," + shortest(l2) + ",0],[0,0," + shortest(l3) + "]]";
+          d.points.push_back({{{"lambda1_kgm2", shortest(l1)}, {"lambda2_kgm2", shortest(l2)}, {"lambda3_kgm2", shortest(l3)}},
+                              {"J_B_kgm2=" + J}});
+        }
+    return d;
+  }
+  throw InputError("sweep", "unknown sweep \"" + name + "\"; one of angle-sweep, inertia-grid, rotated-inertia, passthrough, misalignment");
+}
+
+const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error_deg", "min_singular_value",
+                                                 "min_singular_value_time_s", "diverged", "divergence_reason"};
+
+/// A point's metrics from the run summary, as text ("nan": never settled / no B_CMG).
+std::vector<std::string> metrics_of(const nlohmann::json& summary) {
+  auto num = [&](const char* key) {
+    const nlohmann::json& v = summary[key];
+    if (v.is_null()) return std::string("nan");
+    if (v.is_string()) return v.get<std::string>();  // "nan" / "inf" of a non-finite value
+    return shortest(v.get<double>());
+  };
+  std::string reason = summary["divergence_reason"].is_null() ? "" : summary["divergence_reason"].get<std::string>();
+  for (char& c : reason)
+    if (c == ',' || c == '"' || c == '\n') c = ';';  // one CSV field, no quoting needed
+  return {num("settling_time_s"), num("final_error_deg"), num("min_singular_value"), num("min_singular_value_time_s"),
+          summary["diverged"].get<bool>() ? "1" : "0", reason};
+}
+
+std::string point_file(const std::string& dir, size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.json", i);
+  return dir + "/points/" + name;
+}
+
+/// The finished point i, if its file exists and is this point's.
+bool read_point(const std::string& dir, size_t i, const GridPoint& p, nlohmann::json& out) {
+  std::error_code ec;
+  if (!fs::exists(point_file(dir, i), ec)) return false;
+  try {
+    nlohmann::json j = nlohmann::json::parse(read_text_file(point_file(dir, i), "point"));
+    if (j.value("point", -1L) != static_cast<long>(i)) return false;
+    for (const auto& [k, v] : p.params)
+      if (j["params"].value(k, std::string()) != v) return false;
+    if (j["metrics"].size() != kMetricColumns.size()) return false;
+    out = std::move(j);
+    return true;
+  } catch (const std::exception&) {
+    return false;  // not a point file of this sweep: computed again
+  }
+}
+
+/// An exclusive lock on DIR/.lock for the life of the sweep; a second process is refused.
+class DirLock {
+ public:
+  explicit DirLock(const std::string& dir) {
+    const std::string path = dir + "/.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw InputError("out", "cannot create " + path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("out", dir + " is in use by another rcac sweep (" + path + " is locked); wait for it or use another --out");
+    }
+  }
+  ~DirLock() { ::close(fd_); }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+std::string csv_line(const std::vector<std::string>& fields) {
+  std::string s;
+  for (size_t i = 0; i < fields.size(); ++i) s += (i ? "," : "") + fields[i];
+  return s + "\n";
+}
+
+}  // namespace
+
+int cmd_sweep(const SweepArgs& a) {
+  std::string path = a.path, precision = a.precision;
+  resolve_path_precision(path, precision, false);
+  const double step = a.step.empty() ? default_step(a.name) : parse_decimal<double>(a.step, "step");
+  const SweepDefinition d = define_sweep(a.name, step);
+  if (a.jobs < 1 || a.jobs > 1024) throw InputError("jobs", "must be in 1..1024, got " + std::to_string(a.jobs));
+
+  // Every point's scenario built and validated before any work: a bad --set is refused up front.
+  const Scenario base = load_scenario_with_overrides(d.base_scenario, a.sets);
+  std::vector<Scenario> scenarios;
+  scenarios.reserve(d.points.size());
+  for (const GridPoint& p : d.points) {
+    std::vector<std::string> sets = a.sets;
+    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    scenarios.push_back(load_scenario_with_overrides(d.base_scenario, sets));
+    scenarios.back().name = d.base_scenario;
+  }
+
+  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
+  const OutDir out = prepare_out_dir(dir);
+  fs::create_directories(dir + "/points");
+  const DirLock lock(dir);
+  // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
+  for (const auto& e : fs::directory_iterator(dir + "/points"))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+
+  nlohmann::json definition = {{"format", "rcac-sweep-definition/1"},
+                               {"sweep", d.name},
+                               {"base_scenario", d.base_scenario},
+                               {"step", shortest(d.step)},
+                               {"step_meaning", d.step_meaning},
+                               {"points", d.points.size()},
+                               {"path", path},
+                               {"precision", precision},
+                               {"tolerance", a.tolerance},
+                               {"sets", a.sets}};
+  const std::string definition_file = dir + "/sweep.json";
+  std::error_code ec;
+  if (fs::exists(definition_file, ec)) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(read_text_file(definition_file, "out"));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
+    }
+    if (old != definition)
+      throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
+                                  ", see its sweep.json); use another --out or remove it");
+  } else {
+    write_file_atomically(definition_file, definition.dump(2) + "\n");
+  }
+
+  // Finished points are kept; the rest are computed by a.jobs threads, in grid order of assignment.
+  const size_t n = d.points.size();
+  std::vector<nlohmann::json> results(n);
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < n; ++i)
+    if (!read_point(dir, i, d.points[i], results[i])) todo.push_back(i);
+  const size_t resumed = n - todo.size();
+
+  RunRequest rq;
+  rq.tolerance = a.tolerance;
+  rq.trace = false;
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex mutex;  // failure, first_outcome, progress output
+  std::optional<RunOutcome> first_outcome;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = ::isatty(STDERR_FILENO);
+  auto last_report = t0;
+  auto report = [&](bool final) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const size_t k = done.load();
+    const double rate = elapsed > 0 ? k / elapsed : 0;
+    const double left = rate > 0 ? (todo.size() - k) / rate : 0;
+    std::fprintf(stderr, "%srcac sweep %s: %zu/%zu points (%zu resumed), %.1f points/s, about %.0f s left%s",
+                 tty ? "\r" : "", d.name.c_str(), resumed + k, n, resumed, rate, left, (final || !tty) ? "\n" : "");
+    std::fflush(stderr);
+  };
+  auto worker = [&] {
+    for (;;) {
+      const size_t j = next++;
+      if (j >= todo.size() || failed) return;
+      const size_t i = todo[j];
+      try {
+        const auto start = std::chrono::steady_clock::now();
+        const RunOutcome o = run_engine(path, precision, scenarios[i], rq);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const nlohmann::json summary = run_summary(scenarios[i], o, wall);
+        nlohmann::json params = nlohmann::json::object();
+        for (const auto& [k, v] : d.points[i].params) params[k] = v;
+        nlohmann::json pj = {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest(wall)}};
+        write_file_atomically(point_file(dir, i), pj.dump() + "\n");
+        results[i] = std::move(pj);
+        std::lock_guard<std::mutex> g(mutex);
+        if (!first_outcome) first_outcome = o;
+        ++done;
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_report > std::chrono::milliseconds(tty ? 200 : 10000)) {
+          last_report = now;
+          report(false);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> g(mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo.size(), 1)));
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  report(true);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // The table, in grid order.
+  std::vector<std::string> header = {"point"};
+  header.insert(header.end(), d.param_columns.begin(), d.param_columns.end());
+  header.insert(header.end(), kMetricColumns.begin(), kMetricColumns.end());
+  std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " + precision +
+                      ", step " + shortest(d.step) + " (" + d.step_meaning + "); columns: docs/SWEEPS.md\n" + csv_line(header);
+  std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\npoint,wall_time_s\n";
+  size_t settled = 0, diverged = 0;
+  double smallest_sv = std::numeric_limits<double>::infinity();
+  long smallest_sv_point = -1;
+  nlohmann::json below_01 = nlohmann::json::array();
+  for (size_t i = 0; i < n; ++i) {
+    const nlohmann::json& r = results[i];
+    std::vector<std::string> row = {std::to_string(i)};
+    for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
+    const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
+    row.insert(row.end(), m.begin(), m.end());
+    table += csv_line(row);
+    timing += std::to_string(i) + "," + r["wall_time_s"].get<std::string>() + "\n";
+    if (m[0] != "nan") ++settled;
+    if (m[4] == "1") ++diverged;
+    const double sv = std::strtod(m[2].c_str(), nullptr);
+    if (std::isfinite(sv)) {
+      if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
+      if (sv < 0.1) below_01.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+    }
+  }
+  nlohmann::json summary = {{"points", n},
+                            {"resumed", resumed},
+                            {"computed", todo.size()},
+                            {"settled", settled},
+                            {"diverged", diverged},
+                            {"jobs", a.jobs},
+                            {"wall_time_s", wall},
+                            {"points_per_s", todo.empty() || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(todo.size() / wall)}};
+  if (smallest_sv_point >= 0)
+    summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
+                                              {"params", results[static_cast<size_t>(smallest_sv_point)]["params"]},
+                                              {"min_singular_value", shortest(smallest_sv)}};
+  if (d.name == "passthrough") summary["min_singular_value_below_0.1"] = below_01;
+
+  // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
+  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, base, [&] {
+    RunRequest r = rq;
+    r.max_intervals = 0;  // only the outcome's provenance fields are needed
+    return r;
+  }());
+  nlohmann::json m = make_manifest("sweep", base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
+  m["format"] = "rcac-sweep/1";
+  m.erase("trace_columns");
+  m.erase("rows");
+  m["sweep"] = definition;
+  m["table_columns"] = header;
+  write_outputs(out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
+
+  std::cout << "rcac sweep " << d.name << ": " << n << " points (" << resumed << " resumed, " << todo.size()
+            << " computed), " << path << " path, " << precision << ", --jobs " << a.jobs << "\n"
+            << "  settled             " << settled << " of " << n << "\n"
+            << "  diverged            " << diverged << "\n";
+  if (smallest_sv_point >= 0)
+    std::cout << "  smallest min sv     " << shortest(smallest_sv) << " N m s/rad at point " << smallest_sv_point << "\n";
+  if (d.name == "passthrough") std::cout << "  min sv below 0.1    " << below_01.size() << " runs\n";
+  std::cout << "  wall time           " << format_g(wall, 4) << " s";
+  if (!todo.empty()) std::cout << " (" << format_g(todo.size() / wall, 4) << " points/s)";
+  std::cout << "\n  wrote               " << dir << "/{table.csv, timing.csv, manifest.json}\n";
+  return 0;
+}
+
+}  // namespace rcac::cli
