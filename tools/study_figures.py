@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""The System A study's figures (the equivalents of the paper's Figs. 6-12) from sweep tables and traces.
+
+Usage (from the repository root, Debian's python3 with python3-matplotlib):
+    /usr/bin/python3 tools/study_figures.py --rcac build/cli/rcac --out docs/figures/study [--jobs 2] [--reuse DIR]
+
+It runs, with the fast path:
+  - the five sweeps (rcac sweep NAME --jobs J --out DIR/sweeps/NAME), unless --reuse points at a
+    directory that already holds them (DIR/sweeps/NAME/table.csv);
+  - the slew, passthrough, gimbal-lock and thrusters scenarios (rcac run --out DIR/traces/NAME);
+then draws, as PNG and SVG into --out:
+  study_angle_sweep       settling time and final error against the command angle, per axis
+  study_inertia_grid      settling time over the principal-moment grid, one panel per lambda1
+  study_rotated_inertia   settling time and final error against the inertia rotation angle
+  study_misalignment      settling time and final error against the misalignment angle, per axis
+  study_passthrough       min singular value of B_CMG over the grid (no noise), below 0.1 marked
+  study_time_<scenario>   eigenangle, gimbal rates, gimbal angles and min sv(B_CMG) against time
+  study_cmg_vs_thrusters  eigenangle against time, the gimbal-lock CMG run and its thruster variant
+Every figure's data comes from the files in DIR; docs/RESULTS.md gives the command and what each shows.
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+SWEEPS = ["angle-sweep", "inertia-grid", "rotated-inertia", "passthrough", "misalignment"]
+TRACES = ["slew", "passthrough", "gimbal-lock", "thrusters"]
+AXES = [("111", "[1 1 1]"), ("e1", "e1"), ("e2", "e2"), ("e3", "e3")]
+
+
+def read_csv(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def num(x):
+    return float(x) if x not in ("", None) else math.nan
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=130, bbox_inches="tight")
+    plt.close(fig)
+    print(f"wrote {out}/{name}.png, .svg")
+
+
+def settling_and_error(rows, xkey, xlabel, title, out, name, by_axis):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    groups = [(lab, [r for r in rows if r["axis"] == key]) for key, lab in AXES] if by_axis else [("", rows)]
+    for lab, g in groups:
+        x = [num(r[xkey]) for r in g]
+        a1.plot(x, [num(r["settling_time_s"]) for r in g], ".-", ms=3, lw=0.8, label=f"axis {lab}" if lab else None)
+        a2.semilogy(x, [max(num(r["final_error_deg"]), 1e-12) for r in g], ".-", ms=3, lw=0.8, label=f"axis {lab}" if lab else None)
+    a1.set_ylabel("settling time (s)\n(phi_eig <= 3 deg from then on)")
+    a2.set_ylabel("final error (deg)\n(mean phi_eig, last 1 s)")
+    a2.set_xlabel(xlabel)
+    a1.set_title(title)
+    for a in (a1, a2):
+        a.grid(True, alpha=0.3)
+        if by_axis:
+            a.legend(fontsize=8)
+    never = sum(1 for r in rows if math.isnan(num(r["settling_time_s"])))
+    if never:
+        a1.text(0.01, 0.95, f"{never} runs never settle (not drawn)", transform=a1.transAxes, va="top", fontsize=8)
+    save(fig, out, name)
+
+
+def inertia_grid(rows, value_key, label, title, out, name, mark_below=None, log=False):
+    fig, axs = plt.subplots(1, 4, figsize=(15, 3.8))
+    for ax, l1 in zip(axs, (8.0, 10.0, 20.0, 30.0)):
+        g = [r for r in rows if num(r["lambda1_kgm2"]) == l1]
+        x = [num(r["lambda2_kgm2"]) for r in g]
+        y = [num(r["lambda3_kgm2"]) for r in g]
+        v = [num(r[value_key]) for r in g]
+        if log:
+            v = [math.log10(max(t, 1e-12)) for t in v]
+        sc = ax.scatter(x, y, c=v, s=22, cmap="viridis")
+        if mark_below is not None:
+            low = [r for r in g if num(r[value_key]) < mark_below]
+            ax.scatter([num(r["lambda2_kgm2"]) for r in low], [num(r["lambda3_kgm2"]) for r in low], s=70,
+                       facecolors="none", edgecolors="red", label=f"< {mark_below}")
+            if low:
+                ax.legend(fontsize=8, loc="upper left")
+        ax.set_title(f"lambda1 = {l1:g} kg m^2", fontsize=10)
+        ax.set_xlabel("lambda2 (kg m^2)")
+        ax.set_ylabel("lambda3 (kg m^2)")
+        ax.grid(True, alpha=0.3)
+        fig.colorbar(sc, ax=ax, label=label)
+    fig.suptitle(title)
+    fig.tight_layout()
+    save(fig, out, name)
+
+
+def time_histories(trace, title, out, name):
+    rows = read_csv(trace)
+    t = [num(r["t_s"]) for r in rows]
+    fig, axs = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    axs[0].semilogy(t, [max(num(r["phi_eig_deg"]), 1e-12) for r in rows], lw=0.9)
+    axs[0].set_ylabel("eigenangle phi_eig (deg)")
+    for i in range(1, 5):
+        axs[1].plot(t, [num(r[f"u_{i}"]) for r in rows], lw=0.8, label=f"CMG {i}")
+        axs[2].plot(t, [math.degrees(num(r[f"gimbal_angle_{i}_rad"])) for r in rows], lw=0.8, label=f"CMG {i}")
+    axs[1].set_ylabel("gimbal rate u (rad/s)")
+    axs[2].set_ylabel("gimbal angle (deg)")
+    axs[3].plot(t, [num(r["min_sv_B_cmg"]) for r in rows], lw=0.9)
+    axs[3].set_ylabel("min sv(B_CMG)\n(N m s/rad)")
+    axs[3].set_xlabel("t (s)")
+    for a in axs:
+        a.grid(True, alpha=0.3)
+    axs[1].legend(fontsize=7, ncol=4)
+    axs[0].set_title(title)
+    save(fig, out, name)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--rcac", default="build/cli/rcac")
+    ap.add_argument("--out", default="docs/figures/study")
+    ap.add_argument("--data", default=None, help="where the sweeps and traces go (default: OUT/data)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--reuse", action="store_true", help="use the tables and traces already in DATA")
+    a = ap.parse_args()
+    data = a.data or os.path.join(a.out, "data")
+    os.makedirs(a.out, exist_ok=True)
+    for s in SWEEPS:
+        d = os.path.join(data, "sweeps", s)
+        if not (a.reuse and os.path.exists(os.path.join(d, "table.csv"))):
+            subprocess.run([a.rcac, "sweep", s, "--jobs", str(a.jobs), "--out", d], check=True)
+    for s in TRACES:
+        d = os.path.join(data, "traces", s)
+        if not (a.reuse and os.path.exists(os.path.join(d, "trace.csv"))):
+            r = subprocess.run([a.rcac, "run", "--scenario", s, "--path", "fast", "--out", d], stdout=subprocess.DEVNULL)
+            if r.returncode not in (0, 3):
+                sys.exit(f"rcac run --scenario {s} failed with status {r.returncode}")
+    tab = {s: read_csv(os.path.join(data, "sweeps", s, "table.csv")) for s in SWEEPS}
+    settling_and_error(tab["angle-sweep"], "command_angle_deg", "command angle phi_C (deg)",
+                       "Angle sweep: R_C = R(phi_C, axis), noisy omega, 50 s", a.out,
+                       "study_angle_sweep", True)
+    inertia_grid(tab["inertia-grid"], "settling_time_s", "settling time (s)",
+                 "Inertia grid: J_B = diag(lambda1, lambda2, lambda3), R_C = R(-150 deg, [1 1 1]), noisy",
+                 a.out, "study_inertia_grid")
+    settling_and_error(tab["rotated-inertia"], "inertia_rotation_deg", "inertia rotation theta about [1 1 1] (deg)",
+                       "Rotated inertia: J_B,rot = R(theta, [1 1 1])^T J_B R(theta, [1 1 1]), noisy, 300 s",
+                       a.out, "study_rotated_inertia", False)
+    settling_and_error(tab["misalignment"], "misalignment_angle_deg", "misalignment angle (deg)",
+                       "Misalignment sweep: CMG axes rotated by theta' about the axis, noisy, 50 s",
+                       a.out, "study_misalignment", True)
+    inertia_grid(tab["passthrough"], "min_singular_value", "log10 min sv(B_CMG) (N m s/rad)",
+                 "Passthrough: the inertia grid without noise, smallest singular value of B_CMG over each run",
+                 a.out, "study_passthrough", mark_below=0.1, log=True)
+    titles = {"slew": "Slew: omega_C = 0.18 e2 rad/s on [0.5, 15) s",
+              "passthrough": "Singularity passthrough: J_B = diag(30, 22, 15), no noise",
+              "gimbal-lock": "Gimbal lock: theta(0) = [-90, 90, -90, 90] deg, R_C = R(-150 deg, e3)"}
+    for s, title in titles.items():
+        time_histories(os.path.join(data, "traces", s, "trace.csv"), title + ", fast path", a.out, "study_time_" + s.replace("-", "_"))
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for s, lab in (("gimbal-lock", "CMGs (gimbal-lock start)"), ("thrusters", "thrusters (tau = u)")):
+        rows = read_csv(os.path.join(data, "traces", s, "trace.csv"))
+        ax.semilogy([num(r["t_s"]) for r in rows], [max(num(r["phi_eig_deg"]), 1e-12) for r in rows], lw=0.9, label=lab)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("eigenangle phi_eig (deg)")
+    ax.set_title("CMGs against thrusters, R_C = R(-150 deg, e3)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    save(fig, a.out, "study_cmg_vs_thrusters")
+
+
+if __name__ == "__main__":
+    main()
