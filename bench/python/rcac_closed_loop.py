@@ -19,8 +19,8 @@ Plant integrated per sample interval with scipy.integrate.solve_ivp(method='RK45
 rtol=1e-10, atol=1e-12), restarted at every sample (docs/MODEL.md §5).  R_B is integrated as its nine
 entries (no re-orthonormalization), as an ode45 simulation would.
 
-Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew]
-                                   [--duration S] [--json]
+Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew|passthrough]
+                                   [--duration S] [--inertia L1,L2,L3] [--command DEG,X,Y,Z] [--json]
 """
 import argparse
 import json
@@ -60,8 +60,8 @@ class CmgPlant:
 
     n = 4
 
-    def __init__(self):
-        self.J_B = np.diag([10.0, 25.0 / 3.0, 5.0])
+    def __init__(self, J_B=None):
+        self.J_B = np.diag([10.0, 25.0 / 3.0, 5.0]) if J_B is None else np.array(J_B, dtype=float)
         self.alpha = 0.02
         self.beta_w = 0.012           # beta_i of J_i = diag(alpha_i, beta_i, beta_i)
         self.J_w = np.diag([self.alpha, self.beta_w, self.beta_w])
@@ -255,6 +255,9 @@ def scenario(name, duration):
                   T=400.0)
     elif name == 'thrusters':
         sc = dict(plant='thr', theta0_deg=[], Rc=(-150.0, [0, 0, 1]), slew=False, T=400.0)
+    elif name == 'passthrough':  # (A, VI.D.4): no noise, J_B = diag(30, 22, 15) unless --inertia
+        sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0,
+                  J_B=np.diag([30.0, 22.0, 15.0]))
     else:
         raise SystemExit('unknown scenario ' + name)
     if duration is not None:
@@ -281,7 +284,7 @@ def command(sc, t):
 
 # ---------------------------------------------------------------- closed loop (docs/MODEL.md §5)
 def run(sc, Ts=0.1):
-    plant = CmgPlant() if sc['plant'] == 'cmg' else ThrusterPlant()
+    plant = CmgPlant(sc.get('J_B')) if sc['plant'] == 'cmg' else ThrusterPlant()
     ctrl = Rcac(H_CMG if sc['plant'] == 'cmg' else H_THR)
     N = int(round(sc['T'] / Ts))
     x = plant.initial_state(np.radians(sc['theta0_deg']))
@@ -344,11 +347,19 @@ def run(sc, Ts=0.1):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--scenario', default='nominal',
-                    choices=['nominal', 'thrusters', 'gimbal-lock', 'slew'])
+                    choices=['nominal', 'thrusters', 'gimbal-lock', 'slew', 'passthrough'])
     ap.add_argument('--duration', type=float, default=None, help='run length in s')
+    ap.add_argument('--inertia', default=None, help='L1,L2,L3: J_B = diag (kg m^2), for checking sweep points')
+    ap.add_argument('--command', default=None, help='DEG,X,Y,Z: R_C = R(DEG, [X Y Z]), for checking sweep points')
     ap.add_argument('--json', action='store_true', help='print one JSON line')
     a = ap.parse_args()
-    res = run(scenario(a.scenario, a.duration))
+    sc = scenario(a.scenario, a.duration)
+    if a.inertia:
+        sc['J_B'] = np.diag([float(v) for v in a.inertia.split(',')])
+    if a.command:
+        v = [float(x) for x in a.command.split(',')]
+        sc['Rc'] = (v[0], v[1:4])
+    res = run(sc)
     if a.json:
         out = dict(res)
         if math.isinf(out['settling_time_s']):

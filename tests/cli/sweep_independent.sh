@@ -1,0 +1,54 @@
+# Sweep points against the independent Python implementation (bench/python/rcac_closed_loop.py,
+# written from the equations, not from this code; NumPy + SciPy RK45 at rtol 1e-10): points of the
+# passthrough sweep (no noise) and of the angle sweep with its noise turned off. Each must give the
+# same settling time (a sample time), and the same final error and min singular value of B_CMG to
+# the agreement two integrators at rtol 1e-10 allow through the closed loop (measured: up to 1e-7
+# and 2e-8 relative; bounds 1e-6, with an absolute floor of 1e-7 deg for the final error, and 1e-5).
+# Usage: bash sweep_independent.sh RCAC SOURCE_DIR   (needs Debian's python3-numpy and python3-scipy)
+set -u
+source "$2/tests/cli/common.sh"
+PY=/usr/bin/python3
+$PY -c 'import numpy, scipy' 2>/dev/null || fail "needs /usr/bin/python3 with numpy and scipy (scripts/setup.sh installs them)"
+INDEPENDENT="$SRC/bench/python/rcac_closed_loop.py"
+
+expect_status 0 "$RCAC" sweep passthrough --step 10 --jobs 2 --out "$TMP/pass"
+expect_status 0 "$RCAC" sweep angle-sweep --step 120 --set omega_noise_std_rad_s=0 --jobs 2 --out "$TMP/angle"
+
+$PY - "$TMP" "$INDEPENDENT" <<'EOF' || fail "sweep points differ from the independent implementation"
+import csv, json, math, subprocess, sys
+tmp, independent = sys.argv[1], sys.argv[2]
+
+def table(name):
+    return list(csv.DictReader(l for l in open(f"{tmp}/{name}/table.csv") if not l.startswith("#")))
+
+def python_run(*args):
+    out = subprocess.run([sys.executable, independent, "--json", *args], check=True, capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+def check(row, res, label):
+    ts = float(row["settling_time_s"])
+    ts_py = res["settling_time_s"]
+    # The same sample: t_k is k h in the C++ (24.900000000000002) and round(k h, 12) in Python (24.9).
+    ok = (math.isnan(ts) and ts_py is None) or (ts_py is not None and abs(ts - ts_py) < 1e-9)
+    fe, fe_py = float(row["final_error_deg"]), res["final_error_deg"]
+    sv, sv_py = float(row["min_singular_value"]), res["min_sigma_B_cmg"]
+    dfe, dsv = abs(fe - fe_py) / max(abs(fe_py), 1e-12), abs(sv - sv_py) / max(abs(sv_py), 1e-12)
+    print(f"{label}: settling {ts} / {ts_py}, final error {fe:.3g} deg (rel diff {dfe:.1e}), min sv rel diff {dsv:.1e}")
+    # Final errors below 1e-7 deg (2e-9 rad) are below what two integrators at rtol 1e-10 resolve
+    # after a 50 s closed loop (e.g. 6.28e-10 / 6.10e-10 deg at -60 deg about e3): an absolute floor.
+    return ok and abs(fe - fe_py) <= 1e-6 * abs(fe_py) + 1e-7 and dsv <= 1e-5
+
+ok = True
+rows = table("pass")
+assert len(rows) == 9, len(rows)  # step 10 kg m^2: 1 + 1 + 2 + 5 points
+for r in rows:
+    l = (r["lambda1_kgm2"], r["lambda2_kgm2"], r["lambda3_kgm2"])
+    ok &= check(r, python_run("--scenario", "passthrough", "--inertia", ",".join(l)), "passthrough diag(%s)" % ", ".join(l))
+axes = {"111": "1,1,1", "e1": "1,0,0", "e2": "0,1,0", "e3": "0,0,1"}
+for r in table("angle"):
+    if r["command_angle_deg"] != "-60":
+        continue
+    ok &= check(r, python_run("--scenario", "nominal", f"--command=-60,{axes[r['axis']]}"), f"angle sweep -60 deg about {r['axis']}")
+sys.exit(0 if ok else 1)
+EOF
+echo "sweep_independent.sh: ok"
