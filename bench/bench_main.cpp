@@ -180,26 +180,22 @@ struct OrbitPoints {
   }
 };
 
-void BM_FastIgrfEarthFixedDegree13(benchmark::State& st) {
+// One evaluation of the degree-13 field by `method` at the next of the 64 orbit points.
+void igrf_earth_fixed(benchmark::State& st, Eigen::Vector3d (fast::magnetic::IgrfField::*method)(const Eigen::Vector3d&) const) {
   const OrbitPoints pts;
   const fast::magnetic::IgrfField field(2010.0);
   std::size_t k = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(field.earth_fixed_nT(pts.earth_fixed_m[k]));
+    benchmark::DoNotOptimize((field.*method)(pts.earth_fixed_m[k]));
     k = (k + 1) & 63;
   }
 }
+// The fast path's Cunningham recursion, and GeographicLib's Clenshaw summation, which the fast path
+// used before the recursion and keeps as its check.
+void BM_FastIgrfEarthFixedDegree13(benchmark::State& st) { igrf_earth_fixed(st, &fast::magnetic::IgrfField::earth_fixed_nT); }
 BENCHMARK(BM_FastIgrfEarthFixedDegree13);
-
-// The same field by GeographicLib's Clenshaw summation, which the fast path used before the recursion.
 void BM_FastIgrfEarthFixedClenshawDegree13(benchmark::State& st) {
-  const OrbitPoints pts;
-  const fast::magnetic::IgrfField field(2010.0);
-  std::size_t k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(field.earth_fixed_clenshaw_nT(pts.earth_fixed_m[k]));
-    k = (k + 1) & 63;
-  }
+  igrf_earth_fixed(st, &fast::magnetic::IgrfField::earth_fixed_clenshaw_nT);
 }
 BENCHMARK(BM_FastIgrfEarthFixedClenshawDegree13);
 

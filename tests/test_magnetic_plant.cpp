@@ -68,7 +68,6 @@ RC_GTEST_PROP(MagneticRcacFast, RlsStepIsTheReferenceStep, ()) {
     RC_ASSERT((Theta_ref - Theta_fast).cwiseAbs().maxCoeff() <= Theta_bound);
     const Eigen::MatrixXd dP = Eigen::MatrixXd(P_ref.triangularView<Eigen::Lower>()) - Eigen::MatrixXd(P_fast.triangularView<Eigen::Lower>());
     RC_ASSERT(dP.cwiseAbs().maxCoeff() <= P_bound);
-    RC_ASSERT(fast::magnetic::RcacBlock::Input(u_hat).size() == l_u);
   }
 }
 
@@ -98,6 +97,7 @@ RC_GTEST_PROP(MagneticRcacFast, RetrospectiveControlIsTheReferenceOne, ()) {
 // checks the bookkeeping (which φ, z and u enter each step, the horizon), which a wrong index
 // would change at order one. The weights are kept well conditioned (R_U, P0 in [0.1, 1]) so that
 // the closed recursion (u(k) enters φ) does not amplify the rounding differences of the steps.
+// Measured over 10 000 runs (two seeds): at most 9 ulps of the scale in Θ, u or P; bound 100.
 RC_GTEST_PROP(MagneticRcacFast, BlockStepsAsTheReferenceBlock, ()) {
   const bool averaged = *rc::gen::arbitrary<bool>();
   const int l_u = averaged ? 3 : 1, l_z = averaged ? 6 : 2, N = *rc::gen::inRange(1, 16);
@@ -127,9 +127,9 @@ RC_GTEST_PROP(MagneticRcacFast, BlockStepsAsTheReferenceBlock, ()) {
     const Eigen::VectorXd u_ref = reference.step(z, H, R_Z, R_U);
     const Eigen::VectorXd u_fast = fast.step(z, H, R_Z, R_U);
     const double scale = 1.0 + reference.Theta().cwiseAbs().maxCoeff();
-    RC_ASSERT((reference.Theta() - fast.Theta()).cwiseAbs().maxCoeff() <= 1e4 * kEps * scale);
-    RC_ASSERT((u_ref - u_fast).cwiseAbs().maxCoeff() <= 1e4 * kEps * scale * (1.0 + u_ref.cwiseAbs().maxCoeff()));
-    if (!refit) RC_ASSERT((reference.P() - fast.P()).cwiseAbs().maxCoeff() <= 1e4 * kEps * p.P0);
+    RC_ASSERT((reference.Theta() - fast.Theta()).cwiseAbs().maxCoeff() <= 100 * kEps * scale);
+    RC_ASSERT((u_ref - u_fast).cwiseAbs().maxCoeff() <= 100 * kEps * scale * (1.0 + u_ref.cwiseAbs().maxCoeff()));
+    if (!refit) RC_ASSERT((reference.P() - fast.P()).cwiseAbs().maxCoeff() <= 100 * kEps * p.P0);
   }
 }
 

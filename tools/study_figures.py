@@ -16,6 +16,7 @@ then draws, as PNG and SVG into --out:
   study_passthrough       min singular value of B_CMG over the grid (no noise), below 0.1 marked
   study_time_<scenario>   eigenangle, gimbal rates, gimbal angles and min sv(B_CMG) against time
   study_cmg_vs_thrusters  eigenangle against time, the gimbal-lock CMG run and its thruster variant
+and prints (and writes to OUT/summary.txt) the numbers docs/RESULTS.md quotes from the tables.
 Every figure's data comes from the files in DIR; docs/RESULTS.md gives the command and what each shows.
 """
 import argparse
@@ -119,6 +120,51 @@ def time_histories(trace, title, out, name):
     save(fig, out, name)
 
 
+def median(v):
+    v = sorted(v)
+    return v[len(v) // 2] if v else math.nan
+
+
+def summary(tab):
+    """The numbers docs/RESULTS.md quotes, from the sweep tables."""
+    lines = []
+    p = lines.append
+    for s in SWEEPS:
+        rows = tab[s]
+        ts = [num(r["settling_time_s"]) for r in rows]
+        fe = [num(r["final_error_deg"]) for r in rows]
+        settled = [t for t in ts if not math.isnan(t)]
+        p(f"{s}: {len(rows)} points, {len(settled)} settle (median {median(settled):.1f} s, max {max(settled):.1f} s), "
+          f"final error median {median(fe):.3g} deg, range {min(fe):.3g}..{max(fe):.3g} deg")
+        if "axis" in rows[0]:
+            for key, lab in AXES:
+                g = [num(r["settling_time_s"]) for r in rows if r["axis"] == key]
+                ok = [t for t in g if not math.isnan(t)]
+                p(f"  axis {lab}: {len(ok)} of {len(g)} settle, median {median(ok):.1f} s, {sum(t > 40 for t in ok)} take > 40 s")
+        if "lambda1_kgm2" in rows[0]:
+            for l1 in ("8", "10", "20", "30"):
+                g = [r for r in rows if r["lambda1_kgm2"] == l1]
+                p(f"  lambda1 = {l1}: {sum(not math.isnan(num(r['settling_time_s'])) for r in g)} of {len(g)} settle")
+        for r in rows:
+            if r["diverged"] == "1":
+                p(f"  diverged: point {r['point']} " + " ".join(f"{k}={r[k]}" for k in rows[0] if k.endswith(("_deg", "_kgm2", "axis")) and k != "final_error_deg") +
+                  f": {r['divergence_reason']}")
+        if s == "rotated-inertia":
+            p("  never settle: " + ", ".join(r["inertia_rotation_deg"] for r in rows if math.isnan(num(r["settling_time_s"]))) +
+              "; settle after 100 s: " + ", ".join(f"{r['inertia_rotation_deg']} ({num(r['settling_time_s']):.1f} s)"
+                                                   for r in rows if num(r["settling_time_s"]) > 100))
+        if s == "passthrough":
+            low = [r for r in rows if num(r["min_singular_value"]) < 0.1]
+            best = min(rows, key=lambda r: num(r["min_singular_value"]))
+            p(f"  min sv below 0.1: {len(low)} runs; smallest {num(best['min_singular_value']):.2g} at diag({best['lambda1_kgm2']}, "
+              f"{best['lambda2_kgm2']}, {best['lambda3_kgm2']}), settling {best['settling_time_s']} s")
+            for r in rows:
+                if (r["lambda1_kgm2"], r["lambda2_kgm2"], r["lambda3_kgm2"]) == ("30", "22", "15"):
+                    p(f"  diag(30, 22, 15): min sv {num(r['min_singular_value']):.2g} at {r['min_singular_value_time_s']} s, "
+                      f"settling {r['settling_time_s']}, final error {num(r['final_error_deg']):.4g} deg")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--rcac", default="build/cli/rcac")
@@ -140,6 +186,10 @@ def main():
             if r.returncode not in (0, 3):
                 sys.exit(f"rcac run --scenario {s} failed with status {r.returncode}")
     tab = {s: read_csv(os.path.join(data, "sweeps", s, "table.csv")) for s in SWEEPS}
+    text = summary(tab)
+    with open(os.path.join(a.out, "summary.txt"), "w") as f:
+        f.write(text)
+    print(text, end="")
     settling_and_error(tab["angle-sweep"], "command_angle_deg", "command angle phi_C (deg)",
                        "Angle sweep: R_C = R(phi_C, axis), noisy omega, 50 s", a.out,
                        "study_angle_sweep", True)

@@ -13,6 +13,8 @@
 #include "cli_internal.hpp"
 #include "numeric_io.hpp"
 
+#include "rcac/common/csv.hpp"
+#include "rcac/common/decimal.hpp"
 #include "rcac/common/io.hpp"
 #include "rcac/common/json.hpp"
 #include "rcac/common/sha256.hpp"
@@ -40,9 +42,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Shortest decimal that reads back to the same double (deterministic, locale-free).
+/// Shortest decimal that reads back to the same double (deterministic, locale-free); non-finite
+/// values spelled as in traces.
 std::string shortest(double x) {
-  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x < 0 ? "-inf" : "inf");
+  if (!std::isfinite(x)) return non_finite_text(std::isnan(x), x < 0);
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
@@ -140,7 +143,8 @@ SweepDefinition define_sweep(const std::string& name, double step) {
 const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error_deg", "min_singular_value",
                                                  "min_singular_value_time_s", "diverged", "divergence_reason"};
 
-/// A point's metrics from the run summary, as text ("nan": never settled / no B_CMG).
+/// A point's metrics from the run summary, as text ("nan": never settled / no B_CMG; reason "none"
+/// if the run did not diverge, so that every field is non-empty, as the CSV codec requires).
 std::vector<std::string> metrics_of(const nlohmann::json& summary) {
   auto num = [&](const char* key) {
     const nlohmann::json& v = summary[key];
@@ -148,9 +152,9 @@ std::vector<std::string> metrics_of(const nlohmann::json& summary) {
     if (v.is_string()) return v.get<std::string>();  // "nan" / "inf" of a non-finite value
     return shortest(v.get<double>());
   };
-  std::string reason = summary["divergence_reason"].is_null() ? "" : summary["divergence_reason"].get<std::string>();
+  std::string reason = summary["divergence_reason"].is_null() ? "none" : summary["divergence_reason"].get<std::string>();
   for (char& c : reason)
-    if (c == ',' || c == '"' || c == '\n') c = ';';  // one CSV field, no quoting needed
+    if (c == ',' || c == '"' || c == '\n' || c == '\r') c = ';';  // the CSV codec has no quoting
   return {num("settling_time_s"), num("final_error_deg"), num("min_singular_value"), num("min_singular_value_time_s"),
           summary["diverged"].get<bool>() ? "1" : "0", reason};
 }
@@ -198,12 +202,6 @@ class DirLock {
   int fd_ = -1;
 };
 
-std::string csv_line(const std::vector<std::string>& fields) {
-  std::string s;
-  for (size_t i = 0; i < fields.size(); ++i) s += (i ? "," : "") + fields[i];
-  return s + "\n";
-}
-
 }  // namespace
 
 int cmd_sweep(const SweepArgs& a) {
@@ -221,7 +219,6 @@ int cmd_sweep(const SweepArgs& a) {
     std::vector<std::string> sets = a.sets;
     sets.insert(sets.end(), p.sets.begin(), p.sets.end());
     scenarios.push_back(load_scenario_with_overrides(d.base_scenario, sets));
-    scenarios.back().name = d.base_scenario;
   }
 
   const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
@@ -325,13 +322,12 @@ int cmd_sweep(const SweepArgs& a) {
   report(true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // The table, in grid order.
-  std::vector<std::string> header = {"point"};
-  header.insert(header.end(), d.param_columns.begin(), d.param_columns.end());
-  header.insert(header.end(), kMetricColumns.begin(), kMetricColumns.end());
-  std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " + precision +
-                      ", step " + shortest(d.step) + " (" + d.step_meaning + "); columns: docs/SWEEPS.md\n" + csv_line(header);
-  std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\npoint,wall_time_s\n";
+  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
+  Table rows, timing_rows;
+  rows.columns = {"point"};
+  rows.columns.insert(rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
+  rows.columns.insert(rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  timing_rows.columns = {"point", "wall_time_s"};
   size_t settled = 0, diverged = 0;
   double smallest_sv = std::numeric_limits<double>::infinity();
   long smallest_sv_point = -1;
@@ -342,8 +338,8 @@ int cmd_sweep(const SweepArgs& a) {
     for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
     const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
     row.insert(row.end(), m.begin(), m.end());
-    table += csv_line(row);
-    timing += std::to_string(i) + "," + r["wall_time_s"].get<std::string>() + "\n";
+    rows.rows.push_back(std::move(row));
+    timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
     if (m[0] != "nan") ++settled;
     if (m[4] == "1") ++diverged;
     const double sv = std::strtod(m[2].c_str(), nullptr);
@@ -352,6 +348,11 @@ int cmd_sweep(const SweepArgs& a) {
       if (sv < 0.1) below_01.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
     }
   }
+  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
+                            precision + ", step " + shortest(d.step) + " (" + d.step_meaning +
+                            "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
+  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
+                             table_to_csv(timing_rows);
   nlohmann::json summary = {{"points", n},
                             {"resumed", resumed},
                             {"computed", todo.size()},
@@ -377,7 +378,7 @@ int cmd_sweep(const SweepArgs& a) {
   m.erase("trace_columns");
   m.erase("rows");
   m["sweep"] = definition;
-  m["table_columns"] = header;
+  m["table_columns"] = rows.columns;
   write_outputs(out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
 
   std::cout << "rcac sweep " << d.name << ": " << n << " points (" << resumed << " resumed, " << todo.size()

@@ -14,6 +14,8 @@ rows=$(grep -vc '^#' "$TMP/mis1/table.csv")
 [ "$rows" -eq 57 ] || fail "misalignment --step 5: expected 56 points + header, got $rows lines"
 cmp -s "$TMP/mis1/table.csv" "$TMP/mis2/table.csv" || fail "table.csv differs between --jobs 1 and 2"
 cmp -s "$TMP/mis1/table.csv" "$TMP/mis3/table.csv" || fail "table.csv differs between --jobs 1 and 3"
+# Written by the trace CSV codec: rcac compare reads two tables (numeric columns).
+expect_status 0 "$RCAC" compare "$TMP/mis1/table.csv" "$TMP/mis2/table.csv" --columns settling_time_s,final_error_deg,min_singular_value
 head -2 "$TMP/mis1/table.csv" | tail -1 | grep -q '^point,axis,misalignment_angle_deg,settling_time_s,final_error_deg,min_singular_value,min_singular_value_time_s,diverged,divergence_reason$' ||
   fail "table header: $(head -2 "$TMP/mis1/table.csv")"
 # Each point is the run of its scenario: point 0 is axis [1 1 1] at -40 deg.

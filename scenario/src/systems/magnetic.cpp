@@ -93,6 +93,19 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
     return Field<P>{key, [member](const json& v, Path p, P& s) { s.*member = schema::number(v, p); },
                     [member](const P& s) { return json(s.*member); }};
   };
+  auto int_field = [](const char* key, int P::*member) {
+    return Field<P>{key, [member](const json& v, Path p, P& s) { s.*member = schema::int_value(v, p); },
+                    [member](const P& s) { return json(s.*member); }};
+  };
+  auto bool_field = [](const char* key, bool P::*member) {
+    return Field<P>{key, [member](const json& v, Path p, P& s) { s.*member = schema::bool_value(v, p); },
+                    [member](const P& s) { return json(s.*member); }};
+  };
+  // An enum read by name from its listed values and written by to_string.
+  auto enum_field = [](const char* key, auto P::*member, auto... values) {
+    return Field<P>{key, [member, values...](const json& v, Path p, P& s) { s.*member = schema::enum_value(v, p, {values...}); },
+                    [member](const P& s) { return json(to_string(s.*member)); }};
+  };
   static const std::vector<Field<P>> f = {
       {"J_kgm2", [](const json& v, Path p, P& s) { s.J_kgm2 = schema::mat3(v, p); },
        [](const P& s) { return schema::matrix_json(s.J_kgm2); }},
@@ -110,44 +123,24 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
          else s.dipole_limit_Am2 = schema::number(v, p);
        },
        [](const P& s) { return s.dipole_limit_Am2 ? json(*s.dipole_limit_Am2) : json(nullptr); }},
-      {"dipole_clip",
-       [](const json& v, Path p, P& s) { s.dipole_clip = schema::enum_value(v, p, {DipoleClip::PerCoil, DipoleClip::ScaleVector}); },
-       [](const P& s) { return json(to_string(s.dipole_clip)); }},
-      {"actuation_hold",
-       [](const json& v, Path p, P& s) {
-         s.actuation_hold = schema::enum_value(v, p, {ActuationHold::Dipole, ActuationHold::Torque});
-       },
-       [](const P& s) { return json(to_string(s.actuation_hold)); }},
-      {"controller",
-       [](const json& v, Path p, P& s) {
-         s.controller = schema::enum_value(
-             v, p, {Controller::None, Controller::Pd, Controller::RcacAveraged, Controller::RcacDecentralized});
-       },
-       [](const P& s) { return json(to_string(s.controller)); }},
+      enum_field("dipole_clip", &P::dipole_clip, DipoleClip::PerCoil, DipoleClip::ScaleVector),
+      enum_field("actuation_hold", &P::actuation_hold, ActuationHold::Dipole, ActuationHold::Torque),
+      enum_field("controller", &P::controller, Controller::None, Controller::Pd, Controller::RcacAveraged,
+                 Controller::RcacDecentralized),
       number_field("pd_k_S_Nm", &P::pd_k_S_Nm),
       number_field("pd_k_omega_Nms", &P::pd_k_omega_Nms),
-      {"n_c", [](const json& v, Path p, P& s) { s.n_c = schema::int_value(v, p); }, [](const P& s) { return json(s.n_c); }},
+      int_field("n_c", &P::n_c),
       number_field("P0", &P::P0),
       number_field("R_U", &P::R_U),
       number_field("epsilon", &P::epsilon),
       number_field("alpha", &P::alpha),
-      {"alpha_in_decentralized", [](const json& v, Path p, P& s) { s.alpha_in_decentralized = schema::bool_value(v, p); },
-       [](const P& s) { return json(s.alpha_in_decentralized); }},
-      {"q_g", [](const json& v, Path p, P& s) { s.q_g = schema::int_value(v, p); }, [](const P& s) { return json(s.q_g); }},
-      {"rls_normalization",
-       [](const json& v, Path p, P& s) {
-         s.rls_normalization = schema::enum_value(v, p, {RlsNormalization::UnitTerm, RlsNormalization::Printed});
-       },
-       [](const P& s) { return json(to_string(s.rls_normalization)); }},
+      bool_field("alpha_in_decentralized", &P::alpha_in_decentralized),
+      int_field("q_g", &P::q_g),
+      enum_field("rls_normalization", &P::rls_normalization, RlsNormalization::UnitTerm, RlsNormalization::Printed),
       number_field("averaging_window_s", &P::averaging_window_s),
       number_field("averaging_step_s", &P::averaging_step_s),
-      {"retrospective_fit",
-       [](const json& v, Path p, P& s) {
-         s.retrospective_fit = schema::enum_value(v, p, {RetrospectiveFit::Newest, RetrospectiveFit::RefitAll});
-       },
-       [](const P& s) { return json(to_string(s.retrospective_fit)); }},
-      {"horizon_samples", [](const json& v, Path p, P& s) { s.horizon_samples = schema::int_value(v, p); },
-       [](const P& s) { return json(s.horizon_samples); }},
+      enum_field("retrospective_fit", &P::retrospective_fit, RetrospectiveFit::Newest, RetrospectiveFit::RefitAll),
+      int_field("horizon_samples", &P::horizon_samples),
       number_field("settling_bound_deg", &P::settling_bound_deg),
   };
   return f;

@@ -63,6 +63,11 @@ void require_finite(double v, const char* field) {
   if (!std::isfinite(v)) throw InputError(field, "is not finite");
 }
 
+void require_position(const Eigen::Vector3d& p) {
+  if (!p.allFinite()) throw InputError("position_m", "is not finite");
+  if (!(p.squaredNorm() > 0.0)) throw InputError("position_m", "radius must be > 0");
+}
+
 }  // namespace
 
 // The recursion coefficients of Cunningham's V_nm, W_nm (Montenbruck & Gill, Satellite Orbits,
@@ -202,14 +207,12 @@ void IgrfField::set_decimal_year(double y) { impl_->set_year(y); }
 double IgrfField::decimal_year() const { return impl_->year; }
 
 Eigen::Vector3d IgrfField::earth_fixed_nT(const Eigen::Vector3d& p) const {
-  if (!p.allFinite()) throw InputError("position_m", "is not finite");
-  if (!(p.squaredNorm() > 0.0)) throw InputError("position_m", "radius must be > 0");
+  require_position(p);
   return impl_->field(p(0), p(1), p(2));
 }
 
 Eigen::Vector3d IgrfField::earth_fixed_clenshaw_nT(const Eigen::Vector3d& p) const {
-  if (!p.allFinite()) throw InputError("position_m", "is not finite");
-  if (!(p.squaredNorm() > 0.0)) throw InputError("position_m", "radius must be > 0");
+  require_position(p);
   return impl_->field_clenshaw(p(0), p(1), p(2));
 }
 

@@ -20,8 +20,8 @@ RcacBlock::RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int 
 
 Eigen::MatrixXd RcacBlock::P() const { return P_lower_.selfadjointView<Eigen::Lower>(); }
 
-RcacBlock::Input RcacBlock::step(const Eigen::Ref<const Eigen::VectorXd>& z_k, const Eigen::Ref<const Eigen::MatrixXd>& H,
-                                 const Eigen::VectorXd& R_Z_diag, const Eigen::VectorXd& R_U_diag) {
+Input RcacBlock::step(const Eigen::Ref<const Eigen::VectorXd>& z_k, const Eigen::Ref<const Eigen::MatrixXd>& H,
+                      const Eigen::VectorXd& R_Z_diag, const Eigen::VectorXd& R_U_diag) {
   z_.push_front() = z_k;  // z_[j] = z(k − j)
   // 1–2. û(k − q_g) from z(k − q_g + 1) and u(k − q_g), fitted by Θ φ(k − q_g − 1).
   const int j = q_g_;

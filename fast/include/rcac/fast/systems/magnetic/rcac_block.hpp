@@ -58,8 +58,6 @@ Input retrospective_control(const Eigen::Ref<const Eigen::MatrixXd>& H, const Ei
 
 class RcacBlock {
  public:
-  using Input = magnetic::Input;
-
   RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int horizon);
 
   int phi_dim() const { return n_c_ * (l_u_ + l_z_); }
