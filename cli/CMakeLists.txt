@@ -11,7 +11,22 @@ add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES})
 target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(rcac_cli_lib PUBLIC rcac_reference rcac_fast rcac_common Threads::Threads)
+target_link_libraries(rcac_cli_lib PUBLIC rcac_reference rcac_fast rcac_common Threads::Threads ${CMAKE_DL_LIBS})
+
+# MPI for `mpirun -n N rcac sweep` (docs/SWEEPS.md): a plugin that rcac dlopens only when an MPI
+# launcher started it, so that no other rcac process pays libmpi's start-up. Built when MPI is found
+# (scripts/setup.sh installs Debian's OpenMPI); rcac looks for it beside itself or in ../lib/rcac.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only (the plugin is C++ for the project's one language)
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_library(rcac_mpi MODULE mpi/rcac_mpi_plugin.cpp)
+  target_link_libraries(rcac_mpi PRIVATE MPI::MPI_CXX)
+  set_target_properties(rcac_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(rcac_cli_lib rcac_mpi)
+  message(STATUS "rcac: MPI found (${MPI_CXX_LIBRARIES}); building the MPI plugin of rcac sweep")
+else()
+  message(STATUS "rcac: MPI not found; mpirun -n N rcac sweep will refuse to start (install libopenmpi-dev)")
+endif()
 
 add_executable(rcac main.cpp)
 target_link_libraries(rcac PRIVATE rcac_cli_lib)

@@ -19,7 +19,7 @@ file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${RCAC_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli_${name} PROPERTIES LABELS "cli")
+  set_tests_properties(cli_${name} PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
 endforeach()
 # Golden traces: checksums, completeness and a re-simulation of the first samples (default suite);
 # the whole trace re-simulated in the golden's own precision (label "long").

@@ -161,11 +161,14 @@ int run_app(int argc, char** argv) {
       "(73); inertia-grid lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, "
       "lambda2 + lambda3 >= lambda1 (434); passthrough the inertia grid without noise, reporting every run with min "
       "sv(B_CMG) < 0.1 and the smallest.\n"
-      "table.csv is the same bit for bit whatever --jobs; the wall times are in timing.csv.\n"
+      "table.csv is the same bit for bit whatever --jobs and number of MPI processes; the wall times are in timing.csv.\n"
+      "MPI (docs/SWEEPS.md): mpirun -n N rcac sweep ... runs the sweep on N processes (one machine or many); rank 0 "
+      "writes DIR and hands out the points one at a time; --jobs is per process. As root add --allow-run-as-root.\n"
       "Examples:\n"
       "  rcac sweep angle-sweep --jobs 2\n"
       "  rcac sweep inertia-grid --step 2 --out out/inertia\n"
-      "  rcac sweep misalignment --path reference --precision double --jobs 2\n\n" +
+      "  rcac sweep misalignment --path reference --precision double --jobs 2\n"
+      "  mpirun --allow-run-as-root -n 3 rcac sweep angle-sweep\n\n" +
       exit_status_help());
 
   // ---- scenario ----

@@ -11,6 +11,7 @@
 // files only; the same command then skips them. table.csv, timing.csv and manifest.json are written
 // at the end, atomically. A lock file keeps a second process out of the same DIR.
 #include "cli_internal.hpp"
+#include "mpi_world.hpp"
 #include "numeric_io.hpp"
 
 #include "rcac/common/csv.hpp"
@@ -28,6 +29,7 @@
 #include <exception>
 #include <filesystem>
 #include <fcntl.h>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <mutex>
@@ -202,74 +204,190 @@ class DirLock {
   int fd_ = -1;
 };
 
+/// What every rank knows of the sweep before any work: its grid, every point's scenario (validated)
+/// and the run settings. Built the same on every rank from the same arguments.
+struct SweepSetup {
+  std::string path, precision;
+  SweepDefinition d;
+  Scenario base;
+  std::vector<Scenario> scenarios;
+  RunRequest rq;
+};
+
+SweepSetup setup_sweep(const SweepArgs& a) {
+  SweepSetup s;
+  s.path = a.path;
+  s.precision = a.precision;
+  resolve_path_precision(s.path, s.precision, false);
+  const double step = a.step.empty() ? default_step(a.name) : parse_decimal<double>(a.step, "step");
+  s.d = define_sweep(a.name, step);
+  if (a.jobs < 1 || a.jobs > 1024) throw InputError("jobs", "must be in 1..1024, got " + std::to_string(a.jobs));
+  // Every point's scenario built and validated before any work: a bad --set is refused up front.
+  s.base = load_scenario_with_overrides(s.d.base_scenario, a.sets);
+  s.scenarios.reserve(s.d.points.size());
+  for (const GridPoint& p : s.d.points) {
+    std::vector<std::string> sets = a.sets;
+    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    s.scenarios.push_back(load_scenario_with_overrides(s.d.base_scenario, sets));
+  }
+  s.rq.tolerance = a.tolerance;
+  s.rq.trace = false;
+  return s;
+}
+
+/// Point i's closed loop and its file content: parameters, metrics, wall time.
+nlohmann::json compute_point(const SweepSetup& s, size_t i, std::optional<RunOutcome>* outcome) {
+  const auto start = std::chrono::steady_clock::now();
+  RunOutcome o = run_engine(s.path, s.precision, s.scenarios[i], s.rq);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json summary = run_summary(s.scenarios[i], o, wall);
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [k, v] : s.d.points[i].params) params[k] = v;
+  if (outcome != nullptr) *outcome = std::move(o);
+  return {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest(wall)}};
+}
+
+// The MPI protocol (docs/SWEEPS.md, "MPI"). Rank 0 owns the output directory and hands out points one
+// at a time; the threads of the other ranks each ask it for a point, sending the previous point's
+// result with the request, until told to stop. Every other rank ends with kDone, even when it failed.
+constexpr int kTagRequest = 1;  // rank > 0 → 0: the previous point's JSON (empty at first); wants a point
+constexpr int kTagError = 2;    // rank > 0 → 0: a point failed (the message); wants the stop
+constexpr int kTagDone = 3;     // rank > 0 → 0: all this rank's threads have stopped
+constexpr int kTagReply = 4;    // 0 → rank: a point index, or "stop"
+
+/// A rank other than 0: --jobs threads ask rank 0 for points and compute them. Prints nothing.
+int sweep_worker_rank(MpiWorld& world, const SweepArgs& a) {
+  std::optional<SweepSetup> s;
+  try {
+    s = setup_sweep(a);
+  } catch (...) {
+    world.send(0, kTagDone, "");  // rank 0 fails the same way and says why
+    throw;
+  }
+  auto thread_body = [&] {
+    std::string result;
+    int tag = kTagRequest;
+    for (;;) {
+      const MpiWorld::Message reply = world.exchange(0, tag, result);
+      if (reply.data == "stop") return;
+      try {
+        const size_t i = std::stoul(reply.data);
+        if (i >= s->d.points.size()) throw std::runtime_error("rank 0 sent point " + reply.data + " of " + std::to_string(s->d.points.size()));
+        result = compute_point(*s, i, nullptr).dump();
+        tag = kTagRequest;
+      } catch (const std::exception& e) {
+        result = "rank " + std::to_string(world.rank()) + ", point " + reply.data + ": " + e.what();
+        tag = kTagError;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < a.jobs; ++t) threads.emplace_back(thread_body);
+  for (std::thread& t : threads) t.join();
+  world.send(0, kTagDone, "");
+  return 0;
+}
+
 }  // namespace
 
 int cmd_sweep(const SweepArgs& a) {
-  std::string path = a.path, precision = a.precision;
-  resolve_path_precision(path, precision, false);
-  const double step = a.step.empty() ? default_step(a.name) : parse_decimal<double>(a.step, "step");
-  const SweepDefinition d = define_sweep(a.name, step);
-  if (a.jobs < 1 || a.jobs > 1024) throw InputError("jobs", "must be in 1..1024, got " + std::to_string(a.jobs));
+  MpiWorld world;  // a world of one unless started by mpirun
+  if (world.rank() > 0) return sweep_worker_rank(world, a);
 
-  // Every point's scenario built and validated before any work: a bad --set is refused up front.
-  const Scenario base = load_scenario_with_overrides(d.base_scenario, a.sets);
-  std::vector<Scenario> scenarios;
-  scenarios.reserve(d.points.size());
-  for (const GridPoint& p : d.points) {
-    std::vector<std::string> sets = a.sets;
-    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
-    scenarios.push_back(load_scenario_with_overrides(d.base_scenario, sets));
-  }
-
-  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
-  const OutDir out = prepare_out_dir(dir);
-  fs::create_directories(dir + "/points");
-  const DirLock lock(dir);
-  // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
-  for (const auto& e : fs::directory_iterator(dir + "/points"))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
-
-  nlohmann::json definition = {{"format", "rcac-sweep-definition/1"},
-                               {"sweep", d.name},
-                               {"base_scenario", d.base_scenario},
-                               {"step", shortest(d.step)},
-                               {"step_meaning", d.step_meaning},
-                               {"points", d.points.size()},
-                               {"path", path},
-                               {"precision", precision},
-                               {"tolerance", a.tolerance},
-                               {"sets", a.sets}};
-  const std::string definition_file = dir + "/sweep.json";
-  std::error_code ec;
-  if (fs::exists(definition_file, ec)) {
-    nlohmann::json old;
-    try {
-      old = nlohmann::json::parse(read_text_file(definition_file, "out"));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
-    }
-    if (old != definition)
-      throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
-                                  ", see its sweep.json); use another --out or remove it");
-  } else {
-    write_file_atomically(definition_file, definition.dump(2) + "\n");
-  }
-
-  // Finished points are kept; the rest are computed by a.jobs threads, in grid order of assignment.
-  const size_t n = d.points.size();
-  std::vector<nlohmann::json> results(n);
+  // Rank 0. Until the other ranks have all said kDone, every exit path must keep answering them.
   std::vector<size_t> todo;
-  for (size_t i = 0; i < n; ++i)
-    if (!read_point(dir, i, d.points[i], results[i])) todo.push_back(i);
-  const size_t resumed = n - todo.size();
-
-  RunRequest rq;
-  rq.tolerance = a.tolerance;
-  rq.trace = false;
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr failure;
-  std::mutex mutex;  // failure, first_outcome, progress output
+  std::mutex mutex;  // results, failure, first_outcome, progress output
+  std::function<void(nlohmann::json, int)> accept;  // a finished point and its rank: its file, its result, progress
+  std::vector<size_t> computed_by_rank(static_cast<size_t>(world.size()), 0);
+  auto serve_other_ranks = [&] {
+    for (int finished = 0; finished < world.size() - 1;) {
+      const MpiWorld::Message m = world.receive(-1);
+      if (m.tag == kTagDone) {
+        ++finished;
+        continue;
+      }
+      if (m.tag == kTagError) {
+        std::lock_guard<std::mutex> g(mutex);
+        if (!failure) failure = std::make_exception_ptr(std::runtime_error(m.data));
+        failed = true;
+      } else if (!m.data.empty()) {
+        try {
+          accept(nlohmann::json::parse(m.data), m.source);
+        } catch (...) {
+          std::lock_guard<std::mutex> g(mutex);
+          if (!failure) failure = std::current_exception();
+          failed = true;
+        }
+      }
+      const size_t j = failed ? todo.size() : next++;
+      world.send(m.source, kTagReply, j < todo.size() ? std::to_string(todo[j]) : "stop");
+    }
+  };
+  std::optional<SweepSetup> setup;
+  std::optional<OutDir> out;
+  std::optional<DirLock> lock;
+  std::vector<nlohmann::json> results;
+  nlohmann::json definition;
+  try {
+    setup = setup_sweep(a);
+  } catch (...) {
+    failed = true;
+    serve_other_ranks();
+    throw;
+  }
+  const SweepSetup& s = *setup;
+  const SweepDefinition& d = s.d;
+  const std::string& path = s.path;
+  const std::string& precision = s.precision;
+  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
+  const size_t n = d.points.size();
+  try {
+    out = prepare_out_dir(dir);
+    fs::create_directories(dir + "/points");
+    lock.emplace(dir);
+    // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
+    for (const auto& e : fs::directory_iterator(dir + "/points"))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+
+    definition = {{"format", "rcac-sweep-definition/1"},
+                  {"sweep", d.name},
+                  {"base_scenario", d.base_scenario},
+                  {"step", shortest(d.step)},
+                  {"step_meaning", d.step_meaning},
+                  {"points", d.points.size()},
+                  {"path", path},
+                  {"precision", precision},
+                  {"tolerance", a.tolerance},
+                  {"sets", a.sets}};
+    const std::string definition_file = dir + "/sweep.json";
+    std::error_code ec;
+    if (fs::exists(definition_file, ec)) {
+      nlohmann::json old;
+      try {
+        old = nlohmann::json::parse(read_text_file(definition_file, "out"));
+      } catch (const nlohmann::json::exception&) {
+        throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
+      }
+      if (old != definition)
+        throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
+                                    ", see its sweep.json); use another --out or remove it");
+    } else {
+      write_file_atomically(definition_file, definition.dump(2) + "\n");
+    }
+    // Finished points are kept; the rest are handed out in grid order to this rank's threads and the other ranks.
+    results.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      if (!read_point(dir, i, d.points[i], results[i])) todo.push_back(i);
+  } catch (...) {
+    failed = true;
+    serve_other_ranks();
+    throw;
+  }
+  const size_t resumed = n - todo.size();
+
   std::optional<RunOutcome> first_outcome;
   const auto t0 = std::chrono::steady_clock::now();
   const bool tty = ::isatty(STDERR_FILENO);
@@ -283,29 +401,32 @@ int cmd_sweep(const SweepArgs& a) {
                  tty ? "\r" : "", d.name.c_str(), resumed + k, n, resumed, rate, left, (final || !tty) ? "\n" : "");
     std::fflush(stderr);
   };
+  accept = [&](nlohmann::json pj, int rank) {
+    const long i = pj.value("point", -1L);
+    if (i < 0 || static_cast<size_t>(i) >= n) throw std::runtime_error("a result for no point of this sweep: " + pj.dump());
+    write_file_atomically(point_file(dir, static_cast<size_t>(i)), pj.dump() + "\n");
+    std::lock_guard<std::mutex> g(mutex);
+    results[static_cast<size_t>(i)] = std::move(pj);
+    ++computed_by_rank[static_cast<size_t>(rank)];
+    ++done;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report > std::chrono::milliseconds(tty ? 200 : 10000)) {
+      last_report = now;
+      report(false);
+    }
+  };
   auto worker = [&] {
     for (;;) {
       const size_t j = next++;
       if (j >= todo.size() || failed) return;
-      const size_t i = todo[j];
       try {
-        const auto start = std::chrono::steady_clock::now();
-        const RunOutcome o = run_engine(path, precision, scenarios[i], rq);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const nlohmann::json summary = run_summary(scenarios[i], o, wall);
-        nlohmann::json params = nlohmann::json::object();
-        for (const auto& [k, v] : d.points[i].params) params[k] = v;
-        nlohmann::json pj = {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest(wall)}};
-        write_file_atomically(point_file(dir, i), pj.dump() + "\n");
-        results[i] = std::move(pj);
-        std::lock_guard<std::mutex> g(mutex);
-        if (!first_outcome) first_outcome = o;
-        ++done;
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_report > std::chrono::milliseconds(tty ? 200 : 10000)) {
-          last_report = now;
-          report(false);
+        std::optional<RunOutcome> o;
+        nlohmann::json pj = compute_point(s, todo[j], &o);
+        {
+          std::lock_guard<std::mutex> g(mutex);
+          if (!first_outcome) first_outcome = std::move(o);
         }
+        accept(std::move(pj), 0);
       } catch (...) {
         std::lock_guard<std::mutex> g(mutex);
         if (!failure) failure = std::current_exception();
@@ -317,6 +438,7 @@ int cmd_sweep(const SweepArgs& a) {
   std::vector<std::thread> threads;
   const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo.size(), 1)));
   for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  serve_other_ranks();  // this thread answers the other ranks while the threads compute
   for (std::thread& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   report(true);
@@ -359,6 +481,8 @@ int cmd_sweep(const SweepArgs& a) {
                             {"settled", settled},
                             {"diverged", diverged},
                             {"jobs", a.jobs},
+                            {"mpi_processes", world.size()},
+                            {"computed_by_mpi_rank", computed_by_rank},
                             {"wall_time_s", wall},
                             {"points_per_s", todo.empty() || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(todo.size() / wall)}};
   if (smallest_sv_point >= 0)
@@ -368,21 +492,22 @@ int cmd_sweep(const SweepArgs& a) {
   if (d.name == "passthrough") summary["min_singular_value_below_0.1"] = below_01;
 
   // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
-  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, base, [&] {
-    RunRequest r = rq;
+  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
+    RunRequest r = s.rq;
     r.max_intervals = 0;  // only the outcome's provenance fields are needed
     return r;
   }());
-  nlohmann::json m = make_manifest("sweep", base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
+  nlohmann::json m = make_manifest("sweep", s.base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
   m["format"] = "rcac-sweep/1";
   m.erase("trace_columns");
   m.erase("rows");
   m["sweep"] = definition;
   m["table_columns"] = rows.columns;
-  write_outputs(out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
+  write_outputs(*out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
 
   std::cout << "rcac sweep " << d.name << ": " << n << " points (" << resumed << " resumed, " << todo.size()
-            << " computed), " << path << " path, " << precision << ", --jobs " << a.jobs << "\n"
+            << " computed), " << path << " path, " << precision << ", --jobs " << a.jobs
+            << (world.size() > 1 ? ", " + std::to_string(world.size()) + " MPI processes" : std::string()) << "\n"
             << "  settled             " << settled << " of " << n << "\n"
             << "  diverged            " << diverged << "\n";
   if (smallest_sv_point >= 0)
