@@ -6,8 +6,14 @@
 # the rest of the CLI never includes the multiprecision closed-loop bodies.
 find_path(RCAC_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
+# The matplotlib script of `rcac compare --plot`, embedded so that the executable stands alone.
+set(RCAC_COMPARE_PLOT_FILE ${CMAKE_CURRENT_SOURCE_DIR}/plot/compare_plot.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RCAC_COMPARE_PLOT_FILE})
+file(READ ${RCAC_COMPARE_PLOT_FILE} RCAC_COMPARE_PLOT_PY)
+configure_file(plot/compare_plot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/compare_plot.cpp @ONLY)
+
 file(GLOB_RECURSE RCAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES})
+add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/compare_plot.cpp)
 target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
 find_package(Threads REQUIRED)

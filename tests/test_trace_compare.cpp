@@ -672,3 +672,28 @@ TEST(Accuracy, TheWorstRowIsTheFirstAttainingTheLargestError) {
 }
 
 }  // namespace
+
+// `rcac compare --plot`: at each row, a family's digits are the fewest of its channels, each error
+// measured against the family's largest |reference| value; identical rows are at the cap.
+TEST(Compare, FamilyDigitsAgainstTimeTakeTheWorstChannelAgainstTheFamilyScale) {
+  const Table ref{{"k", "t_s", "x_1", "x_2", "y"}, {{"0", "0", "1", "-100", "5"}, {"1", "0.5", "2", "100", "5"}, {"2", "1", "3", "50", "5"}}};
+  const Table cand{{"k", "t_s", "x_1", "x_2", "y"}, {{"0", "0", "1.001", "-100", "5"}, {"1", "0.5", "2", "100.00001", "5"}, {"2", "1", "3", "50", "5.5"}}};
+  const rcac::CompareResult r = rcac::compare_tables(ref, cand, {}, 1e-6, 0, true);
+  const rcac::DigitsAgainstTime d = rcac::family_digits_against_time(ref, r, 20);
+  EXPECT_EQ(d.x_label, "t_s");
+  EXPECT_EQ(d.x, (std::vector<double>{0, 0.5, 1}));
+  ASSERT_EQ(d.families, (std::vector<std::string>{"x", "y"}));  // x_1, x_2 are one family; t_s is the abscissa
+  // Family x's scale is 100 (the largest |x_i|): row 0 errs by 1e-3 → 5 digits, row 1 by 1e-5 → 7.
+  EXPECT_NEAR(d.digits[0][0], 5, 1e-9);
+  EXPECT_NEAR(d.digits[0][1], 7, 1e-9);
+  EXPECT_EQ(d.digits[0][2], 20);
+  EXPECT_EQ(d.digits[1][0], 20);
+  EXPECT_NEAR(d.digits[1][2], 1, 1e-12);  // 0.5 against 5
+  // Without keep_rows there is nothing to draw from: refused, not drawn as agreement.
+  EXPECT_THROW(rcac::family_digits_against_time(ref, rcac::compare_tables(ref, cand, {}, 1e-6, 0), 20), std::logic_error);
+  // Without a t_s column the abscissa is the row.
+  const Table ref2{{"a"}, {{"1"}, {"2"}}};
+  const rcac::DigitsAgainstTime d2 = rcac::family_digits_against_time(ref2, rcac::compare_tables(ref2, ref2, {}, 0, 0, true), 20);
+  EXPECT_EQ(d2.x_label, "row");
+  EXPECT_EQ(d2.x, (std::vector<double>{0, 1}));
+}

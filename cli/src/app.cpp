@@ -300,7 +300,8 @@ int run_app(int argc, char** argv) {
       "Your trace: a header line with the documented column names, one row per sample k = 0..N; '#' lines are "
       "comments; any decimal notation.\n"
       "Example (your trace against a golden one):\n"
-      "  rcac compare golden/nominal/trace.csv my_trace.csv --rtol 1e-9 --atol 1e-12";
+      "  rcac compare golden/nominal/trace.csv my_trace.csv --rtol 1e-9 --atol 1e-12\n"
+      "  rcac compare golden/nominal/trace.csv my_trace.csv --plot digits.png";
   cmp->add_option("REFERENCE", ca.reference, "reference trace, e.g. a golden trace.csv")->required()->type_name("REFERENCE.csv");
   cmp->add_option("CANDIDATE", ca.candidate, "trace to check (yours)")->required()->type_name("CANDIDATE.csv");
   cmp->add_option("--columns", ca.columns, "compare only these columns; default: every reference column except k")
@@ -308,6 +309,11 @@ int run_app(int argc, char** argv) {
   cmp->add_option("--rtol", ca.rtol, "relative tolerance (default 1e-6)")->type_name("R");
   cmp->add_option("--atol", ca.atol, "absolute tolerance (default 1e-9)")->type_name("A");
   cmp->add_flag("--json", ca.json, "print the report as JSON (compare_report_json) instead of text");
+  cmp->add_option("--plot", ca.plot,
+                  "also draw OUT.png or OUT.svg: the digits of agreement of each channel family (R_B, omega, theta, ...) "
+                  "against time, each |candidate - reference| measured against the family's largest |reference| value "
+                  "(python3 + matplotlib); shows where your trace departs from the reference")
+      ->type_name("OUT.png");
   cmp->footer(cmp_details + "\n\n" + exit_status_help());
 
   if (argc <= 1) {

@@ -116,6 +116,7 @@ struct CompareArgs {
   std::string columns;
   double rtol = 1e-6, atol = 1e-9;
   bool json = false;
+  std::string plot;  ///< OUT.png or OUT.svg: digits of agreement of each family against time
 };
 int cmd_compare(const CompareArgs& a);
 

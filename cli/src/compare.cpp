@@ -1,5 +1,6 @@
 // `rcac compare` and `rcac scenario show|list`.
 #include "cli_internal.hpp"
+#include "plot.hpp"
 
 #include "rcac/scenario/scenario_json.hpp"
 
@@ -8,6 +9,12 @@
 #include <iostream>
 
 namespace rcac::cli {
+
+namespace {
+// Digits drawn on --plot; identical values are drawn at the cap. 20 is beyond long double's 19.3
+// digits, so every difference a long double trace can have is drawn where it is.
+constexpr double kPlotDigitsCap = 20;
+}  // namespace
 
 int cmd_compare(const CompareArgs& a) {
   if (!std::isfinite(a.rtol) || a.rtol < 0) throw InputError("rtol", "must be a finite number >= 0");
@@ -22,9 +29,13 @@ int cmd_compare(const CompareArgs& a) {
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
+  if (!a.plot.empty()) check_plot_path(a.plot);
   const Table ref = read_csv(a.reference);
   const Table cand = read_csv(a.candidate);
-  const CompareResult r = compare_tables(ref, cand, columns, a.rtol, a.atol);
+  const CompareResult r = compare_tables(ref, cand, columns, a.rtol, a.atol, !a.plot.empty());
+  if (!a.plot.empty())
+    plot_digits_against_time(family_digits_against_time(ref, r, kPlotDigitsCap), a.plot,
+                             "rcac compare: " + a.candidate + " against " + a.reference, a.rtol);
   if (a.json) std::cout << compare_report_json(r).dump(2) << "\n";
   else std::cout << compare_report_text(r);
   std::cout.flush();

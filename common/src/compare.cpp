@@ -11,7 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <map>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 namespace rcac {
@@ -63,7 +65,7 @@ std::string format_number(double x, const char* fmt = "%.3e") {
 }  // namespace
 
 CompareResult compare_tables(const Table& ref, const Table& cand, const std::vector<std::string>& columns,
-                             double rtol, double atol) {
+                             double rtol, double atol, bool keep_rows) {
   if (!(rtol >= 0) || !(atol >= 0) || !std::isfinite(rtol) || !std::isfinite(atol))
     throw InputError("tolerance", "rtol and atol must be finite and >= 0");
   auto index_of = [](const Table& t, const std::string& name) -> long {
@@ -126,8 +128,10 @@ CompareResult compare_tables(const Table& ref, const Table& cand, const std::vec
     ch.column = name;
     long double max_abs = 0;
     WorstRow worst;  // of the relative difference
+    if (keep_rows) ch.abs_by_row.resize(static_cast<size_t>(result.rows_compared));
     for (long k = 0; k < result.rows_compared; ++k) {
       const Difference d = difference(r[k], c[k], rtol, atol);
+      if (keep_rows) ch.abs_by_row[static_cast<size_t>(k)] = d.abs;
       const long double denom = std::max(std::fabs(r[k].v), floor);
       const long double rel = d.abs == 0 ? 0.0L : (denom > 0 && std::isfinite(denom) ? d.abs / denom : INFINITY);
       max_abs = std::max(max_abs, d.abs);
@@ -201,6 +205,31 @@ nlohmann::json compare_report_json(const CompareResult& r) {
   }
   j["channels"] = std::move(channels);
   return j;
+}
+
+DigitsAgainstTime family_digits_against_time(const Table& ref, const CompareResult& r, double cap) {
+  DigitsAgainstTime out;
+  out.cap = cap;
+  const auto t = std::find(ref.columns.begin(), ref.columns.end(), "t_s");
+  out.x_label = t == ref.columns.end() ? "row" : "t_s";
+  for (long k = 0; k < r.rows_compared; ++k)
+    out.x.push_back(t == ref.columns.end() ? static_cast<double>(k)
+                                           : std::strtod(ref.rows[static_cast<size_t>(k)][static_cast<size_t>(t - ref.columns.begin())].c_str(), nullptr));
+  const std::map<std::string, long double> scale = family_scales<long double>(ref);
+  std::map<std::string, size_t> index;
+  for (const ChannelDiff& ch : r.channels) {
+    if (ch.column == "t_s") continue;  // the abscissa
+    if (ch.abs_by_row.size() != static_cast<size_t>(r.rows_compared))
+      throw std::logic_error("family_digits_against_time needs compare_tables(..., keep_rows = true)");
+    const std::string f = channel_family(ch.column);
+    if (index.emplace(f, out.families.size()).second) {
+      out.families.push_back(f);
+      out.digits.emplace_back(out.x.size(), cap);
+    }
+    std::vector<double>& d = out.digits[index[f]];
+    for (size_t k = 0; k < d.size(); ++k) d[k] = std::min(d[k], digits_of_agreement(ch.abs_by_row[k], scale.at(f), cap));
+  }
+  return out;
 }
 
 }  // namespace rcac

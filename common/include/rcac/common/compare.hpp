@@ -20,6 +20,7 @@ struct ChannelDiff {
   long first_row_beyond_tol = -1;    ///< first row with |c − r| > atol + rtol |r|; −1 none
   double t_first_beyond = std::numeric_limits<double>::quiet_NaN();  ///< t_s (reference) of that row; NaN if none
   long worst_row = -1;               ///< first row attaining max_rel; −1 if no value differs
+  std::vector<long double> abs_by_row;  ///< |c − r| of every compared row (only when asked: keep_rows)
 };
 
 struct CompareResult {
@@ -37,8 +38,22 @@ struct CompareResult {
 /// common prefix. A value is beyond tolerance if |c − r| > atol + rtol |r|; "nan" equals "nan" and
 /// nothing else. |c − r| is computed exactly from the decimal strings, so agreement beyond long
 /// double's 19 digits is resolved. A value that is not a number is InputError("trace", ...).
+/// keep_rows: also keep every row's |c − r| (ChannelDiff::abs_by_row), for digits against time.
 CompareResult compare_tables(const Table& ref, const Table& cand, const std::vector<std::string>& columns,
-                             double rtol, double atol);
+                             double rtol, double atol, bool keep_rows = false);
+
+/// Digits of agreement of each channel family against time (`rcac compare --plot`): at row k, the
+/// fewest digits of the family's channels, each |c − r| measured against the family's scale
+/// (family_scales of the reference, as golden certification measures families). Needs r from
+/// compare_tables(…, keep_rows = true).
+struct DigitsAgainstTime {
+  std::string x_label;              ///< "t_s", or "row" when the reference has no t_s column
+  std::vector<double> x;
+  std::vector<std::string> families;
+  std::vector<std::vector<double>> digits;  ///< [family][row], in [0, cap]; cap = identical
+  double cap = 0;
+};
+DigitsAgainstTime family_digits_against_time(const Table& ref, const CompareResult& r, double cap);
 
 /// One line per channel and a verdict.
 std::string compare_report_text(const CompareResult& r);
