@@ -11,26 +11,31 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(rapidcheck REQUIRED)  # the public generators (rcac_testing) and the tests
+include(GNUInstallDirs)
 
 # The layers (docs/ARCHITECTURE.md): common → scenario → reference → fast → cli.
 
 # ---- common: precision-independent infrastructure (I/O, CSV, decimals, SHA-256, JSON, accuracy, noise) ----
 file(GLOB RCAC_COMMON_SOURCES CONFIGURE_DEPENDS common/src/*.cpp)
 add_library(rcac_common STATIC ${RCAC_COMMON_SOURCES})
-target_include_directories(rcac_common PUBLIC common/include)
+target_include_directories(rcac_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(rcac_common PUBLIC RCAC_VERSION="${PROJECT_VERSION}")
 
 # ---- scenario: the inputs of a run, a common part plus one part per system (scenario/src/systems) ----
 file(GLOB RCAC_SCENARIO_SOURCES CONFIGURE_DEPENDS scenario/src/*.cpp scenario/src/systems/*.cpp)
 add_library(rcac_scenario STATIC ${RCAC_SCENARIO_SOURCES})
-target_include_directories(rcac_scenario PUBLIC scenario/include)
+target_include_directories(rcac_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scenario/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_scenario PUBLIC rcac_common)
 
 # ---- reference path: templates over the scalar type (headers), instantiated once per precision
 # in reference/src so that the slow multiprecision instantiation is compiled once. ----
 add_library(rcac_reference_headers INTERFACE)
-target_include_directories(rcac_reference_headers INTERFACE reference/include)
+target_include_directories(rcac_reference_headers INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/reference/include>
+                                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_reference_headers INTERFACE rcac_scenario Boost::boost)
 file(GLOB_RECURSE RCAC_REFERENCE_SOURCES CONFIGURE_DEPENDS reference/src/*.cpp)
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
@@ -45,11 +50,24 @@ file(MD5 ${RCAC_IGRF14_FILE} RCAC_IGRF14_MD5)
 configure_file(common/src/magnetic/igrf14_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp @ONLY)
 add_library(rcac_igrf_table STATIC common/src/magnetic/igrf_table.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp)
-target_include_directories(rcac_igrf_table PUBLIC common/include)
+target_include_directories(rcac_igrf_table PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_reference_headers INTERFACE rcac_igrf_table)
 
 # ---- fast path (double) ----
 add_subdirectory(fast)
+
+# ---- testing: the public RapidCheck generators (header only) ----
+add_library(rcac_testing INTERFACE)
+target_include_directories(rcac_testing INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testing/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(rcac_testing INTERFACE rcac_reference_headers rapidcheck)
+
+# The names a user of the installed package links (cmake/install.cmake), also in this build tree.
+foreach(name common scenario reference_headers igrf_table reference fast testing)
+  add_library(rcac::${name} ALIAS rcac_${name})
+  set_target_properties(rcac_${name} PROPERTIES EXPORT_NAME ${name})
+endforeach()
 
 # ---- command line ----
 add_subdirectory(cli)
@@ -59,3 +77,6 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(proofs_checks)
 add_subdirectory(bench)
+
+# ---- install: headers, static libraries, CMake package rcac_attitude, pkg-config file, rcac ----
+include(cmake/install.cmake)

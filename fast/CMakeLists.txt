@@ -30,10 +30,13 @@ else()
                                              INTERFACE_INCLUDE_DIRECTORIES "${RCAC_ERFA_INCLUDE_DIR}")
   set(RCAC_ERFA_TARGET rcac_erfa)
 endif()
+# The exported package recreates this target by name (cmake/rcac_attitudeConfig.cmake.in).
+set(RCAC_ERFA_TARGET ${RCAC_ERFA_TARGET} PARENT_SCOPE)
 
 file(GLOB_RECURSE RCAC_FAST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rcac_fast STATIC ${RCAC_FAST_SOURCES})
-target_include_directories(rcac_fast PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rcac_fast PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen
                       PRIVATE GeographicLib::GeographicLib ${RCAC_ERFA_TARGET})
 target_compile_options(rcac_fast PRIVATE -O3)

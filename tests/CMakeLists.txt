@@ -32,3 +32,7 @@ foreach(manifest ${RCAC_GOLDEN_MANIFESTS})
   add_test(NAME golden_full_resimulation_${name} COMMAND rcac golden verify --samples 100000 ${dir})
   set_tests_properties(golden_full_resimulation_${name} PROPERTIES LABELS "long" TIMEOUT 3600)
 endforeach()
+# The installed C++ package and the example that builds against it alone (tests/install, label "install").
+add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_package.sh
+         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(install_package PROPERTIES LABELS "install" TIMEOUT 600)
