@@ -15,6 +15,25 @@ inline Mat3 cross_matrix(const Vec3& x) {
   return m;
 }
 
+/// J⁻¹ b for a symmetric positive definite 3 × 3 J, by Cholesky J = L Lᵀ written out: the same
+/// arithmetic as Eigen's unblocked LLT, without its general-size bookkeeping (which cost more than
+/// the rest of the right-hand side). Reads J's lower triangle.
+inline Vec3 solve_spd3(const Mat3& J, const Vec3& b) {
+  const double l00 = std::sqrt(J(0, 0));
+  const double l10 = J(1, 0) / l00, l20 = J(2, 0) / l00;
+  const double l11 = std::sqrt(J(1, 1) - l10 * l10);
+  const double l21 = (J(2, 1) - l20 * l10) / l11;
+  const double l22 = std::sqrt(J(2, 2) - l20 * l20 - l21 * l21);
+  // L y = b, then Lᵀ x = y.
+  const double y0 = b(0) / l00;
+  const double y1 = (b(1) - l10 * y0) / l11;
+  const double y2 = (b(2) - l20 * y0 - l21 * y1) / l22;
+  const double x2 = y2 / l22;
+  const double x1 = (y1 - l21 * x2) / l11;
+  const double x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+  return Vec3(x0, x1, x2);
+}
+
 }  // namespace
 
 CmgPlant make_cmg_plant(const Parameters& s) {
@@ -103,7 +122,7 @@ void cmg_rhs(const CmgPlant& p, const CmgState& x, const Vec4& u, CmgState& xdot
   const Vec3 B1u = p.B1 * u;
   const Vec3 rhs = -omega.cross(J * omega + h) + omega.cross(B1u) - B2u + p.tau_dist;  // (A.11), (A.15)
   Eigen::Map<Mat3>(xdot.data()) = R * cross_matrix(omega);                          // (A.1)
-  xdot.segment<3>(9) = J.llt().solve(rhs);
+  xdot.segment<3>(9) = solve_spd3(J, rhs);
   xdot.tail<4>() = u;                                                                // θ̇ = u
 }
 

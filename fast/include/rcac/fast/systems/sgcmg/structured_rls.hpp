@@ -21,9 +21,13 @@
 //  P'[c l_u + j, d l_u + i] = δ_ij P_j(c, d): block diagonal, blocks P_j, once vec M' is reordered
 //  row by row (index j p + c instead of c l_u + j).
 //
-// Numerics: each P_j is updated as P_j − u uᵀ/g (u = P_j φ, g = 1/w_j + φᵀ u) on the lower
-// triangle and mirrored, so it is symmetric exactly; with the Joseph option the product
-// (I − K φᵀ) P_j (I − K φᵀ)ᵀ + K Kᵀ/w_j is formed in O(p²) (I − Kφᵀ is a rank-one change of I).
+// Numerics: with the symmetric form each P_j is updated as P_j − v vᵀ with v = u/√g
+// (u = P_j φ, g = 1/w_j + φᵀ u; the same as P_j − u uᵀ/g in exact arithmetic). Entry (r, c) and
+// entry (c, r) then subtract the same product v_r v_c, so P_j stays symmetric exactly without a
+// mirroring pass, and both u = P_j φ and the update run down whole contiguous columns. (Mirroring the
+// lower triangle, a strided store, or a symmetric product over it, each cost about as much as the
+// rest of the step.) With the Joseph option the product (I − K φᵀ) P_j (I − K φᵀ)ᵀ + K Kᵀ/w_j is
+// formed in O(p²) (I − Kφᵀ is a rank-one change of I).
 //
 // A template so that the proof check can run the same code in long double; the fast path uses double.
 #pragma once
@@ -98,12 +102,14 @@ template <class T> class StructuredRls {
       if (form_ == CovarianceUpdate::Joseph) {
         joseph(P, phi_prev, g, w);
       } else {
-        // (A.31) P − u uᵀ / g, lower triangle, mirrored: exactly symmetric.
+        // (A.31) P − u uᵀ/g as P − v vᵀ, v = u/√g: exactly symmetric (see the head of this file).
+        K_ = u_ / std::sqrt(g);
+        const T* __restrict const v = K_.data();  // restrict: K_ is not in P (no alias check per column)
         for (int col = 0; col < p_; ++col) {
-          const T uc = u_(col) / g;
-          for (int row = col; row < p_; ++row) P(row, col) -= u_(row) * uc;
+          const T vc = v[col];
+          T* __restrict const Pc = P.data() + static_cast<Eigen::Index>(col) * p_;
+          for (int row = 0; row < p_; ++row) Pc[row] -= v[row] * vc;
         }
-        mirror_lower(P);
       }
     }
   }
@@ -135,10 +141,6 @@ template <class T> class StructuredRls {
   }
 
  private:
-  static void mirror_lower(Mat& P) {
-    for (Eigen::Index col = 1; col < P.cols(); ++col)
-      for (Eigen::Index row = 0; row < col; ++row) P(row, col) = P(col, row);
-  }
   // (I − K φᵀ) P (I − K φᵀ)ᵀ + K Kᵀ / w with K = P φ / g, as two rank-one changes:
   // Q = P − K (Pφ)ᵀ = (I − Kφᵀ) P, then Q (I − φKᵀ) = Q − (Q φ) Kᵀ.
   template <class A> void joseph(Mat& P, const Eigen::MatrixBase<A>& phi, const T& g, const T& w) {
