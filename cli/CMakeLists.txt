@@ -37,3 +37,11 @@ endif()
 
 add_executable(rcac main.cpp)
 target_link_libraries(rcac PRIVATE rcac_cli_lib)
+# A lean start-up (docs/SPEED.md, "Whole process"): libstdc++, libgcc, GeographicLib and ERFA linked
+# statically (fast/CMakeLists.txt), unused sections dropped. Only glibc stays shared, so that the
+# MPI plugin can still be dlopened.
+option(RCAC_LEAN_EXECUTABLE "link rcac with static libstdc++, libgcc, GeographicLib and ERFA" ON)
+if(RCAC_LEAN_EXECUTABLE)
+  set_target_properties(rcac PROPERTIES RCAC_LINK_STATIC_DEPENDENCIES ON)
+  target_link_options(rcac PRIVATE -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
+endif()

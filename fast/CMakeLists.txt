@@ -33,6 +33,29 @@ endif()
 # The exported package recreates this target by name (cmake/rcac_attitudeConfig.cmake.in).
 set(RCAC_ERFA_TARGET ${RCAC_ERFA_TARGET} PARENT_SCOPE)
 
+# An executable with the property RCAC_LINK_STATIC_DEPENDENCIES links the static archives of
+# GeographicLib and ERFA instead of the shared libraries (the rcac command: each shared library
+# costs start-up time, docs/SPEED.md "Whole process"). Everything else links the shared ones.
+function(rcac_prefer_archive target archive_name)
+  find_library(RCAC_ARCHIVE_${archive_name} NAMES lib${archive_name}.a)
+  if(NOT RCAC_ARCHIVE_${archive_name})
+    return()
+  endif()
+  get_target_property(shared ${target} INTERFACE_LINK_LIBRARIES)
+  set(static ${shared})
+  list(TRANSFORM static REPLACE "^(.*/)?(lib)?${archive_name}(\\.so[.0-9]*)?$" "${RCAC_ARCHIVE_${archive_name}}")
+  if(NOT static STREQUAL shared)
+    set_property(TARGET ${target} PROPERTY INTERFACE_LINK_LIBRARIES
+                 "$<IF:$<BOOL:$<TARGET_PROPERTY:RCAC_LINK_STATIC_DEPENDENCIES>>,${static},${shared}>")
+  endif()
+endfunction()
+get_target_property(rcac_geographiclib_imported GeographicLib::GeographicLib IMPORTED)
+get_target_property(rcac_geographiclib_type GeographicLib::GeographicLib TYPE)
+if(rcac_geographiclib_type STREQUAL "INTERFACE_LIBRARY")  # our fallback target (Debian 12)
+  rcac_prefer_archive(GeographicLib::GeographicLib GeographicLib)
+endif()
+rcac_prefer_archive(${RCAC_ERFA_TARGET} erfa)
+
 file(GLOB_RECURSE RCAC_FAST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rcac_fast STATIC ${RCAC_FAST_SOURCES})
 target_include_directories(rcac_fast PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

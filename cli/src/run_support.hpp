@@ -85,22 +85,23 @@ template <class Sample> double min_singular_value_of(const Sample& s) {
 /// The metric series of every sample and, if `rows` (RunRequest::trace), one trace row per sample
 /// (the system's trace_channels give the columns and values). Formatting every value is most of
 /// a short fast run's time, so a run that writes no trace does not do it.
+template <class Sample, class Channels> void add_trace_row(RunOutcome& o, const Sample& s, Channels&& channels, bool rows) {
+  if (rows) {
+    std::vector<std::string> row;
+    row.reserve(o.trace.columns.size());
+    channels(s, [&](const reference::TraceColumn& c, const auto& value) {
+      row.push_back(c.is_step ? std::to_string(s.k) : to_decimal(value));
+    });
+    o.trace.rows.push_back(std::move(row));
+  }
+  o.t_s.push_back(static_cast<double>(s.t_s));
+  o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
+  o.min_sv.push_back(min_singular_value_of(s));
+}
 template <class Sample, class Channels>
 void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&& channels, bool rows) {
   if (rows) o.trace.rows.reserve(samples.size());
-  for (const Sample& s : samples) {
-    if (rows) {
-      std::vector<std::string> row;
-      row.reserve(o.trace.columns.size());
-      channels(s, [&](const reference::TraceColumn& c, const auto& value) {
-        row.push_back(c.is_step ? std::to_string(s.k) : to_decimal(value));
-      });
-      o.trace.rows.push_back(std::move(row));
-    }
-    o.t_s.push_back(static_cast<double>(s.t_s));
-    o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
-    o.min_sv.push_back(min_singular_value_of(s));
-  }
+  for (const Sample& s : samples) add_trace_row(o, s, channels, rows);
 }
 
 /// k → Θ_{k+1} as decimal strings.

@@ -23,6 +23,10 @@ void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sampl
   o.trace.columns = ref::trace_column_names(sc.sgcmg());
   add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
 }
+/// The same for one sample as it is taken (o.trace.columns set first).
+template <class T> void add_sample(RunOutcome& o, const ref::Sample<T>& s, const RunRequest& rq) {
+  add_trace_row(o, s, [](const ref::Sample<T>& x, auto&& emit) { ref::trace_channels(x, emit); }, rq.trace);
+}
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
   validate(sc);

@@ -14,11 +14,14 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   st.max_intervals = rq.max_intervals;
   st.Theta_snapshot_steps = rq.Theta_steps;
   st.progress = rq.progress;
-  const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
-
   RunOutcome o;
   set_precision<double>(o, "fast");
-  add_samples(o, sc, r.samples, rq);
+  o.trace.columns = ref::trace_column_names(sc.sgcmg());
+  st.keep_samples = false;  // streamed into o (the trace rows only if asked)
+  st.keep_P_final = false;
+  st.on_sample = [&](const fast::sgcmg::Record& s) { add_sample(o, s, rq); };
+  const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
+
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
   o.tolerance = r.rtol;

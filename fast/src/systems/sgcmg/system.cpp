@@ -105,18 +105,19 @@ template <class System> FastRunResult run(const Scenario& sc, const FastSettings
   result.max_steps_per_interval = opt.max_steps_per_interval;
   result.integrator_method = decltype(integrator)::method();
   result.rcac_update = system.controller().update_name();
-  result.samples.reserve(static_cast<size_t>(n_int) + 1);
+  if (settings.keep_samples) result.samples.reserve(static_cast<size_t>(n_int) + 1);
   const LoopOutcome outcome = run_sampled_data_loop(system, integrator, n_int, sc.sample_time_s, [&](const Record& r) {
     for (int ks : settings.Theta_snapshot_steps)
       if (ks == r.k) result.Theta_snapshots[r.k] = system.controller().Theta();
-    result.samples.push_back(r);
+    if (settings.on_sample) settings.on_sample(r);
+    if (settings.keep_samples) result.samples.push_back(r);
     if (settings.progress) settings.progress(r.k, n_int);
   });
   result.diverged = outcome.diverged;
   result.divergence_reason = outcome.divergence_reason;
   result.integrator = integrator.stats();
   result.Theta_final = system.controller().Theta();
-  result.P_final = system.controller().P();
+  if (settings.keep_P_final) result.P_final = system.controller().P();
   return result;
 }
 

@@ -30,6 +30,12 @@ struct FastSettings {
   bool allow_structured = true;            ///< false: always the dense update (for comparisons)
   std::vector<int> Theta_snapshot_steps;   ///< steps k after which Θ_{k+1} is kept (allocates there)
   std::function<void(int, int)> progress;  ///< (k, N), once per sample
+  /// Each sample as it is taken (may be empty). With keep_samples = false the samples are only
+  /// streamed here, not stored: a caller that needs a few numbers per sample then touches a few
+  /// kB instead of ~200 kB (which cost more than the simulation in a whole `rcac run`, docs/SPEED.md).
+  std::function<void(const Record&)> on_sample;
+  bool keep_samples = true;
+  bool keep_P_final = true;  ///< false: FastRunResult::P_final left empty (dense P is 62 kB at n_c = 2)
 };
 
 struct FastRunResult {
