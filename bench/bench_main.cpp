@@ -5,6 +5,10 @@
 //   BM_FastCmgRhs              vs BM_ReferenceCmgRhsDouble              (fast/.../systems/sgcmg/plant.hpp)
 //   BM_FastRcacStepStructured  vs BM_ReferenceRcacUpdateDoubleSymmetric (fast/.../systems/sgcmg/controller.hpp)
 //   BM_FastNominal50s          vs BM_ReferenceNominal50sDouble          (the whole loop)
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <benchmark/benchmark.h>
 
 #include "rcac/common/noise.hpp"
@@ -321,3 +325,41 @@ BENCHMARK(BM_ReferenceIgrfCoefficientsAtDateLongDouble);
 }  // namespace
 
 BENCHMARK_MAIN();
+
+extern char** environ;
+
+// ---------------------------------------------------------------- whole processes
+// `rcac run --path fast` of the nominal scenario as a user runs it: spawn, run, exit (issue 10's
+// 5 ms target), with /bin/true spawned the same way as the floor that no command can beat.
+namespace {
+void spawn_and_wait(benchmark::State& state, std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  for (auto _ : state) {
+    pid_t pid = 0;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) != 0) {
+      state.SkipWithError("cannot start the process");
+      break;
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      state.SkipWithError("the process failed");
+      break;
+    }
+  }
+  posix_spawn_file_actions_destroy(&actions);
+}
+}  // namespace
+
+static void BM_ProcessRcacRunFastNominal(benchmark::State& state) {
+  spawn_and_wait(state, {RCAC_EXECUTABLE, "run", "--path", "fast"});
+}
+BENCHMARK(BM_ProcessRcacRunFastNominal)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+static void BM_ProcessTrue(benchmark::State& state) { spawn_and_wait(state, {"/bin/true"}); }
+BENCHMARK(BM_ProcessTrue)->Unit(benchmark::kMillisecond)->UseRealTime();

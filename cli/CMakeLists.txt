@@ -37,11 +37,24 @@ endif()
 
 add_executable(rcac main.cpp)
 target_link_libraries(rcac PRIVATE rcac_cli_lib)
-# A lean start-up (docs/SPEED.md, "Whole process"): libstdc++, libgcc, GeographicLib and ERFA linked
-# statically (fast/CMakeLists.txt), unused sections dropped. Only glibc stays shared, so that the
-# MPI plugin can still be dlopened.
-option(RCAC_LEAN_EXECUTABLE "link rcac with static libstdc++, libgcc, GeographicLib and ERFA" ON)
-if(RCAC_LEAN_EXECUTABLE)
+# A lean start-up (docs/SPEED.md, "Whole process"): rcac is linked statically, GeographicLib and ERFA
+# included (fast/CMakeLists.txt), unused sections dropped: the dynamic loader and the first touch of
+# each shared library cost more than a whole fast run. A static executable cannot dlopen the MPI
+# plugin, so under mpirun it re-executes rcac-mpi, the same command linked dynamically.
+option(RCAC_LEAN_EXECUTABLE "link rcac statically (fast start-up); rcac-mpi is then its MPI twin" ON)
+find_file(RCAC_LIBC_ARCHIVE libc.a PATHS /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib NO_DEFAULT_PATH)
+if(RCAC_LEAN_EXECUTABLE AND RCAC_LIBC_ARCHIVE)
+  set_target_properties(rcac PROPERTIES RCAC_LINK_STATIC_DEPENDENCIES ON)
+  target_link_options(rcac PRIVATE -static -Wl,--gc-sections -Wl,-O1)
+  if(MPI_CXX_FOUND)
+    add_executable(rcac-mpi main.cpp)
+    target_link_libraries(rcac-mpi PRIVATE rcac_cli_lib)
+    target_compile_definitions(rcac PRIVATE RCAC_MPI_SIBLING="rcac-mpi")
+    add_dependencies(rcac rcac-mpi)
+    install(TARGETS rcac-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+elseif(RCAC_LEAN_EXECUTABLE)
+  message(STATUS "rcac: no static libc; rcac linked with static libstdc++ only")
   set_target_properties(rcac PROPERTIES RCAC_LINK_STATIC_DEPENDENCIES ON)
   target_link_options(rcac PRIVATE -static-libstdc++ -static-libgcc -Wl,--gc-sections -Wl,-O1)
 endif()

@@ -1,8 +1,13 @@
 #include "mpi_world.hpp"
 
 #include "cli_internal.hpp"
+#include "rcac/cli/app.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
@@ -127,6 +132,19 @@ MpiWorld::Message MpiWorld::exchange(int to, int tag, const std::string& data) {
   if (plugin_->send(to, tag, data.data(), static_cast<int>(data.size())) != 0)
     throw std::runtime_error("MPI send to rank " + std::to_string(to) + " failed");
   return receive_locked(to);
+}
+
+int become_mpi_sibling_if_launched(char** argv, const char* sibling) {
+  if (!MpiWorld::launched_by_mpi()) return 0;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const std::string target = ec ? std::string(sibling) : (exe.parent_path() / sibling).string();
+  ::execv(target.c_str(), argv);
+  const int err = errno;
+  std::fprintf(stderr, "rcac: error: mpi: started by an MPI launcher, but this statically linked rcac cannot load MPI, "
+                       "and its MPI twin %s cannot be started (%s); build with libopenmpi-dev installed\n",
+               target.c_str(), std::strerror(err));
+  return kExitBadInput;
 }
 
 }  // namespace rcac::cli
