@@ -15,12 +15,22 @@ Choices (docs/ERRATA.md defaults):
   A-4 Theta updated from k = 1 on; u_k = 0 for k < k_w
   A-5 Theta = column-major vec [P_1 .. P_nc Q_1 .. Q_nc], Phi_k = phi_k^T kron I_lu
   A-7 thrusters: H = [I3; I3; 0]
+  A-10 measurement: omega_meas = omega + fl(sigma g), three standard normals g per sample (axes
+       1, 2, 3) drawn at every sample k = 0..N when sigma > 0, from the documented generator
+       (docs/MODEL.md §3 "Measurement"): xoshiro256** seeded by four outputs of splitmix64(seed),
+       u = ((x >> 11) + 1) 2^-53, Box-Muller in x87 long double (numpy.longdouble), r cos then
+       r sin, each rounded to double; seed 1 by default.  z_k is formed from omega_meas; the
+       metrics and the divergence bound use the true state.
+  A-11 misalignment: O_i <- R(delta, e')^T O_i in the plant only (C_i <- R(delta, e')^T C_i).
 Plant integrated per sample interval with scipy.integrate.solve_ivp(method='RK45',
 rtol=1e-10, atol=1e-12), restarted at every sample (docs/MODEL.md §5).  R_B is integrated as its nine
 entries (no re-orthonormalization), as an ode45 simulation would.
 
-Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew|passthrough]
-                                   [--duration S] [--inertia L1,L2,L3] [--command DEG,X,Y,Z] [--json]
+Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew|passthrough|
+                                               angle-sweep|misalignment|inertia-grid]
+                                   [--duration S] [--inertia L1,L2,L3] [--command DEG,X,Y,Z]
+                                   [--misalignment DEG,X,Y,Z] [--noise-std S | --no-noise]
+                                   [--noise-seed N] [--json]
 """
 import argparse
 import json
@@ -54,13 +64,67 @@ def rodrigues(phi, xi):
 E1, E2, E3 = np.eye(3)
 
 
+# ---------------------------------------------------------------- measurement noise (A-10)
+MASK64 = (1 << 64) - 1
+LONG_DOUBLE = np.longdouble            # x87 80-bit extended on x86-64 Linux; np.log/sin/cos call logl/sinl/cosl
+PI_L = np.longdouble('3.141592653589793238462643383279502884')   # the long double literal of pi
+
+
+def _rotl64(x, k):
+    return ((x << k) | (x >> (64 - k))) & MASK64
+
+
+class NoiseStream:
+    """Standard normals of the documented stream: xoshiro256** (Blackman & Vigna 2018), state from
+    four successive outputs of splitmix64(seed); uniforms ((x >> 11) + 1) 2^-53 in (0, 1];
+    Box-Muller in long double, r cos(2 pi u2) returned first, r sin(2 pi u2) next, each rounded
+    to double."""
+
+    def __init__(self, seed):
+        z = int(seed) & MASK64
+        self.s = []
+        for _ in range(4):                                         # splitmix64
+            z = (z + 0x9e3779b97f4a7c15) & MASK64
+            r = z
+            r = ((r ^ (r >> 30)) * 0xbf58476d1ce4e5b9) & MASK64
+            r = ((r ^ (r >> 27)) * 0x94d049bb133111eb) & MASK64
+            self.s.append(r ^ (r >> 31))
+        self.spare = None
+
+    def next_u64(self):                                            # xoshiro256**
+        s = self.s
+        result = (_rotl64((s[1] * 5) & MASK64, 7) * 9) & MASK64
+        t = (s[1] << 17) & MASK64
+        s[2] ^= s[0]
+        s[3] ^= s[1]
+        s[1] ^= s[2]
+        s[0] ^= s[3]
+        s[2] ^= t
+        s[3] = _rotl64(s[3], 45)
+        return result
+
+    def next_uniform(self):
+        return float((self.next_u64() >> 11) + 1) * 2.0 ** -53    # exact: an integer <= 2^53 times 2^-53
+
+    def next_gaussian(self):
+        if self.spare is not None:
+            g, self.spare = self.spare, None
+            return g
+        u1 = LONG_DOUBLE(self.next_uniform())
+        u2 = LONG_DOUBLE(self.next_uniform())
+        radius = np.sqrt(LONG_DOUBLE(-2.0) * np.log(u1))
+        angle = LONG_DOUBLE(2.0) * PI_L * u2                      # (2 pi) u2, in this order
+        self.spare = float(radius * np.sin(angle))
+        return float(radius * np.cos(angle))
+
+
 # ---------------------------------------------------------------- System A plant (docs/MODEL.md §2)
 class CmgPlant:
     """Bus + four pyramid SGCMGs, nominal parameters of (A, VI.C)."""
 
     n = 4
 
-    def __init__(self, J_B=None):
+    def __init__(self, J_B=None, misalignment=None):
         self.J_B = np.diag([10.0, 25.0 / 3.0, 5.0]) if J_B is None else np.array(J_B, dtype=float)
         self.alpha = 0.02
         self.beta_w = 0.012           # beta_i of J_i = diag(alpha_i, beta_i, beta_i)
@@ -78,6 +142,10 @@ class CmgPlant:
             rodrigues(hp - b, E1).T @ rodrigues(-math.pi, E3).T,
             rodrigues(hp - b, E2).T @ rodrigues(hp, E3).T,
         ])
+        if misalignment is not None and misalignment[0] != 0.0:
+            # (A.39), A-11: every O_i replaced by R(delta, e')^T O_i, i.e. C_i <- R(delta, e')^T C_i
+            Rm = rodrigues(math.radians(misalignment[0]), misalignment[1])
+            self.C = np.matmul(Rm.T, self.C)
         # constant part of J: J_B - sum m_i r_i^x r_i^x
         self.J_const = self.J_B - sum(self.m * hat(ri) @ hat(ri) for ri in self.r)
         # e2^x J_i - J_i e2^x (same for all wheels)
@@ -246,6 +314,7 @@ class Rcac:
 
 # ---------------------------------------------------------------- scenarios (docs/MODEL.md §7)
 def scenario(name, duration):
+    noisy = False
     if name == 'nominal':
         sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0)
     elif name == 'slew':
@@ -258,11 +327,24 @@ def scenario(name, duration):
     elif name == 'passthrough':  # (A, VI.D.4): no noise, J_B = diag(30, 22, 15) unless --inertia
         sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0,
                   J_B=np.diag([30.0, 22.0, 15.0]))
+    elif name == 'angle-sweep':  # one point of the angle sweep: R_C = R(120 deg, [1 1 1]), noisy
+        sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(120.0, [1, 1, 1]), slew=False, T=50.0)
+        noisy = True
+    elif name == 'misalignment':  # (A, VI.D.7): delta = 10 deg about [1 1 1], noisy
+        sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0,
+                  misalignment=(10.0, [1, 1, 1]))
+        noisy = True
+    elif name == 'inertia-grid':  # one point of the inertia grid: J_B = diag(20, 15, 10), noisy
+        sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0,
+                  J_B=np.diag([20.0, 15.0, 10.0]))
+        noisy = True
     else:
         raise SystemExit('unknown scenario ' + name)
     if duration is not None:
         sc['T'] = duration
     sc['name'] = name
+    sc['noise_std'] = 0.1 if noisy else 0.0                        # "noisy": sigma = 0.1 rad/s per axis
+    sc['noise_seed'] = 1
     return sc
 
 
@@ -284,11 +366,13 @@ def command(sc, t):
 
 # ---------------------------------------------------------------- closed loop (docs/MODEL.md §5)
 def run(sc, Ts=0.1):
-    plant = CmgPlant(sc.get('J_B')) if sc['plant'] == 'cmg' else ThrusterPlant()
+    plant = CmgPlant(sc.get('J_B'), sc.get('misalignment')) if sc['plant'] == 'cmg' else ThrusterPlant()
     ctrl = Rcac(H_CMG if sc['plant'] == 'cmg' else H_THR)
     N = int(round(sc['T'] / Ts))
     x = plant.initial_state(np.radians(sc['theta0_deg']))
     tau_dist = np.zeros(3)
+    sigma = float(sc.get('noise_std', 0.0))
+    noise = NoiseStream(sc.get('noise_seed', 1))
     times, phis, sig = [], [], []
     nfev = 0
     diverged_at = None
@@ -299,7 +383,11 @@ def run(sc, Ts=0.1):
         R_B = x[0:9].reshape(3, 3)
         omega = x[9:12]
         Rc, wc = command(sc, t)
-        z, Rt = performance(R_B, omega, Rc, wc)
+        if sigma > 0:                                              # A-10: three normals per sample, k = 0..N
+            omega_meas = omega + np.array([sigma * noise.next_gaussian() for _ in range(3)])
+        else:
+            omega_meas = omega
+        z, Rt = performance(R_B, omega_meas, Rc, wc)               # z from omega_meas; Rt is the true attitude's
         times.append(t)
         phis.append(eigenangle_deg(Rt))
         if sc['plant'] == 'cmg':
@@ -334,7 +422,8 @@ def run(sc, Ts=0.1):
                settling_time_s=settling, final_error_deg=final_err,
                wall_time_s=wall, cpu_time_s=cpu, rhs_evaluations=int(nfev),
                integrator=f"scipy solve_ivp RK45 rtol={RTOL:g} atol={ATOL:g}, restarted each sample",
-               diverged_at_s=diverged_at,
+               diverged_at_s=diverged_at, omega_noise_std_rad_s=sigma, noise_seed=int(sc.get('noise_seed', 1)),
+               misalignment=list(sc.get('misalignment', (0.0, [1, 1, 1]))),
                numpy=np.__version__, scipy=__import__('scipy').__version__,
                python=sys.version.split()[0])
     if sig:
@@ -347,10 +436,17 @@ def run(sc, Ts=0.1):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--scenario', default='nominal',
-                    choices=['nominal', 'thrusters', 'gimbal-lock', 'slew', 'passthrough'])
+                    choices=['nominal', 'thrusters', 'gimbal-lock', 'slew', 'passthrough', 'angle-sweep',
+                             'misalignment', 'inertia-grid'])
     ap.add_argument('--duration', type=float, default=None, help='run length in s')
     ap.add_argument('--inertia', default=None, help='L1,L2,L3: J_B = diag (kg m^2), for checking sweep points')
     ap.add_argument('--command', default=None, help='DEG,X,Y,Z: R_C = R(DEG, [X Y Z]), for checking sweep points')
+    ap.add_argument('--misalignment', default=None,
+                    help='DEG,X,Y,Z: CMG misalignment R(DEG, [X Y Z]) of (A.39), for checking sweep points')
+    ap.add_argument('--noise-std', type=float, default=None,
+                    help='sigma of the gyro noise, rad/s (default: the scenario\'s, 0.1 for the noisy ones)')
+    ap.add_argument('--no-noise', action='store_true', help='sigma = 0 (same as --noise-std 0)')
+    ap.add_argument('--noise-seed', type=int, default=None, help='seed of the noise stream (default 1)')
     ap.add_argument('--json', action='store_true', help='print one JSON line')
     a = ap.parse_args()
     sc = scenario(a.scenario, a.duration)
@@ -359,6 +455,15 @@ def main():
     if a.command:
         v = [float(x) for x in a.command.split(',')]
         sc['Rc'] = (v[0], v[1:4])
+    if a.misalignment:
+        v = [float(x) for x in a.misalignment.split(',')]
+        sc['misalignment'] = (v[0], v[1:4])
+    if a.noise_std is not None:
+        sc['noise_std'] = a.noise_std
+    if a.no_noise:
+        sc['noise_std'] = 0.0
+    if a.noise_seed is not None:
+        sc['noise_seed'] = a.noise_seed
     res = run(sc)
     if a.json:
         out = dict(res)
@@ -368,6 +473,8 @@ def main():
     else:
         st = res['settling_time_s']
         print(f"scenario        {res['scenario']} ({res['duration_s']:g} s, {res['samples']} samples)")
+        if res['omega_noise_std_rad_s'] > 0:
+            print(f"noise           sigma {res['omega_noise_std_rad_s']:g} rad/s, seed {res['noise_seed']}")
         print(f"settling time   {'did not settle' if math.isinf(st) else f'{st:.1f} s'}")
         print(f"final error     {res['final_error_deg']:.4f} deg (mean over last 1 s)")
         if 'min_sigma_B_cmg' in res:

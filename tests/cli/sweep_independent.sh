@@ -1,9 +1,16 @@
 # Sweep points against the independent Python implementation (bench/python/rcac_closed_loop.py,
 # written from the equations, not from this code; NumPy + SciPy RK45 at rtol 1e-10): points of the
-# passthrough sweep (no noise) and of the angle sweep with its noise turned off. Each must give the
-# same settling time (a sample time), and the same final error and min singular value of B_CMG to
-# the agreement two integrators at rtol 1e-10 allow through the closed loop (measured: up to 1e-7
-# and 2e-8 relative; bounds 1e-6, with an absolute floor of 1e-7 deg for the final error, and 1e-5).
+# passthrough sweep (no noise), of the angle sweep with its noise turned off, and noisy points: the
+# angle sweep and the misalignment sweep with their default noise (σ = 0.1 rad/s, seed 1), which the
+# Python implementation draws from its own copy of the documented stream (bit for bit the same
+# normals: noise_independent.sh). Each must give the same settling time (a sample time), and the
+# same final error and min singular value of B_CMG to the agreement two integrators at rtol 1e-10
+# allow through the closed loop (measured: up to 1e-7 and 2e-8 relative without noise, 4.4e-9 and
+# 2.4e-9 with it; bounds 1e-6, with an absolute floor of 1e-7 deg for the final error, and 1e-5).
+# Not compared: the misalignment point −40° about e₃ (never settles, σ_min 0.237 at 31.9 s): there
+# the closed loop amplifies integrator error about 1e5-fold, so rcac fast (76.0765°), Python
+# (76.0752°) and rcac reference in mp50 (76.07748°) differ at 1e-5 at rtol 1e-10 and both
+# approach the mp50 value as their tolerances tighten.
 # Usage: bash sweep_independent.sh RCAC SOURCE_DIR   (needs Debian's python3-numpy and python3-scipy)
 set -u
 source "$2/tests/cli/common.sh"
@@ -13,9 +20,12 @@ INDEPENDENT="$SRC/bench/python/rcac_closed_loop.py"
 
 expect_status 0 "$RCAC" sweep passthrough --step 10 --jobs 2 --out "$TMP/pass"
 expect_status 0 "$RCAC" sweep angle-sweep --step 120 --set omega_noise_std_rad_s=0 --jobs 2 --out "$TMP/angle"
+expect_status 0 "$RCAC" sweep angle-sweep --step 120 --jobs 2 --out "$TMP/angle_noisy"
+expect_status 0 "$RCAC" sweep misalignment --step 20 --jobs 2 --out "$TMP/misalignment"
 
 $PY - "$TMP" "$INDEPENDENT" <<'EOF' || fail "sweep points differ from the independent implementation"
 import csv, json, math, subprocess, sys
+from concurrent.futures import ThreadPoolExecutor
 tmp, independent = sys.argv[1], sys.argv[2]
 
 def table(name):
@@ -38,17 +48,31 @@ def check(row, res, label):
     # after a 50 s closed loop (e.g. 6.28e-10 / 6.10e-10 deg at -60 deg about e3): an absolute floor.
     return ok and abs(fe - fe_py) <= 1e-6 * abs(fe_py) + 1e-7 and dsv <= 1e-5
 
-ok = True
+cases = []  # (sweep row, arguments of the Python run, label)
 rows = table("pass")
 assert len(rows) == 9, len(rows)  # step 10 kg m^2: 1 + 1 + 2 + 5 points
 for r in rows:
     l = (r["lambda1_kgm2"], r["lambda2_kgm2"], r["lambda3_kgm2"])
-    ok &= check(r, python_run("--scenario", "passthrough", "--inertia", ",".join(l)), "passthrough diag(%s)" % ", ".join(l))
+    cases.append((r, ["--scenario", "passthrough", "--inertia", ",".join(l)], "passthrough diag(%s)" % ", ".join(l)))
 axes = {"111": "1,1,1", "e1": "1,0,0", "e2": "0,1,0", "e3": "0,0,1"}
-for r in table("angle"):
-    if r["command_angle_deg"] != "-60":
-        continue
-    ok &= check(r, python_run("--scenario", "nominal", f"--command=-60,{axes[r['axis']]}"), f"angle sweep -60 deg about {r['axis']}")
+for name, noise in (("angle", ["--no-noise"]), ("angle_noisy", [])):
+    for r in table(name):
+        if r["command_angle_deg"] == "-60":
+            cases.append((r, ["--scenario", "angle-sweep", f"--command=-60,{axes[r['axis']]}", *noise],
+                          f"angle sweep -60 deg about {r['axis']}" + (", noisy" if not noise else ", no noise")))
+picked = {("111", "-40"), ("e1", "-40"), ("e2", "-20"), ("e3", "20")}  # e1 -40: never settles, sigma_min 0.52
+rows = table("misalignment")
+assert len(rows) == 16, len(rows)  # step 20 deg: -40, -20, 0, 20 about four axes
+for r in rows:
+    if (r["axis"], r["misalignment_angle_deg"]) in picked:
+        cases.append((r, ["--scenario", "misalignment", f"--misalignment={r['misalignment_angle_deg']},{axes[r['axis']]}"],
+                      f"misalignment {r['misalignment_angle_deg']} deg about {r['axis']}, noisy"))
+assert len(cases) == 9 + 4 + 4 + 4, len(cases)
+with ThreadPoolExecutor(max_workers=2) as pool:  # two Python processes at a time
+    results = list(pool.map(lambda c: python_run(*c[1]), cases))
+ok = True
+for (r, _, label), res in zip(cases, results):
+    ok &= check(r, res, label)
 sys.exit(0 if ok else 1)
 EOF
 echo "sweep_independent.sh: ok"
