@@ -29,7 +29,11 @@ struct OutDir {
   std::string path;
   std::vector<std::string> created;  ///< directories this call created (removed again on failure)
 };
-OutDir prepare_out_dir(const std::string& dir);
+/// needed_bytes > 0: also refused (InputError "out") when the directory's file system has less free
+/// space than that, before any work (issue 12: a full disk is found up front, not after a long run).
+OutDir prepare_out_dir(const std::string& dir, double needed_bytes = 0);
+/// About how many bytes the trace of s takes in `precision` (rows × columns × characters per value).
+double estimated_trace_bytes(const Scenario& s, const std::string& path, const std::string& precision);
 /// Writes every (name, content) atomically into dir. If one fails, the files written by this call
 /// and the directories prepare_out_dir created are removed, so nothing partial remains.
 void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, std::string>>& files);

@@ -185,7 +185,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
     for (int i = 1; i <= 10; ++i) steps.push_back(static_cast<int>(std::lround(double(i) * N / 10)));
     steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
   }
-  OutDir out = prepare_out_dir(a.out);
+  OutDir out = prepare_out_dir(a.out, 1.2 * estimated_trace_bytes(s, path, precision) + 16384);  // trace, Theta.csv, manifest
   try {
     RunRequest rq;
     rq.tolerance = a.tolerance;

@@ -12,7 +12,7 @@ int cmd_run(const RunArgs& a) {
   const Scenario s = load_scenario_with_overrides(a.scenario, a.sets, a.orbits);
   // Checked before the run, so a long run does not end in "cannot write".
   OutDir out;
-  if (!a.out.empty()) out = prepare_out_dir(a.out);
+  if (!a.out.empty()) out = prepare_out_dir(a.out, 1.1 * estimated_trace_bytes(s, path, precision) + 16384);  // + the manifest
 
   RunRequest rq;
   rq.tolerance = a.tolerance;

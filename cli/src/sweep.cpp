@@ -345,12 +345,14 @@ int cmd_sweep(const SweepArgs& a) {
   const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
   const size_t n = d.points.size();
   try {
-    out = prepare_out_dir(dir);
+    out = prepare_out_dir(dir, 600.0 * static_cast<double>(n) + 16384);  // a point file and a table row each
     fs::create_directories(dir + "/points");
     lock.emplace(dir);
     // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
     for (const auto& e : fs::directory_iterator(dir + "/points"))
       if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+    for (const auto& e : fs::directory_iterator(dir))  // and of sweep.json (table.csv's etc.: write_outputs)
+      if (e.path().filename().string().rfind("sweep.json.tmp.", 0) == 0) fs::remove(e.path());
 
     definition = {{"format", "rcac-sweep-definition/1"},
                   {"sweep", d.name},

@@ -2,8 +2,10 @@
 #include "rcac/scenario/scenario.hpp"
 
 #include "rcac/scenario/schema.hpp"
+#include "limits.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace rcac {
@@ -29,7 +31,13 @@ int sample_index(const Scenario& s, double t_s, const std::string& field) {
   require(finite(t_s), field, "must be finite");
   require(whole_samples(t_s, s.sample_time_s), field, "is not a whole number of samples of sample_time_s");
   const double k = std::round(t_s / s.sample_time_s);
-  require(k < 1e8, field, "needs more than 1e8 samples");
+  if (!(k < 1e8)) {
+    // Each sample is a row of the trace (~35 values of 25 characters) and a closed-loop step.
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%.6g s is %.4g samples of %g s, more than the limit of 1e8: its trace alone would be about ",
+                  t_s, k, s.sample_time_s);
+    require(false, field, buf + bytes_text(k * 35 * 25));
+  }
   return static_cast<int>(k);
 }
 

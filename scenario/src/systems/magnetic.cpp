@@ -3,6 +3,7 @@
 
 #include "rcac/common/calendar.hpp"
 #include "rcac/scenario/scenario.hpp"
+#include "../limits.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -173,7 +174,12 @@ void validate(const Scenario& s, const Parameters& p) {
             "must be null (no saturation) or finite and > 0");
   require(finite(p.pd_k_S_Nm) && p.pd_k_S_Nm >= 0, "pd_k_S_Nm", "must be finite and >= 0");
   require(finite(p.pd_k_omega_Nms) && p.pd_k_omega_Nms >= 0, "pd_k_omega_Nms", "must be finite and >= 0");
-  require(p.n_c >= 1 && p.n_c <= 50, "n_c", "must be an integer in [1, 50]");
+  {
+    // Averaged: one RLS over φ of n_c (3 + 6); decentralized: three over φ of n_c (1 + 2) (B.30).
+    const bool averaged = p.controller != Controller::RcacDecentralized;
+    require(p.n_c >= 1 && p.n_c <= 50, "n_c",
+            scenario_limits::n_c_refusal(p.n_c, 50, averaged ? 3 : 1, averaged ? 6 : 2, averaged ? 1 : 3, 1));
+  }
   require(finite(p.P0) && p.P0 > 0, "P0", "must be finite and > 0");
   require(finite(p.R_U) && p.R_U > 0, "R_U", "must be finite and > 0 (the retrospective problem needs it)");
   require(finite(p.epsilon) && p.epsilon > 0, "epsilon", "must be finite and > 0");

@@ -2,6 +2,7 @@
 #include "rcac/scenario/systems/sgcmg.hpp"
 
 #include "rcac/scenario/scenario.hpp"
+#include "../limits.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -171,7 +172,10 @@ void validate(const Scenario&, const Parameters& p) {
   require(finite(Eigen::MatrixXd(p.disturbance_torque_Nm)), "disturbance_torque_Nm", "must be finite");
   require(finite(p.omega_noise_std_rad_s) && p.omega_noise_std_rad_s >= 0, "omega_noise_std_rad_s",
           "must be finite and >= 0");
-  require(p.n_c >= 1 && p.n_c <= 50, "n_c", "must be an integer in [1, 50]");
+  {
+    const int l_u = p.variant == Variant::Cmg ? 4 : 3;  // Θ = vec of l_u × dim φ: P is l_Θ × l_Θ, l_Θ = l_u dim φ
+    require(p.n_c >= 1 && p.n_c <= 50, "n_c", scenario_limits::n_c_refusal(p.n_c, 50, l_u, 7, 1, l_u));
+  }
   require(finite(p.eta_z) && p.eta_z >= 0, "eta_z", "must be finite and >= 0");
   require(finite(p.eta_u) && p.eta_u >= 0, "eta_u", "must be finite and >= 0");
   require(p.eta_z + p.eta_u > 0, "eta_u", "eta_z + eta_u must be > 0");
