@@ -34,8 +34,11 @@ struct OutDir {
 OutDir prepare_out_dir(const std::string& dir, double needed_bytes = 0);
 /// About how many bytes the trace of s takes in `precision` (rows × columns × characters per value).
 double estimated_trace_bytes(const Scenario& s, const std::string& path, const std::string& precision);
-/// Writes every (name, content) atomically into dir. If one fails, the files written by this call
-/// and the directories prepare_out_dir created are removed, so nothing partial remains.
+/// Writes every (name, content) atomically into dir, the last one (the manifest) last, under an
+/// exclusive flock of dir, after removing the previous last file and the temporaries and probes of
+/// killed writers. Killed at any moment, dir holds the previous set, data without a manifest (which
+/// golden verify refuses), or the new set (tests/cli/kill9.sh). If one write fails, the files
+/// written by this call and the directories prepare_out_dir created are removed.
 void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, std::string>>& files);
 /// Removes the directories prepare_out_dir created (when the command fails before writing).
 void abandon_out_dir(const OutDir& dir);

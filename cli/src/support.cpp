@@ -139,6 +139,8 @@ void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, s
         const std::string prefix = file.first + ".tmp.";
         if (entry.size() > prefix.size() && entry.compare(0, prefix.size(), prefix) == 0) stale.push_back(entry);
       }
+      if (entry.rfind(".rcac-probe.", 0) == 0 && entry != ".rcac-probe." + std::to_string(::getpid()))
+        stale.push_back(entry);  // a probe of prepare_out_dir whose process was killed in that microsecond
     }
     ::closedir(d);
     for (const std::string& entry : stale) ::unlink((dir.path + "/" + entry).c_str());

@@ -34,7 +34,7 @@ int sample_index(const Scenario& s, double t_s, const std::string& field) {
   if (!(k < 1e8)) {
     // Each sample is a row of the trace (~35 values of 25 characters) and a closed-loop step.
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%.6g s is %.4g samples of %g s, more than the limit of 1e8: its trace alone would be about ",
+    std::snprintf(buf, sizeof buf, "%.6g s is %.4g samples of sample_time_s = %g s, more than the limit of 1e8: its trace alone would be about ",
                   t_s, k, s.sample_time_s);
     require(false, field, buf + bytes_text(k * 35 * 25));
   }

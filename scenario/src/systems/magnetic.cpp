@@ -156,8 +156,12 @@ void validate(const Scenario& s, const Parameters& p) {
   require(p.inclination_deg >= 0 && p.inclination_deg <= 180, "inclination_deg", "must be in [0, 180]");
   // Below ~88 min the orbit would be inside the Earth (a < 6378 km); refuse it rather than
   // evaluate the field underground.
-  require(finite(p.orbit_period_s) && p.orbit_period_s >= 5060, "orbit_period_s",
-          "must be finite and >= 5060 s (a shorter circular orbit lies below the Earth's surface)");
+  // Above ~10 days the orbit leaves the Earth's neighbourhood (a > 1.7e6 km, beyond the Moon), where
+  // neither the field model nor the two-body orbit means anything; an absurd period would
+  // overflow the orbit's radius.
+  require(finite(p.orbit_period_s) && p.orbit_period_s >= 5060 && p.orbit_period_s <= 864000, "orbit_period_s",
+          "must be finite, >= 5060 s (a shorter circular orbit lies below the Earth's surface) and <= 864000 s "
+          "(10 days: a longer one is beyond the Moon)");
   const Epoch e = parse_epoch_utc(p.epoch_utc, "epoch_utc");
   const double y0 = decimal_year_after(e, 0), y1 = decimal_year_after(e, s.duration_s);
   char range[96];

@@ -150,6 +150,8 @@ Eigen::MatrixXd target_model_H(const Parameters& p) {
 void validate(const Scenario&, const Parameters& p) {
   schema::check_inertia(p.J_B_kgm2, "J_B_kgm2");
   schema::check_axis_angle(p.inertia_rotation, "inertia_rotation");
+  // Checked for the thruster variant too, which does not use it: a zero axis is bad input wherever it is.
+  schema::check_axis_angle(p.misalignment, "misalignment");
 
   if (p.variant == Variant::Cmg) {
     require(p.wheels.size() == 4, "wheels", "the pyramid (A.32) needs exactly 4 wheels");
@@ -167,7 +169,6 @@ void validate(const Scenario&, const Parameters& p) {
     require(p.initial_gimbal_deg.size() == p.wheels.size(), "initial_gimbal_deg", "needs one angle per wheel");
     for (double g : p.initial_gimbal_deg) require(finite(g), "initial_gimbal_deg", "must be finite");
     require(finite(p.face_angle_deg), "face_angle_deg", "must be finite");
-    schema::check_axis_angle(p.misalignment, "misalignment");
   }
   require(finite(Eigen::MatrixXd(p.disturbance_torque_Nm)), "disturbance_torque_Nm", "must be finite");
   require(finite(p.omega_noise_std_rad_s) && p.omega_noise_std_rad_s >= 0, "omega_noise_std_rad_s",
