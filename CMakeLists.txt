@@ -78,5 +78,8 @@ add_subdirectory(tests)
 add_subdirectory(proofs_checks)
 add_subdirectory(bench)
 
+# ---- the Python package rcac (pybind11; built when python3-dev and pybind11-dev are found) ----
+add_subdirectory(python)
+
 # ---- install: headers, static libraries, CMake package rcac_attitude, pkg-config file, rcac ----
 include(cmake/install.cmake)

@@ -7,7 +7,8 @@ packages=(build-essential cmake libeigen3-dev libboost-dev librapidcheck-dev lib
           libcli11-dev nlohmann-json3-dev libbenchmark-dev python3
           libgeographiclib-dev liberfa-dev pkg-config
           libopenmpi-dev openmpi-bin  # mpirun -n N rcac sweep (docs/SWEEPS.md)
-          python3-numpy python3-scipy python3-matplotlib)  # the independent cross-check (tests/cli) and the figures of tools/
+          python3-numpy python3-scipy python3-matplotlib  # the independent cross-check (tests/cli) and the figures of tools/
+          python3-dev pybind11-dev python3-hypothesis)  # the Python module rcac and its tests (docs/CROSS_CHECK.md)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

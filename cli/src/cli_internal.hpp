@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,6 +81,22 @@ struct RunArgs {
 };
 int cmd_run(const RunArgs& a);
 
+/// What `rcac run` computes, before it prints: the scenario, the outcome and the summary (the
+/// --json object; with --out also written to DIR, as cmd_run does).
+struct RunResult {
+  Scenario scenario;
+  RunOutcome outcome;
+  nlohmann::json summary;
+};
+/// What a caller other than the command line asks of a run (the Python module, python/).
+struct RunCommandOptions {
+  bool trace_rows = false;       ///< build the decimal trace rows even without --out
+  std::vector<int> Theta_steps;  ///< keep Θ_{k+1} after these steps k
+  /// nullopt: the command line's "k/N" printer; else this (may be empty).
+  std::optional<std::function<void(int, int)>> progress;
+};
+RunResult run_command(const RunArgs& a, const RunCommandOptions& opt = {});
+
 int cmd_scenario_show(const std::string& name, const std::vector<std::string>& sets);
 int cmd_scenario_list();
 
@@ -88,6 +106,8 @@ struct EvalArgs {
   std::string request_file;  ///< empty or "-": standard input
 };
 int cmd_eval(const EvalArgs& a);
+/// The response of `rcac eval` to the request text (path and precision as --path, --precision).
+nlohmann::json eval_request_text(const std::string& text, std::string path, std::string precision);
 
 struct GoldenGenerateArgs {
   std::string scenario;
@@ -111,6 +131,17 @@ struct GoldenVerifyArgs {
 };
 int cmd_golden_verify(const GoldenVerifyArgs& a);
 
+/// A golden (or run --out) directory as `rcac golden verify` reads it before its checks of form and
+/// its re-simulation: the manifest (complete), its scenario, and every listed file, each checked
+/// against its SHA-256 and size. VerifyError naming the file otherwise.
+struct GoldenCase {
+  nlohmann::json manifest;
+  Scenario scenario;
+  bool golden = false;                  ///< kind "golden" (Theta.csv present), else a run --out
+  std::map<std::string, Table> tables;  ///< file name → table
+};
+GoldenCase read_golden_case(const std::string& dir);
+
 struct CompareArgs {
   std::string reference, candidate;
   std::string columns;
@@ -119,6 +150,8 @@ struct CompareArgs {
   std::string plot;  ///< OUT.png or OUT.svg: digits of agreement of each family against time
 };
 int cmd_compare(const CompareArgs& a);
+/// What `rcac compare` computes (and draws, with --plot) before it prints the report.
+CompareResult compare_command(const CompareArgs& a);
 
 struct SweepArgs {
   std::string name;       ///< angle-sweep, inertia-grid, rotated-inertia, passthrough, misalignment

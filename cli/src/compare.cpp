@@ -16,7 +16,7 @@ namespace {
 constexpr double kPlotDigitsCap = 20;
 }  // namespace
 
-int cmd_compare(const CompareArgs& a) {
+CompareResult compare_command(const CompareArgs& a) {
   if (!std::isfinite(a.rtol) || a.rtol < 0) throw InputError("rtol", "must be a finite number >= 0");
   if (!std::isfinite(a.atol) || a.atol < 0) throw InputError("atol", "must be a finite number >= 0");
   std::vector<std::string> columns;
@@ -32,10 +32,15 @@ int cmd_compare(const CompareArgs& a) {
   if (!a.plot.empty()) check_plot_path(a.plot);
   const Table ref = read_csv(a.reference);
   const Table cand = read_csv(a.candidate);
-  const CompareResult r = compare_tables(ref, cand, columns, a.rtol, a.atol, !a.plot.empty());
+  CompareResult r = compare_tables(ref, cand, columns, a.rtol, a.atol, !a.plot.empty());
   if (!a.plot.empty())
     plot_digits_against_time(family_digits_against_time(ref, r, kPlotDigitsCap), a.plot,
                              "rcac compare: " + a.candidate + " against " + a.reference, a.rtol);
+  return r;
+}
+
+int cmd_compare(const CompareArgs& a) {
+  const CompareResult r = compare_command(a);
   if (a.json) std::cout << compare_report_json(r).dump(2) << "\n";
   else std::cout << compare_report_text(r);
   std::cout.flush();

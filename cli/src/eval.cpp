@@ -26,16 +26,8 @@ Scenario request_scenario(const nlohmann::json& rq) {
 
 }  // namespace
 
-int cmd_eval(const EvalArgs& a) {
-  std::string path = a.path, precision = a.precision;
+nlohmann::json eval_request_text(const std::string& text, std::string path, std::string precision) {
   resolve_path_precision(path, precision, true);
-  std::string text;
-  if (a.request_file.empty() || a.request_file == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    if (std::cin.bad()) throw InputError("request", "cannot read standard input");
-  } else {
-    text = read_text_file(a.request_file, "request");
-  }
   // Strict: a duplicate key or an overflowing number is an error naming its path, e.g. "u[1]".
   const nlohmann::json rq = parse_json_strict(text, "request");
   if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
@@ -48,7 +40,21 @@ int cmd_eval(const EvalArgs& a) {
   out["path"] = path;
   out["precision"] = precision;
   if (rq.contains("id")) out["id"] = rq["id"];
-  std::cout << out.dump() << "\n";
+  return out;
+}
+
+int cmd_eval(const EvalArgs& a) {
+  // Path and precision checked before standard input is read.
+  std::string path = a.path, precision = a.precision;
+  resolve_path_precision(path, precision, true);
+  std::string text;
+  if (a.request_file.empty() || a.request_file == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    if (std::cin.bad()) throw InputError("request", "cannot read standard input");
+  } else {
+    text = read_text_file(a.request_file, "request");
+  }
+  std::cout << eval_request_text(text, path, precision).dump() << "\n";
   std::cout.flush();
   return 0;
 }

@@ -283,23 +283,33 @@ Table checked_csv(const std::string& dir, const std::string& name, const nlohman
 
 }  // namespace
 
-int cmd_golden_verify(const GoldenVerifyArgs& a) {
-  if (a.samples < 0) throw InputError("samples", "must be >= 0");
-  const nlohmann::json m = read_manifest(a.dir);
-  Scenario s;
+GoldenCase read_golden_case(const std::string& dir) {
+  GoldenCase g;
+  g.manifest = read_manifest(dir);
+  const nlohmann::json& m = g.manifest;
   try {
-    s = scenario_from_json(m["scenario"]);
+    g.scenario = scenario_from_json(m["scenario"]);
   } catch (const InputError& e) {
     throw VerifyError("manifest.json", "scenario." + std::string(e.what()));
   }
-  const bool golden = m["kind"] == "golden";
+  g.golden = m["kind"] == "golden";
   const nlohmann::json& files = m["files"];
   if (!files.contains("trace.csv")) throw VerifyError("manifest.json", "files: trace.csv is not listed");
-  if (golden && !files.contains("Theta.csv")) throw VerifyError("manifest.json", "files: Theta.csv is not listed");
-  if (golden && !(m.contains("Theta_steps") && m["Theta_steps"].is_array()))
+  if (g.golden && !files.contains("Theta.csv")) throw VerifyError("manifest.json", "files: Theta.csv is not listed");
+  if (g.golden && !(m.contains("Theta_steps") && m["Theta_steps"].is_array()))
     throw VerifyError("manifest.json", "missing key \"Theta_steps\"");
-  std::map<std::string, Table> tables;
-  for (auto it = files.begin(); it != files.end(); ++it) tables[it.key()] = checked_csv(a.dir, it.key(), it.value());
+  for (auto it = files.begin(); it != files.end(); ++it) g.tables[it.key()] = checked_csv(dir, it.key(), it.value());
+  return g;
+}
+
+int cmd_golden_verify(const GoldenVerifyArgs& a) {
+  if (a.samples < 0) throw InputError("samples", "must be >= 0");
+  GoldenCase g = read_golden_case(a.dir);
+  const nlohmann::json& m = g.manifest;
+  const Scenario& s = g.scenario;
+  const bool golden = g.golden;
+  const nlohmann::json& files = m["files"];
+  std::map<std::string, Table>& tables = g.tables;
 
   // Well-formed trace: the documented columns for this plant, as recorded, rows k = 0, 1, ...
   const Table& trace = tables["trace.csv"];

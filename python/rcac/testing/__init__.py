@@ -1,0 +1,1 @@
+"""Tools for property tests: Hypothesis strategies (rcac.testing.strategies)."""
