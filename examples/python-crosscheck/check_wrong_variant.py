@@ -8,6 +8,9 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 env = dict(os.environ, CROSSCHECK_WRONG_VARIANT="1")
+# The suite runs in this directory: a relative PYTHONPATH (e.g. build/python) made absolute first.
+if env.get("PYTHONPATH"):
+    env["PYTHONPATH"] = os.pathsep.join(os.path.abspath(p) for p in env["PYTHONPATH"].split(os.pathsep))
 p = subprocess.run([sys.executable, "-m", "unittest", "-v", "test_crosscheck"], cwd=here, env=env,
                    capture_output=True, text=True)
 out = p.stdout + p.stderr
