@@ -9,6 +9,7 @@ packages=(build-essential cmake libeigen3-dev libboost-dev librapidcheck-dev lib
           libopenmpi-dev openmpi-bin  # mpirun -n N rcac sweep (docs/SWEEPS.md)
           octave                      # the MATLAB/Octave example of docs/CROSS_CHECK.md, tested in CI
           python3-numpy python3-scipy python3-matplotlib  # the independent cross-check (tests/cli) and the figures of tools/
+          clang-14 libfuzzer-14-dev   # the libFuzzer targets of fuzz/ (fuzz/README.md)
           python3-dev pybind11-dev python3-hypothesis)  # the Python module rcac and its tests (docs/CROSS_CHECK.md)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

@@ -36,3 +36,8 @@ endforeach()
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_package.sh
          ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
 set_tests_properties(install_package PROPERTIES LABELS "install" TIMEOUT 600)
+
+# libFuzzer targets of the readers (fuzz/README.md), briefly: 20 s each plus the clang build of
+# build-fuzz; skipped (77) without clang-14 and libfuzzer-14-dev. A long run: bash fuzz/run.sh 600.
+add_test(NAME fuzz_short COMMAND bash ${CMAKE_SOURCE_DIR}/fuzz/run.sh 20)
+set_tests_properties(fuzz_short PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 900)
