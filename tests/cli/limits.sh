@@ -12,7 +12,7 @@ printf '%s' "$ERR" | grep -q "P 4.4e+07 x 4.4e+07, which takes 1.55e+16 bytes (1
 expect_error 2 n_c "$RCAC" run --path fast --scenario M2R-arbitrary-decentralized --set n_c=1000000
 printf '%s' "$ERR" | grep -q "3 blocks of 3e+06 x 3e+06" || fail "System B n_c: $ERR"
 expect_error 2 duration_s "$RCAC" run --path fast --set duration_s=31536000 --out "$TMP/year"
-printf '%s' "$ERR" | grep -q "3.154e+08 samples of 0.1 s, more than the limit of 1e8: its trace alone would be about .* GB" ||
+printf '%s' "$ERR" | grep -q "3.154e+08 samples of sample_time_s = 0.1 s, more than the limit of 1e8: its trace alone would be about .* GB" ||
   fail "duration: $ERR"
 expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --duration 31536000 --out "$TMP/gyear"
 expect_error 2 tolerance "$RCAC" run --precision mp100 --tolerance 1e-120 --out "$TMP/tol"
