@@ -22,14 +22,16 @@ Choices (docs/ERRATA.md defaults):
        r sin, each rounded to double; seed 1 by default.  z_k is formed from omega_meas; the
        metrics and the divergence bound use the true state.
   A-11 misalignment: O_i <- R(delta, e')^T O_i in the plant only (C_i <- R(delta, e')^T C_i).
+  Rotated inertia (docs/MODEL.md §2): J_B <- R(psi, e)^T J_B R(psi, e), e = [1 1 1] (normalized).
 Plant integrated per sample interval with scipy.integrate.solve_ivp(method='RK45',
 rtol=1e-10, atol=1e-12), restarted at every sample (docs/MODEL.md §5).  R_B is integrated as its nine
 entries (no re-orthonormalization), as an ode45 simulation would.
 
 Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|slew|passthrough|
-                                               angle-sweep|misalignment|inertia-grid]
+                                               angle-sweep|misalignment|inertia-grid|rotated-inertia]
                                    [--duration S] [--inertia L1,L2,L3] [--command DEG,X,Y,Z]
-                                   [--misalignment DEG,X,Y,Z] [--noise-std S | --no-noise]
+                                   [--misalignment DEG,X,Y,Z] [--inertia-rotation DEG]
+                                   [--noise-std S | --no-noise]
                                    [--noise-seed N] [--json]
 """
 import argparse
@@ -124,8 +126,12 @@ class CmgPlant:
 
     n = 4
 
-    def __init__(self, J_B=None, misalignment=None):
+    def __init__(self, J_B=None, misalignment=None, inertia_rotation=None):
         self.J_B = np.diag([10.0, 25.0 / 3.0, 5.0]) if J_B is None else np.array(J_B, dtype=float)
+        if inertia_rotation is not None and inertia_rotation[0] != 0.0:
+            # rotated-inertia sweep: J_B <- R(psi, e)^T J_B R(psi, e)
+            Ri = rodrigues(math.radians(inertia_rotation[0]), inertia_rotation[1])
+            self.J_B = Ri.T @ self.J_B @ Ri
         self.alpha = 0.02
         self.beta_w = 0.012           # beta_i of J_i = diag(alpha_i, beta_i, beta_i)
         self.J_w = np.diag([self.alpha, self.beta_w, self.beta_w])
@@ -338,6 +344,10 @@ def scenario(name, duration):
         sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=50.0,
                   J_B=np.diag([20.0, 15.0, 10.0]))
         noisy = True
+    elif name == 'rotated-inertia':  # one point of the rotated-inertia sweep: psi = 45 deg about [1 1 1], noisy, 300 s
+        sc = dict(plant='cmg', theta0_deg=[0, 0, 0, 0], Rc=(-150.0, [1, 1, 1]), slew=False, T=300.0,
+                  inertia_rotation=(45.0, [1, 1, 1]))
+        noisy = True
     else:
         raise SystemExit('unknown scenario ' + name)
     if duration is not None:
@@ -366,7 +376,7 @@ def command(sc, t):
 
 # ---------------------------------------------------------------- closed loop (docs/MODEL.md §5)
 def run(sc, Ts=0.1):
-    plant = CmgPlant(sc.get('J_B'), sc.get('misalignment')) if sc['plant'] == 'cmg' else ThrusterPlant()
+    plant = CmgPlant(sc.get('J_B'), sc.get('misalignment'), sc.get('inertia_rotation')) if sc['plant'] == 'cmg' else ThrusterPlant()
     ctrl = Rcac(H_CMG if sc['plant'] == 'cmg' else H_THR)
     N = int(round(sc['T'] / Ts))
     x = plant.initial_state(np.radians(sc['theta0_deg']))
@@ -424,6 +434,7 @@ def run(sc, Ts=0.1):
                integrator=f"scipy solve_ivp RK45 rtol={RTOL:g} atol={ATOL:g}, restarted each sample",
                diverged_at_s=diverged_at, omega_noise_std_rad_s=sigma, noise_seed=int(sc.get('noise_seed', 1)),
                misalignment=list(sc.get('misalignment', (0.0, [1, 1, 1]))),
+               inertia_rotation=list(sc.get('inertia_rotation', (0.0, [1, 1, 1]))),
                numpy=np.__version__, scipy=__import__('scipy').__version__,
                python=sys.version.split()[0])
     if sig:
@@ -437,12 +448,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--scenario', default='nominal',
                     choices=['nominal', 'thrusters', 'gimbal-lock', 'slew', 'passthrough', 'angle-sweep',
-                             'misalignment', 'inertia-grid'])
+                             'misalignment', 'inertia-grid', 'rotated-inertia'])
     ap.add_argument('--duration', type=float, default=None, help='run length in s')
     ap.add_argument('--inertia', default=None, help='L1,L2,L3: J_B = diag (kg m^2), for checking sweep points')
     ap.add_argument('--command', default=None, help='DEG,X,Y,Z: R_C = R(DEG, [X Y Z]), for checking sweep points')
     ap.add_argument('--misalignment', default=None,
                     help='DEG,X,Y,Z: CMG misalignment R(DEG, [X Y Z]) of (A.39), for checking sweep points')
+    ap.add_argument('--inertia-rotation', type=float, default=None, metavar='DEG',
+                    help='J_B <- R(DEG, [1 1 1])^T J_B R(DEG, [1 1 1]) (rotated-inertia sweep), for checking sweep points')
     ap.add_argument('--noise-std', type=float, default=None,
                     help='sigma of the gyro noise, rad/s (default: the scenario\'s, 0.1 for the noisy ones)')
     ap.add_argument('--no-noise', action='store_true', help='sigma = 0 (same as --noise-std 0)')
@@ -458,6 +471,8 @@ def main():
     if a.misalignment:
         v = [float(x) for x in a.misalignment.split(',')]
         sc['misalignment'] = (v[0], v[1:4])
+    if a.inertia_rotation is not None:
+        sc['inertia_rotation'] = (a.inertia_rotation, [1, 1, 1])
     if a.noise_std is not None:
         sc['noise_std'] = a.noise_std
     if a.no_noise:

@@ -1,12 +1,15 @@
 # Sweep points against the independent Python implementation (bench/python/rcac_closed_loop.py,
 # written from the equations, not from this code; NumPy + SciPy RK45 at rtol 1e-10): points of the
 # passthrough sweep (no noise), of the angle sweep with its noise turned off, and noisy points: the
-# angle sweep and the misalignment sweep with their default noise (σ = 0.1 rad/s, seed 1), which the
-# Python implementation draws from its own copy of the documented stream (bit for bit the same
-# normals: noise_independent.sh). Each must give the same settling time (a sample time), and the
-# same final error and min singular value of B_CMG to the agreement two integrators at rtol 1e-10
-# allow through the closed loop (measured: up to 1e-7 and 2e-8 relative without noise, 4.4e-9 and
-# 2.4e-9 with it; bounds 1e-6, with an absolute floor of 1e-7 deg for the final error, and 1e-5).
+# angle sweep, the misalignment sweep and the rotated-inertia sweep (J_B ← R(ψ, e)ᵀ J_B R(ψ, e),
+# e = [1 1 1], 300 s; points ψ = −90° and 90°, which tell this convention from R J_B Rᵀ) with their
+# default noise (σ = 0.1 rad/s, seed 1), which the Python implementation draws from its own copy of
+# the documented stream (bit for bit the same normals: noise_independent.sh). Each must give the
+# same settling time (a sample time), and the same final error and min singular value of B_CMG to
+# the agreement two integrators at rtol 1e-10 allow through the closed loop (measured: up to 1e-7
+# and 2e-8 relative without noise, 4.4e-9 and 2.4e-9 with it; rotated inertia −90° / 90°: final
+# error 5.4e-10 / 2.4e-9, min sv 1.7e-11 / 9.5e-13; bounds 1e-6, with an absolute floor of 1e-7 deg
+# for the final error, and 1e-5).
 # Not compared: the misalignment point −40° about e₃ (never settles, σ_min 0.237 at 31.9 s): there
 # the closed loop amplifies integrator error about 1e5-fold, so rcac fast (76.0765°), Python
 # (76.0752°) and rcac reference in mp50 (76.07748°) differ at 1e-5 at rtol 1e-10 and both
@@ -22,6 +25,7 @@ expect_status 0 "$RCAC" sweep passthrough --step 10 --jobs 2 --out "$TMP/pass"
 expect_status 0 "$RCAC" sweep angle-sweep --step 120 --set omega_noise_std_rad_s=0 --jobs 2 --out "$TMP/angle"
 expect_status 0 "$RCAC" sweep angle-sweep --step 120 --jobs 2 --out "$TMP/angle_noisy"
 expect_status 0 "$RCAC" sweep misalignment --step 20 --jobs 2 --out "$TMP/misalignment"
+expect_status 0 "$RCAC" sweep rotated-inertia --step 90 --jobs 2 --out "$TMP/rotated"
 
 $PY - "$TMP" "$INDEPENDENT" <<'EOF' || fail "sweep points differ from the independent implementation"
 import csv, json, math, subprocess, sys
@@ -67,7 +71,13 @@ for r in rows:
     if (r["axis"], r["misalignment_angle_deg"]) in picked:
         cases.append((r, ["--scenario", "misalignment", f"--misalignment={r['misalignment_angle_deg']},{axes[r['axis']]}"],
                       f"misalignment {r['misalignment_angle_deg']} deg about {r['axis']}, noisy"))
-assert len(cases) == 9 + 4 + 4 + 4, len(cases)
+rows = table("rotated")
+assert [r["inertia_rotation_deg"] for r in rows] == ["-180", "-90", "0", "90", "180"], rows
+for r in rows:
+    if r["inertia_rotation_deg"] in ("-90", "90"):  # 300 s each (about 8 s in Python)
+        cases.append((r, ["--scenario", "rotated-inertia", f"--inertia-rotation={r['inertia_rotation_deg']}"],
+                      f"rotated inertia {r['inertia_rotation_deg']} deg about 111, noisy"))
+assert len(cases) == 9 + 4 + 4 + 4 + 2, len(cases)
 with ThreadPoolExecutor(max_workers=2) as pool:  # two Python processes at a time
     results = list(pool.map(lambda c: python_run(*c[1]), cases))
 ok = True
