@@ -1,7 +1,8 @@
 # Sweep points against the independent Python implementation (bench/python/rcac_closed_loop.py,
 # written from the equations, not from this code; NumPy + SciPy RK45 at rtol 1e-10): points of the
 # passthrough sweep (no noise), of the angle sweep with its noise turned off, and noisy points: the
-# angle sweep, the misalignment sweep and the rotated-inertia sweep (J_B ← R(ψ, e)ᵀ J_B R(ψ, e),
+# angle sweep, the misalignment sweep, 3 points of the inertia grid (diag(20, 20, 20), which never
+# settles, agrees to 4.1e-7) and the rotated-inertia sweep (J_B ← R(ψ, e)ᵀ J_B R(ψ, e),
 # e = [1 1 1], 300 s; points ψ = −90° and 90°, which tell this convention from R J_B Rᵀ) with their
 # default noise (σ = 0.1 rad/s, seed 1), which the Python implementation draws from its own copy of
 # the documented stream (bit for bit the same normals: noise_independent.sh). Each must give the
@@ -26,6 +27,7 @@ expect_status 0 "$RCAC" sweep angle-sweep --step 120 --set omega_noise_std_rad_s
 expect_status 0 "$RCAC" sweep angle-sweep --step 120 --jobs 2 --out "$TMP/angle_noisy"
 expect_status 0 "$RCAC" sweep misalignment --step 20 --jobs 2 --out "$TMP/misalignment"
 expect_status 0 "$RCAC" sweep rotated-inertia --step 90 --jobs 2 --out "$TMP/rotated"
+expect_status 0 "$RCAC" sweep inertia-grid --step 10 --jobs 2 --out "$TMP/inertia"
 
 $PY - "$TMP" "$INDEPENDENT" <<'EOF' || fail "sweep points differ from the independent implementation"
 import csv, json, math, subprocess, sys
@@ -77,7 +79,12 @@ for r in rows:
     if r["inertia_rotation_deg"] in ("-90", "90"):  # 300 s each (about 8 s in Python)
         cases.append((r, ["--scenario", "rotated-inertia", f"--inertia-rotation={r['inertia_rotation_deg']}"],
                       f"rotated inertia {r['inertia_rotation_deg']} deg about 111, noisy"))
-assert len(cases) == 9 + 4 + 4 + 4 + 2, len(cases)
+rows = table("inertia")
+assert len(rows) == 9, len(rows)  # the passthrough grid, with the inertia grid's noise and command
+for r in rows[::3]:  # 3 of the 9 noisy points
+    l = (r["lambda1_kgm2"], r["lambda2_kgm2"], r["lambda3_kgm2"])
+    cases.append((r, ["--scenario", "inertia-grid", "--inertia", ",".join(l)], "inertia grid diag(%s), noisy" % ", ".join(l)))
+assert len(cases) == 9 + 4 + 4 + 4 + 2 + 3, len(cases)
 with ThreadPoolExecutor(max_workers=2) as pool:  # two Python processes at a time
     results = list(pool.map(lambda c: python_run(*c[1]), cases))
 ok = True
