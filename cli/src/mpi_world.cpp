@@ -98,10 +98,14 @@ MpiWorld::~MpiWorld() {
   delete plugin_;  // the library stays loaded: OpenMPI does not support unloading
 }
 
-void MpiWorld::send(int to, int tag, const std::string& data) {
-  std::lock_guard<std::mutex> g(mutex_);
+void MpiWorld::send_locked(int to, int tag, const std::string& data) {
   if (plugin_->send(to, tag, data.data(), static_cast<int>(data.size())) != 0)
     throw std::runtime_error("MPI send to rank " + std::to_string(to) + " failed");
+}
+
+void MpiWorld::send(int to, int tag, const std::string& data) {
+  std::lock_guard<std::mutex> g(mutex_);
+  send_locked(to, tag, data);
 }
 
 MpiWorld::Message MpiWorld::receive_locked(int from) {
@@ -129,8 +133,7 @@ MpiWorld::Message MpiWorld::receive(int from) {
 
 MpiWorld::Message MpiWorld::exchange(int to, int tag, const std::string& data) {
   std::lock_guard<std::mutex> g(mutex_);
-  if (plugin_->send(to, tag, data.data(), static_cast<int>(data.size())) != 0)
-    throw std::runtime_error("MPI send to rank " + std::to_string(to) + " failed");
+  send_locked(to, tag, data);
   return receive_locked(to);
 }
 

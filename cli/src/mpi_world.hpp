@@ -40,6 +40,7 @@ class MpiWorld {
   Plugin* plugin_ = nullptr;
   int rank_ = 0, size_ = 1;
   std::mutex mutex_;
+  void send_locked(int to, int tag, const std::string& data);
   Message receive_locked(int from);
 };
 

@@ -1,11 +1,11 @@
 #include "plot.hpp"
 
 #include "cli_internal.hpp"
+#include "shortest_decimal.hpp"
 
 #include "rcac/common/errors.hpp"
 #include "rcac/common/io.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,12 +27,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string extension_of(const std::string& path) { return fs::path(path).extension().string(); }
-
-std::string shortest_text(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
 
 /// A private temporary directory, removed with everything in it when this object goes.
 class TempDir {
@@ -100,8 +94,8 @@ void plot_digits_against_time(const DigitsAgainstTime& d, const std::string& out
   for (const std::string& f : d.families) csv += "," + f;
   csv += "\n";
   for (size_t k = 0; k < d.x.size(); ++k) {
-    csv += shortest_text(d.x[k]);
-    for (const auto& family : d.digits) csv += "," + shortest_text(family[k]);
+    csv += shortest_decimal(d.x[k]);
+    for (const auto& family : d.digits) csv += "," + shortest_decimal(family[k]);
     csv += "\n";
   }
   const std::string script = tmp.path() + "/compare_plot.py", data = tmp.path() + "/digits.csv", err = tmp.path() + "/stderr";
@@ -112,7 +106,7 @@ void plot_digits_against_time(const DigitsAgainstTime& d, const std::string& out
   const std::string partial = out + ".tmp." + std::to_string(::getpid()) + extension_of(out);
   int status = 127;
   for (const std::string& python : python_candidates()) {
-    status = run_python(python, {script, data, partial, title, shortest_text(d.cap), shortest_text(rtol)}, err);
+    status = run_python(python, {script, data, partial, title, shortest_decimal(d.cap), shortest_decimal(rtol)}, err);
     if (status == 0) break;
   }
   if (status != 0) {

@@ -106,9 +106,8 @@ OutDir prepare_out_dir(const std::string& dir, double needed_bytes) {
 }
 
 double estimated_trace_bytes(const Scenario& s, const std::string& path, const std::string& precision) {
-  int digits = 17;
-  for (const Precision& p : precisions())
-    if (p.path == path && p.name == precision) digits = p.digits10 + 3;  // max_digits10
+  std::string p = path, q = precision;
+  const int digits = resolve_path_precision(p, q, false).digits10 + 3;  // max_digits10
   const double rows = static_cast<double>(sample_intervals(s)) + 1;
   // Each value: its digits, sign, point, exponent and separator.
   return rows * static_cast<double>(trace_columns(s).size()) * (digits + 8);

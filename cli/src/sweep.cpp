@@ -13,6 +13,7 @@
 #include "cli_internal.hpp"
 #include "mpi_world.hpp"
 #include "numeric_io.hpp"
+#include "shortest_decimal.hpp"
 
 #include "rcac/common/csv.hpp"
 #include "rcac/common/decimal.hpp"
@@ -43,15 +44,6 @@ namespace rcac::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Shortest decimal that reads back to the same double (deterministic, locale-free); non-finite
-/// values spelled as in traces.
-std::string shortest(double x) {
-  if (!std::isfinite(x)) return non_finite_text(std::isnan(x), x < 0);
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
 
 /// One grid point: the values that define it (table columns) and the --set overrides that make it.
 struct GridPoint {
@@ -94,10 +86,10 @@ SweepDefinition define_sweep(const std::string& name, double step) {
   SweepDefinition d;
   d.name = name;
   d.step = step;
-  if (!(std::isfinite(step) && step > 0)) throw InputError("step", "must be a finite number > 0, got " + shortest(step));
+  if (!(std::isfinite(step) && step > 0)) throw InputError("step", "must be a finite number > 0, got " + shortest_decimal(step));
   auto check_count = [&](double span) {
     if (span / step + 1 > static_cast<double>(kMaxPoints) / 4)
-      throw InputError("step", shortest(step) + " gives more than " + std::to_string(kMaxPoints) +
+      throw InputError("step", shortest_decimal(step) + " gives more than " + std::to_string(kMaxPoints) +
                                    " points; a sweep that large needs its own grid file");
   };
   if (name == "angle-sweep" || name == "misalignment") {
@@ -110,8 +102,8 @@ SweepDefinition define_sweep(const std::string& name, double step) {
     d.param_columns = {"axis", angle ? "command_angle_deg" : "misalignment_angle_deg"};
     for (const Axis& ax : kAxes)
       for (double a : range(lo, hi, step))
-        d.points.push_back({{{"axis", ax.label}, {d.param_columns[1], shortest(a)}},
-                            {key + ".axis=" + ax.json, key + ".angle_deg=" + shortest(a)}});
+        d.points.push_back({{{"axis", ax.label}, {d.param_columns[1], shortest_decimal(a)}},
+                            {key + ".axis=" + ax.json, key + ".angle_deg=" + shortest_decimal(a)}});
     return d;
   }
   if (name == "rotated-inertia") {
@@ -119,7 +111,7 @@ SweepDefinition define_sweep(const std::string& name, double step) {
     d.base_scenario = name;
     d.step_meaning = "inertia rotation angle step about [1 1 1], deg";
     d.param_columns = {"inertia_rotation_deg"};
-    for (double a : range(-180, 180, step)) d.points.push_back({{{"inertia_rotation_deg", shortest(a)}}, {"inertia_rotation.angle_deg=" + shortest(a)}});
+    for (double a : range(-180, 180, step)) d.points.push_back({{{"inertia_rotation_deg", shortest_decimal(a)}}, {"inertia_rotation.angle_deg=" + shortest_decimal(a)}});
     return d;
   }
   if (name == "inertia-grid" || name == "passthrough") {
@@ -133,8 +125,8 @@ SweepDefinition define_sweep(const std::string& name, double step) {
         for (long i = 0;; ++i) {
           const double l3 = l2 - static_cast<double>(i) * step;
           if (l3 <= tiny || l2 + l3 < l1 - tiny) break;  // λ₃ > 0, λ₂ + λ₃ ≥ λ₁
-          const std::string J = "[[" + shortest(l1) + ",0,0],[0," + shortest(l2) + ",0],[0,0," + shortest(l3) + "]]";
-          d.points.push_back({{{"lambda1_kgm2", shortest(l1)}, {"lambda2_kgm2", shortest(l2)}, {"lambda3_kgm2", shortest(l3)}},
+          const std::string J = "[[" + shortest_decimal(l1) + ",0,0],[0," + shortest_decimal(l2) + ",0],[0,0," + shortest_decimal(l3) + "]]";
+          d.points.push_back({{{"lambda1_kgm2", shortest_decimal(l1)}, {"lambda2_kgm2", shortest_decimal(l2)}, {"lambda3_kgm2", shortest_decimal(l3)}},
                               {"J_B_kgm2=" + J}});
         }
     return d;
@@ -152,7 +144,7 @@ std::vector<std::string> metrics_of(const nlohmann::json& summary) {
     const nlohmann::json& v = summary[key];
     if (v.is_null()) return std::string("nan");
     if (v.is_string()) return v.get<std::string>();  // "nan" / "inf" of a non-finite value
-    return shortest(v.get<double>());
+    return shortest_decimal(v.get<double>());
   };
   std::string reason = summary["divergence_reason"].is_null() ? "none" : summary["divergence_reason"].get<std::string>();
   for (char& c : reason)
@@ -244,7 +236,7 @@ nlohmann::json compute_point(const SweepSetup& s, size_t i, std::optional<RunOut
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [k, v] : s.d.points[i].params) params[k] = v;
   if (outcome != nullptr) *outcome = std::move(o);
-  return {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest(wall)}};
+  return {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest_decimal(wall)}};
 }
 
 // The MPI protocol (docs/SWEEPS.md, "MPI"). Rank 0 owns the output directory and hands out points one
@@ -357,7 +349,7 @@ int cmd_sweep(const SweepArgs& a) {
     definition = {{"format", "rcac-sweep-definition/1"},
                   {"sweep", d.name},
                   {"base_scenario", d.base_scenario},
-                  {"step", shortest(d.step)},
+                  {"step", shortest_decimal(d.step)},
                   {"step_meaning", d.step_meaning},
                   {"points", d.points.size()},
                   {"path", path},
@@ -473,7 +465,7 @@ int cmd_sweep(const SweepArgs& a) {
     }
   }
   const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
-                            precision + ", step " + shortest(d.step) + " (" + d.step_meaning +
+                            precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
                             "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
   const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
                              table_to_csv(timing_rows);
@@ -490,7 +482,7 @@ int cmd_sweep(const SweepArgs& a) {
   if (smallest_sv_point >= 0)
     summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
                                               {"params", results[static_cast<size_t>(smallest_sv_point)]["params"]},
-                                              {"min_singular_value", shortest(smallest_sv)}};
+                                              {"min_singular_value", shortest_decimal(smallest_sv)}};
   if (d.name == "passthrough") summary["min_singular_value_below_0.1"] = below_01;
 
   // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
@@ -513,7 +505,7 @@ int cmd_sweep(const SweepArgs& a) {
             << "  settled             " << settled << " of " << n << "\n"
             << "  diverged            " << diverged << "\n";
   if (smallest_sv_point >= 0)
-    std::cout << "  smallest min sv     " << shortest(smallest_sv) << " N m s/rad at point " << smallest_sv_point << "\n";
+    std::cout << "  smallest min sv     " << shortest_decimal(smallest_sv) << " N m s/rad at point " << smallest_sv_point << "\n";
   if (d.name == "passthrough") std::cout << "  min sv below 0.1    " << below_01.size() << " runs\n";
   std::cout << "  wall time           " << format_g(wall, 4) << " s";
   if (!todo.empty()) std::cout << " (" << format_g(todo.size() / wall, 4) << " points/s)";

@@ -10,7 +10,7 @@
 set -u
 source "$2/tests/cli/common.sh"
 /usr/bin/python3 - "$RCAC" "$TMP" <<'PY' || fail "bad-input battery"
-import concurrent.futures, json, os, subprocess, sys
+import concurrent.futures, json, os, re, subprocess, sys
 
 rcac, tmp = sys.argv[1], sys.argv[2]
 SCENARIOS = ["nominal", "thrusters", "orbit-uncontrolled", "orbit-pd", "M2R-arbitrary-averaged", "M2S-cylinder-decentralized"]
@@ -87,9 +87,12 @@ def refused_properly(res, key):
     line = lines[0]
     if line.startswith((f"rcac: error: {key}: ", f"rcac: error: {key}[", f"rcac: error: {key}.")):
         return True
+    # The key's last name as a whole word of the reason (so that a one-letter key such as "a"
+    # is not found inside other words), with or without its unit suffix ("needs alpha <= 2 beta").
     short = key.split(".")[-1].split("[")[0]
     reason = line.split(": ", 2)[-1]
-    return short in reason or short.replace("_kgm2", "") in reason  # "needs alpha <= 2 beta"
+    return any(re.search(r"(?<![A-Za-z0-9_])" + re.escape(n) + r"(?![A-Za-z0-9_])", reason)
+               for n in {short, short.replace("_kgm2", "")} if len(n) >= 3)
 
 cases = []
 for name in SCENARIOS:
