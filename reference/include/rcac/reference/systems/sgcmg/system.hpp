@@ -142,6 +142,8 @@ template <class T> class LoopSystem {
   State initial_state() const {
     VecX<T> gimbal0(p_.variant == Variant::Cmg ? p_.initial_gimbal_deg.size() : 0);
     for (Eigen::Index i = 0; i < gimbal0.size(); ++i) gimbal0(i) = deg_to_rad(T(p_.initial_gimbal_deg[i]));
+    for (std::size_t i = 0; i < p_.initial_gimbal_offset_rad.size(); ++i)  // in T: δ far below a degree's ulp
+      gimbal0(static_cast<Eigen::Index>(i)) += T(p_.initial_gimbal_offset_rad[i]);
     return pack_state<T>(
         rodrigues(deg_to_rad(T(sc_.initial_attitude.angle_deg)), exact_cast<T>(sc_.initial_attitude.axis)),
         exact_cast<T>(sc_.initial_omega_rad_s), gimbal0);
