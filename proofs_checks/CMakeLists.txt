@@ -1,6 +1,7 @@
 # Proof checks: executables that verify the paper's claims in high precision and print the digits
 # each certifies. ctest label "proof"; run them alone with `ctest --test-dir build -L proof -V`.
-foreach(check proof_math proof_dynamics proof_literal_covariance proof_structured_rls proof_magnetic proof_magnetic_markov)
+foreach(check proof_math proof_dynamics proof_literal_covariance proof_structured_rls proof_magnetic proof_magnetic_markov
+      proof_gimbal_lock)
   add_executable(${check} ${check}.cpp)
   target_link_libraries(${check} PRIVATE rcac_reference rcac_fast)
   add_test(NAME ${check} COMMAND ${check})
@@ -8,3 +9,16 @@ foreach(check proof_math proof_dynamics proof_literal_covariance proof_structure
 endforeach()
 # The structured RLS is the fast path's code run in long double: the same optimization level as there.
 target_compile_options(proof_structured_rls PRIVATE -O2)
+# A-13: the growth rate of a perturbation of the gimbal-lock start (60 s in 50 digits, twice), and the
+# two ways the invariance check must fail: a perturbed start and a broken symmetry of the plant or of H.
+add_test(NAME proof_gimbal_lock_growth COMMAND proof_gimbal_lock --growth --seconds 60)
+add_test(NAME proof_gimbal_lock_fails_perturbed_start
+         COMMAND proof_gimbal_lock --expect-violation --seconds 2 --set initial_gimbal_offset_rad=[1e-20,0,0,0])
+add_test(NAME proof_gimbal_lock_fails_unequal_spin
+         COMMAND proof_gimbal_lock --expect-violation --seconds 2 --set wheels[0].spin_rad_s=601)
+add_test(NAME proof_gimbal_lock_fails_asymmetric_H
+         COMMAND proof_gimbal_lock --expect-violation --seconds 2
+                 --set "H=[[0,1.001,0,-1],[-1,0,1,0],[1,1,1,1],[0,1,0,-1],[-1,0,1,0],[1,1,1,1],[0,0,0,0]]")
+set_tests_properties(proof_gimbal_lock_growth proof_gimbal_lock_fails_perturbed_start
+                     proof_gimbal_lock_fails_unequal_spin proof_gimbal_lock_fails_asymmetric_H
+                     PROPERTIES LABELS "proof" TIMEOUT 900)

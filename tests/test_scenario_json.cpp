@@ -74,7 +74,7 @@ TEST(ScenarioJson, TheJsonHasExactlyTheDocumentedKeys) {
   const std::set<std::string> expected = {
       "name", "description", "system", "plant", "J_B_kgm2", "inertia_rotation", "wheels", "face_angle_deg",
       "misalignment", "disturbance_torque_Nm", "initial_attitude", "initial_omega_rad_s", "initial_gimbal_deg",
-      "command_attitude", "command_rate", "omega_noise_std_rad_s", "noise_seed", "sample_time_s", "n_c", "eta_z",
+      "initial_gimbal_offset_rad", "command_attitude", "command_rate", "omega_noise_std_rad_s", "noise_seed", "sample_time_s", "n_c", "eta_z",
       "eta_u", "eta_Theta", "k_w", "a", "H", "duration_s", "omega_divergence_bound_rad_s", "integrator_tolerance",
       "options"};
   EXPECT_EQ(keys, expected);
@@ -106,6 +106,7 @@ TEST(ScenarioJson, EveryMemberIsWrittenAndReadBack) {
       {"initial_attitude", [](Scenario& s) { s.initial_attitude = {{0, 1, 0}, 12.5}; }},
       {"initial_omega_rad_s", [](Scenario& s) { s.initial_omega_rad_s = {0.01, 0, -0.02}; }},
       {"initial_gimbal_deg", [](Scenario& s) { s.sgcmg().initial_gimbal_deg = {1, 2, 3, 4}; }},
+      {"initial_gimbal_offset_rad", [](Scenario& s) { s.sgcmg().initial_gimbal_offset_rad = {1e-30, 0, 0, -2e-7}; }},
       {"command_attitude", [](Scenario& s) { s.command_attitude = {{0, 0, 1}, 33}; }},
       {"command_rate", [](Scenario& s) { s.command_rate = {{1.0, 2.0, {0, 0, 0.1}}}; }},
       {"omega_noise_std_rad_s", [](Scenario& s) { s.sgcmg().omega_noise_std_rad_s = 0.05; }},
@@ -311,6 +312,10 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       {R"({"wheels": [{}, {"alpha_kgm2": 0.05}, {}, {}]})", "wheels[1].alpha_kgm2", "alpha <= 2 beta"},
       {R"({"wheels": [{}, {}, {"spin_rad_s": 0}, {}]})", "wheels[2].spin_rad_s", "> 0"},
       {R"({"initial_gimbal_deg": [0, 0, 0]})", "initial_gimbal_deg", "one angle per wheel"},
+      {R"({"initial_gimbal_offset_rad": [1e-6]})", "initial_gimbal_offset_rad", "one offset per wheel"},
+      {R"({"initial_gimbal_offset_rad": [0, 0, 0, "x"]})", "initial_gimbal_offset_rad[3]", "expected a number"},
+      {R"({"plant": "thrusters", "wheels": [], "initial_gimbal_deg": [], "initial_gimbal_offset_rad": [0, 0, 0, 0]})",
+       "initial_gimbal_offset_rad", "must be empty"},
       {R"({"eta_Theta": 0})", "eta_Theta", "> 0"},
       {R"({"eta_theta": 0})", "eta_Theta", "> 0"},  // the old name is read as eta_Theta
       {R"({"eta_z": 0, "eta_u": 0})", "eta_u", "eta_z + eta_u"},

@@ -5,9 +5,8 @@ offset of θ₁(0) from the paper's -90°, over 1e-12 … 1e-2 rad, in both path
     /usr/bin/python3 tools/gimbal_lock_delta.py --rcac build/cli/rcac --out docs/figures/gimbal_lock_delta
 
 Writes OUT.csv (delta_rad, path, precision, settling_time_s, final_error_deg, min_sv) and OUT.png
-and OUT.svg. Each point is `rcac run --scenario gimbal-lock --set initial_gimbal_deg=[-90+δ°, 90,
--90, 90] --json`. δ is given to rcac in degrees as a decimal; the double nearest -90 + δ° differs
-from it by at most 7e-15° (1.2e-16 rad), 1e-4 of the smallest δ.
+and OUT.svg. Each point is `rcac run --scenario gimbal-lock-delta --set
+initial_gimbal_offset_rad=[δ,0,0,0] --json`: δ is added to θ₁(0) = -π/2 in the working precision.
 """
 import argparse
 import csv
@@ -18,9 +17,8 @@ import sys
 
 
 def run(rcac, delta_rad, path, precision):
-    theta1 = -90 + math.degrees(delta_rad)
-    args = [rcac, "run", "--scenario", "gimbal-lock", "--path", path, "--json",
-            "--set", f"initial_gimbal_deg=[{theta1!r},90,-90,90]"]
+    args = [rcac, "run", "--scenario", "gimbal-lock-delta", "--path", path, "--json",
+            "--set", f"initial_gimbal_offset_rad=[{delta_rad!r},0,0,0]"]
     if precision:
         args += ["--precision", precision]
     out = subprocess.run(args, check=False, capture_output=True, text=True)

@@ -5,7 +5,7 @@ source "$2/tests/cli/common.sh"
 
 expect_status 0 "$RCAC" scenario list
 NAMES=$(printf '%s\n' "$OUT" | awk '{print $1}')
-[ "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" = "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock thrusters misalignment orbit-uncontrolled orbit-pd M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-cylinder-decentralized M2R-arbitrary-averaged M2R-arbitrary-decentralized M2S-sphere-averaged M2S-sphere-decentralized M2S-cylinder-averaged M2S-cylinder-decentralized M2S-arbitrary-averaged M2S-arbitrary-decentralized " ] \
+[ "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" = "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock gimbal-lock-delta thrusters misalignment orbit-uncontrolled orbit-pd M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-cylinder-decentralized M2R-arbitrary-averaged M2R-arbitrary-decentralized M2S-sphere-averaged M2S-sphere-decentralized M2S-cylinder-averaged M2S-cylinder-decentralized M2S-arbitrary-averaged M2S-arbitrary-decentralized " ] \
   || fail "built-in names: $NAMES"
 for n in $NAMES; do
   expect_status 0 "$RCAC" scenario show "$n"

@@ -102,6 +102,9 @@ const std::vector<Field<Parameters>>& fields(const Parameters&) {
        [](const P& s) { return schema::vec_json(s.disturbance_torque_Nm); }},
       {"initial_gimbal_deg", [](const json& v, Path p, P& s) { s.initial_gimbal_deg = schema::number_list(v, p); },
        [](const P& s) { return json(s.initial_gimbal_deg); }},
+      {"initial_gimbal_offset_rad",
+       [](const json& v, Path p, P& s) { s.initial_gimbal_offset_rad = schema::number_list(v, p); },
+       [](const P& s) { return json(s.initial_gimbal_offset_rad); }},
       {"omega_noise_std_rad_s", [](const json& v, Path p, P& s) { s.omega_noise_std_rad_s = schema::number(v, p); },
        [](const P& s) { return json(s.omega_noise_std_rad_s); }},
       {"n_c", [](const json& v, Path p, P& s) { s.n_c = schema::int_value(v, p); }, [](const P& s) { return json(s.n_c); }},
@@ -168,6 +171,10 @@ void validate(const Scenario&, const Parameters& p) {
     }
     require(p.initial_gimbal_deg.size() == p.wheels.size(), "initial_gimbal_deg", "needs one angle per wheel");
     for (double g : p.initial_gimbal_deg) require(finite(g), "initial_gimbal_deg", "must be finite");
+    require(p.initial_gimbal_offset_rad.empty() || p.initial_gimbal_offset_rad.size() == p.wheels.size(),
+            "initial_gimbal_offset_rad", "needs one offset per wheel, or none ([])");
+    for (double g : p.initial_gimbal_offset_rad)
+      require(finite(g), "initial_gimbal_offset_rad", "must be finite");
     require(finite(p.face_angle_deg), "face_angle_deg", "must be finite");
   }
   require(finite(Eigen::MatrixXd(p.disturbance_torque_Nm)), "disturbance_torque_Nm", "must be finite");
@@ -191,12 +198,14 @@ void validate(const Scenario&, const Parameters& p) {
   if (p.variant == Variant::Thrusters) {
     require(p.wheels.empty(), "wheels", "must be empty for plant \"thrusters\" (it has no CMGs)");
     require(p.initial_gimbal_deg.empty(), "initial_gimbal_deg", "must be empty for plant \"thrusters\" (it has no CMGs)");
+    require(p.initial_gimbal_offset_rad.empty(), "initial_gimbal_offset_rad",
+            "must be empty for plant \"thrusters\" (it has no CMGs)");
   }
 }
 
 std::vector<std::string> builtin_names(const Parameters&) {
   return {"nominal",     "angle-sweep", "slew",      "inertia-grid", "rotated-inertia",
-          "passthrough", "gimbal-lock", "thrusters", "misalignment"};
+          "passthrough", "gimbal-lock", "gimbal-lock-delta", "thrusters", "misalignment"};
 }
 
 std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
@@ -233,6 +242,14 @@ std::optional<Scenario> builtin(const Parameters&, const std::string& name) {
   } else if (name == "gimbal-lock") {
     s.description = "Gimbal angles at t = 0: [-90, 90, -90, 90] deg, R_C = R(-150 deg, e3), 400 s (A, VI.D.5).";
     p.initial_gimbal_deg = {-90, 90, -90, 90};
+    s.command_attitude = {Eigen::Vector3d(0, 0, 1), -150};
+    s.duration_s = 400;
+  } else if (name == "gimbal-lock-delta") {
+    s.description =
+        "gimbal-lock with theta_1(0) moved by delta = 1e-6 rad (initial_gimbal_offset_rad = [delta, 0, 0, 0]): the escape "
+        "from the singular start is set by delta, not by rounding (ERRATA A-13).";
+    p.initial_gimbal_deg = {-90, 90, -90, 90};
+    p.initial_gimbal_offset_rad = {1e-6, 0, 0, 0};
     s.command_attitude = {Eigen::Vector3d(0, 0, 1), -150};
     s.duration_s = 400;
   } else if (name == "thrusters") {

@@ -60,6 +60,7 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
   State initial_state() const {
     State x = initial_attitude_and_rate();
     for (int i = 0; i < kWheels; ++i) x(12 + i) = rcac::deg_to_rad(p_.initial_gimbal_deg[i]);
+    for (std::size_t i = 0; i < p_.initial_gimbal_offset_rad.size(); ++i) x(12 + i) += p_.initial_gimbal_offset_rad[i];
     return x;
   }
   void rhs(double, const State& x, const Sample& held, State& xdot) const { cmg_rhs(plant_, x, held.u.head<4>(), xdot); }

@@ -73,6 +73,10 @@ struct Parameters {
   AxisAngle misalignment;      ///< (A.39) O_i' = R(δ, e')ᵀ O_i; angle 0 = none
   Eigen::Vector3d disturbance_torque_Nm = Eigen::Vector3d::Zero();
   std::vector<double> initial_gimbal_deg;  ///< gimbal angles θ(0), one per wheel
+  /// Added to θ(0) after the conversion to rad, in the working precision, so that an offset far
+  /// below the resolution of a degree value (e.g. δ = 1e-30 rad in mp50) is exact; empty = none.
+  /// The gimbal-lock-delta family: [δ, 0, 0, 0] (ERRATA A-13).
+  std::vector<double> initial_gimbal_offset_rad;
 
   // ---- Measurement noise on ω (docs/MODEL.md §3, A-10) ----
   double omega_noise_std_rad_s = 0;  ///< per-axis standard deviation; 0 = no noise
