@@ -241,13 +241,17 @@ def main():
                     print(f"{scenario}: {reading}: Ts {rows[-2]['Ts_last_3deg']}", file=sys.stderr)
             if a.skip_python:
                 continue
-            if scenario != "nominal":  # 400 s in Python: only the default reading under ode45's defaults
-                t, phi, phi_acos, div = python_trace(scenario, "filtered", "printed", True, "same-sample", "k<k_w",
-                                                     "ode45")
-                record(scenario, "python", "A-2 filtered, A-3 printed, A-4 true, hold same-sample, u=0 for k<k_w, "
-                       "RK45 ode45 defaults, R_B nine-entries", t, phi, phi_acos, div,
-                       f"/usr/bin/python3 tools/paper_readings.py (python_trace {scenario} filtered printed True "
-                       "same-sample k<k_w ode45 nine-entries)")
+            if scenario != "nominal":
+                # 400 s in Python: the default reading under ode45's defaults, and the nominal
+                # scenario's nearest reading (A-2 printed, A-3 updated, u one sample late), whose
+                # gimbal-lock result is the check of it against a second published number.
+                for ct, th, hold, integ in [("filtered", "printed", "same-sample", "ode45"),
+                                            ("unfiltered", "updated", "next-sample", "tight")]:
+                    t, phi, phi_acos, div = python_trace(scenario, ct, th, True, hold, "k<k_w", integ)
+                    record(scenario, "python", f"A-2 {ct}, A-3 {th}, A-4 true, hold {hold}, u=0 for k<k_w, "
+                           f"RK45 {'ode45 defaults' if integ == 'ode45' else integ}, R_B nine-entries", t, phi,
+                           phi_acos, div, f"/usr/bin/python3 tools/paper_readings.py (python_trace {scenario} {ct} "
+                           f"{th} True {hold} k<k_w {integ} nine-entries)")
                 continue
             for ct, th, aw, hold, kwr, integ in itertools.product(
                     ["filtered", "unfiltered", "unfiltered-phi-k-1"], ["printed", "updated"], [True, False],
