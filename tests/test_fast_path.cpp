@@ -603,6 +603,9 @@ void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
     if (sc.sgcmg().variant == sgcmg::Variant::Cmg) {
       ASSERT_LE(max_abs_diff(VectorXd(a.gimbal_angle_rad), b.gimbal_angle_rad), bound);
       ASSERT_LE(std::abs(a.min_singular_value - double(b.min_singular_value)), 20 * bound) << i;  // |∂σ/∂x| ≲ 20 N·m·s
+      ASSERT_EQ(a.gimbal_rate_rad_s.size(), b.gimbal_rate_rad_s.size());  // w(t_k) only with the servo
+      if (a.gimbal_rate_rad_s.size() > 0)
+        ASSERT_LE(max_abs_diff(VectorXd(a.gimbal_rate_rad_s), b.gimbal_rate_rad_s), bound) << i;
     } else {
       ASSERT_TRUE(std::isnan(a.min_singular_value));
       ASSERT_EQ(a.gimbal_angle_rad.size(), 0);
@@ -636,6 +639,42 @@ TEST(FastClosedLoop, NominalSettlesAtTheReferenceSettlingTime) {
 }
 
 TEST(FastClosedLoop, SlewAgreesWithReference) { expect_agrees_with_reference(builtin_scenario("slew"), -1); }
+
+// the gimbal-rate servo (B₁ẇ kept) from the one closed form of reference::sgcmg::gimbal_servo;
+// the paths agree sample by sample at τ_g = 50 ms (nominal) and 1 ms (slew, first 20 s).
+TEST(FastClosedLoop, GimbalServoAgreesWithReference) {
+  Scenario sc = builtin_scenario("nominal");
+  sc.sgcmg().options.gimbal_servo_time_constant_s = 0.05;
+  expect_agrees_with_reference(sc, -1);
+  Scenario slew = builtin_scenario("slew");
+  slew.sgcmg().options.gimbal_servo_time_constant_s = 0.001;
+  expect_agrees_with_reference(slew, 200);
+}
+
+// The servo's right-hand side: with w = u and ẇ = 0 it is cmg_rhs bit for bit, and its B₁ẇ term
+// is the reference's.
+TEST(FastPlant, ServoRhsMatchesReference) {
+  const Scenario sc = builtin_scenario("nominal");
+  const fast::sgcmg::CmgPlant p = fast::sgcmg::make_cmg_plant(sc.sgcmg());
+  const auto rp = reference::sgcmg::make_cmg_plant<double>(sc.sgcmg());
+  Rng rng;
+  for (int trial = 0; trial < 20; ++trial) {
+    fast::sgcmg::CmgState x;
+    Eigen::Map<Mat3>(x.data()) = rng.rotation();
+    x.segment<3>(9) = rng.vec3(0.1);
+    for (int i = 0; i < 4; ++i) x(12 + i) = rng.uniform(-M_PI, M_PI);
+    const Vec4 w(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Vec4 w_dot(rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50));
+    fast::sgcmg::CmgState a, b;
+    fast::sgcmg::cmg_rhs_servo(p, x, w, Vec4::Zero(), a);
+    fast::sgcmg::cmg_rhs(p, x, w, b);
+    EXPECT_EQ(a, b);
+    fast::sgcmg::cmg_rhs_servo(p, x, w, w_dot, a);
+    const VectorXd r = reference::sgcmg::cmg_rhs_servo<double>(rp, VectorXd(x), VectorXd(w), VectorXd(w_dot));
+    EXPECT_LE(max_abs_diff(a, r), 1e-13);
+    EXPECT_EQ(a.tail<4>(), w);  // θ̇ = w
+  }
+}
 
 // The gimbal-lock start is a singular configuration (σ_min(B_CMG) ≈ 1e-15): the escape from it is
 // driven by rounding-level differences that grow about e-fold every 6 s, so only the first 60 s

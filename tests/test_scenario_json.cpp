@@ -132,6 +132,9 @@ TEST(ScenarioJson, EveryMemberIsWrittenAndReadBack) {
        [](Scenario& s) { s.sgcmg().options.Theta_for_control = rcac::sgcmg::ThetaForControl::Updated; }},
       {"adapt_during_wait", [](Scenario& s) { s.sgcmg().options.adapt_during_wait = false; }},
       {"thruster_h_sign", [](Scenario& s) { s.sgcmg().options.thruster_h_sign = rcac::sgcmg::ThrusterHSign::Printed; }},
+      {"gimbal_servo_time_constant_s", [](Scenario& s) { s.sgcmg().options.gimbal_servo_time_constant_s = 0.003; }},
+      {"gimbal_servo_B1_term",
+       [](Scenario& s) { s.sgcmg().options.gimbal_servo_B1_term = rcac::sgcmg::GimbalServoB1Term::Dropped; }},
   };
   // (The system itself, key "system", has one registered value, sgcmg; it is checked by
   // TheJsonHasExactlyTheDocumentedKeys and TheSystemKeyNamesTheSystemOfTheBase.)

@@ -23,6 +23,11 @@ Choices (docs/ERRATA.md defaults):
        metrics and the divergence bound use the true state.
   A-11 misalignment: O_i <- R(delta, e')^T O_i in the plant only (C_i <- R(delta, e')^T C_i).
   Rotated inertia (docs/MODEL.md §2): J_B <- R(psi, e)^T J_B R(psi, e), e = [1 1 1] (normalized).
+  A-14 gimbal-rate servo (--gimbal-servo-tau TAU > 0): the actual gimbal rates w are four more ODE
+       states, dw/dt = (u_k - w)/TAU, w(0) = 0, carried across the samples; dtheta/dt = w and
+       J wdot + w x (J w + sum alpha nu O e1) = B_CMG w + B_1 dw/dt (the B_1 udot term of (A.12) kept).
+       Integrated as ODE states (not in closed form), with RK45 for TAU >= 5 ms and the implicit
+       Radau method below (stiff).
 Plant integrated per sample interval with scipy.integrate.solve_ivp(method='RK45',
 rtol=1e-10, atol=1e-12), restarted at every sample (docs/MODEL.md §5).  R_B is integrated as its nine
 entries (no re-orthonormalization), as an ode45 simulation would.
@@ -32,7 +37,7 @@ Usage: python3 rcac_closed_loop.py [--scenario nominal|thrusters|gimbal-lock|sle
                                    [--duration S] [--inertia L1,L2,L3] [--command DEG,X,Y,Z]
                                    [--misalignment DEG,X,Y,Z] [--inertia-rotation DEG]
                                    [--noise-std S | --no-noise]
-                                   [--noise-seed N] [--json]
+                                   [--noise-seed N] [--gimbal-servo-tau S] [--json]
 """
 import argparse
 import json
@@ -192,6 +197,28 @@ class CmgPlant:
         out[9:12] = wdot
         out[12:16] = u
         return out
+
+    def rhs_servo(self, t, x, u, tau_dist, tau_g):
+        """A-14: x = [R (9), omega (3), theta (4), w (4)], w the actual gimbal rates."""
+        R = x[0:9].reshape(3, 3)
+        om = x[9:12]
+        th = x[12:16]
+        w = x[16:20]
+        J, B1, _, Bcmg, hw = self.matrices(om, th)
+        w_dot = (u - w) / tau_g                                   # first-order servo
+        om_dot = np.linalg.solve(J, Bcmg @ w + B1 @ w_dot + tau_dist - np.cross(om, J @ om + hw))
+        out = np.empty(20)
+        out[0:9] = (R @ hat(om)).ravel()
+        out[9:12] = om_dot
+        out[12:16] = w
+        out[16:20] = w_dot
+        return out
+
+    def momentum(self, x, rate):
+        """(A.B25) h_I = R_B (J omega + sum alpha nu O e1 - B_1 rate), N m s."""
+        R = x[0:9].reshape(3, 3)
+        J, B1, _, _, hw = self.matrices(x[9:12], x[12:16])
+        return R @ (J @ x[9:12] + hw - B1 @ rate)
 
     def initial_state(self, theta0):
         x = np.zeros(16)
@@ -380,6 +407,15 @@ def run(sc, Ts=0.1):
     ctrl = Rcac(H_CMG if sc['plant'] == 'cmg' else H_THR)
     N = int(round(sc['T'] / Ts))
     x = plant.initial_state(np.radians(sc['theta0_deg']))
+    tau_g = float(sc.get('gimbal_servo_tau', 0.0))
+    servo = tau_g > 0
+    if servo:
+        if sc['plant'] != 'cmg':
+            raise SystemExit('--gimbal-servo-tau needs a CMG scenario')
+        x = np.concatenate([x, np.zeros(4)])                        # w(0) = 0
+        method = 'RK45' if tau_g >= 5e-3 else 'Radau'
+        h0 = plant.momentum(x, x[16:20])
+        max_w, max_drift = 0.0, 0.0
     tau_dist = np.zeros(3)
     sigma = float(sc.get('noise_std', 0.0))
     noise = NoiseStream(sc.get('noise_seed', 1))
@@ -402,14 +438,21 @@ def run(sc, Ts=0.1):
         phis.append(eigenangle_deg(Rt))
         if sc['plant'] == 'cmg':
             sig.append(plant.min_singular_value(x))
+        if servo:                                                  # w(t_k) and h_I(t_k), k = 0..N
+            max_w = max(max_w, float(np.abs(x[16:20]).max()))
+            max_drift = max(max_drift, float(np.linalg.norm(plant.momentum(x, x[16:20]) - h0)))
         if k == N:
             break
         if not np.all(np.isfinite(x)) or np.linalg.norm(omega) > 10.0:
             diverged_at = t
             break
         u = ctrl.step(z)
-        sol = solve_ivp(plant.rhs, (t, t + Ts), x, method='RK45', rtol=RTOL, atol=ATOL,
-                        args=(u, tau_dist))
+        if servo:
+            sol = solve_ivp(plant.rhs_servo, (t, t + Ts), x, method=method, rtol=RTOL, atol=ATOL,
+                            args=(u, tau_dist, tau_g))
+        else:
+            sol = solve_ivp(plant.rhs, (t, t + Ts), x, method='RK45', rtol=RTOL, atol=ATOL,
+                            args=(u, tau_dist))
         if not sol.success:
             diverged_at = t
             break
@@ -437,6 +480,11 @@ def run(sc, Ts=0.1):
                inertia_rotation=list(sc.get('inertia_rotation', (0.0, [1, 1, 1]))),
                numpy=np.__version__, scipy=__import__('scipy').__version__,
                python=sys.version.split()[0])
+    if servo:
+        res['gimbal_servo_tau_s'] = tau_g
+        res['integrator'] = f"scipy solve_ivp {method} rtol={RTOL:g} atol={ATOL:g}, restarted each sample, w as ODE states"
+        res['max_abs_gimbal_rate_rad_s'] = max_w
+        res['max_momentum_drift_Nms'] = max_drift
     if sig:
         i = int(np.argmin(sig))
         res['min_sigma_B_cmg'] = float(sig[i])
@@ -460,6 +508,8 @@ def main():
                     help='sigma of the gyro noise, rad/s (default: the scenario\'s, 0.1 for the noisy ones)')
     ap.add_argument('--no-noise', action='store_true', help='sigma = 0 (same as --noise-std 0)')
     ap.add_argument('--noise-seed', type=int, default=None, help='seed of the noise stream (default 1)')
+    ap.add_argument('--gimbal-servo-tau', type=float, default=0.0, metavar='S',
+                    help='A-14: gimbal-rate servo time constant tau_g in s (default 0: off, B_1 udot dropped)')
     ap.add_argument('--json', action='store_true', help='print one JSON line')
     a = ap.parse_args()
     sc = scenario(a.scenario, a.duration)
@@ -479,6 +529,9 @@ def main():
         sc['noise_std'] = 0.0
     if a.noise_seed is not None:
         sc['noise_seed'] = a.noise_seed
+    if not (math.isfinite(a.gimbal_servo_tau) and a.gimbal_servo_tau >= 0):
+        raise SystemExit('--gimbal-servo-tau must be finite and >= 0')
+    sc['gimbal_servo_tau'] = a.gimbal_servo_tau
     res = run(sc)
     if a.json:
         out = dict(res)

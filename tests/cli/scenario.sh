@@ -19,7 +19,8 @@ for k in ["command_attitude", "sample_time_s", "a", "duration_s", "noise_seed", 
 if j["system"] == "sgcmg":
     for k in ["plant", "J_B_kgm2", "wheels", "n_c", "eta_Theta", "k_w", "options", "omega_noise_std_rad_s"]:
         assert k in j, k
-    for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign"]:
+    for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign",
+              "gimbal_servo_time_constant_s", "gimbal_servo_B1_term"]:
         assert k in j["options"], k
 else:
     assert j["system"] == "magnetic", j["system"]

@@ -68,6 +68,14 @@ const std::vector<Field<ErrataOptions>>& option_fields() {
          o.thruster_h_sign = schema::enum_value(v, p, {ThrusterHSign::Corrected, ThrusterHSign::Printed});
        },
        [](const ErrataOptions& o) { return json(to_string(o.thruster_h_sign)); }},
+      {"gimbal_servo_time_constant_s",
+       [](const json& v, Path p, ErrataOptions& o) { o.gimbal_servo_time_constant_s = schema::number(v, p); },
+       [](const ErrataOptions& o) { return json(o.gimbal_servo_time_constant_s); }},
+      {"gimbal_servo_B1_term",
+       [](const json& v, Path p, ErrataOptions& o) {
+         o.gimbal_servo_B1_term = schema::enum_value(v, p, {GimbalServoB1Term::Kept, GimbalServoB1Term::Dropped});
+       },
+       [](const ErrataOptions& o) { return json(to_string(o.gimbal_servo_B1_term)); }},
   };
   return f;
 }
@@ -192,6 +200,12 @@ void validate(const Scenario&, const Parameters& p) {
     require(p.wheels.empty(), "wheels", "must be empty for plant \"thrusters\" (it has no CMGs)");
     require(p.initial_gimbal_deg.empty(), "initial_gimbal_deg", "must be empty for plant \"thrusters\" (it has no CMGs)");
   }
+  {
+    const double tau = p.options.gimbal_servo_time_constant_s;
+    require(finite(tau) && tau >= 0, "options.gimbal_servo_time_constant_s", "must be finite and >= 0 (0 = off)");
+    require(tau == 0 || p.variant == Variant::Cmg, "options.gimbal_servo_time_constant_s",
+            "must be 0 for plant \"thrusters\" (it has no gimbals)");
+  }
 }
 
 std::vector<std::string> builtin_names(const Parameters&) {
@@ -262,6 +276,17 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
   const ErrataOptions& e = p.options;
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.17g", s.duration_s);
+  char tau[32];
+  std::snprintf(tau, sizeof tau, "%.17g", e.gimbal_servo_time_constant_s);
+  const std::string servo =
+      "options.gimbal_servo_time_constant_s = " + std::string(tau) +
+      (e.gimbal_servo_time_constant_s > 0
+           ? " (s): gimbal-rate servo dw/dt = (u_k - w)/tau_g, dtheta/dt = w, B_CMG w in (A.12); "
+             "options.gimbal_servo_B1_term = " + to_string(e.gimbal_servo_B1_term) +
+                 (e.gimbal_servo_B1_term == GimbalServoB1Term::Kept ? " (B1 dw/dt in (A.12))"
+                                                                    : " (B1 dw/dt dropped: the servo's lag only)")
+           : " (off: the B1 du/dt term of (A.12) is dropped, as in the paper; options.gimbal_servo_B1_term = " +
+                 to_string(e.gimbal_servo_B1_term) + " not used)");
   return {
       {"A-1", "options.covariance_update = " + to_string(e.covariance_update)},
       {"A-2", "options.control_term = " + to_string(e.control_term)},
@@ -276,6 +301,7 @@ json errata_json(const Scenario& s, const Parameters& p, const std::string& inte
                    ", noise: see noise"},
       {"A-11", "fixed: literal (A.39): O_i replaced by O_i' = R(delta, e')^T O_i in the plant; J_B and r_i "
                "unchanged; the sensors measure the plant's state"},
+      {"A-14", servo},
   };
 }
 
@@ -297,6 +323,13 @@ std::string to_string(ThetaForControl t) {
   switch (t) {
     case ThetaForControl::Printed: return "printed";
     case ThetaForControl::Updated: return "updated";
+  }
+  return "?";
+}
+std::string to_string(GimbalServoB1Term b) {
+  switch (b) {
+    case GimbalServoB1Term::Kept: return "kept";
+    case GimbalServoB1Term::Dropped: return "dropped";
   }
   return "?";
 }

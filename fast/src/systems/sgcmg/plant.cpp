@@ -104,7 +104,11 @@ Vec3 cmg_omega_dot(const CmgPlant& p, const CmgMatrices& m, const Vec3& omega, c
   return m.J.llt().solve(rhs);
 }
 
-void cmg_rhs(const CmgPlant& p, const CmgState& x, const Vec4& u, CmgState& xdot) {
+namespace {
+/// The right-hand side of cmg_rhs, and with kServo that of cmg_rhs_servo (+ B₁ẇ, the same
+/// arithmetic otherwise): u is the held u_k, or the servo's rate w.
+template <bool kServo>
+inline void cmg_rhs_impl(const CmgPlant& p, const CmgState& x, const Vec4& u, const Vec4& u_dot, CmgState& xdot) {
   const Eigen::Map<const Mat3> R(x.data());
   const Vec3 omega = x.segment<3>(9);
   // J and the terms of (A.11) without forming B₂: B_CMG u = ω × (B₁ u) − B₂ u.
@@ -120,10 +124,20 @@ void cmg_rhs(const CmgPlant& p, const CmgState& x, const Vec4& u, CmgState& xdot
     B2u += u(i) * (p.beta_minus_alpha(i) * (o1 * o3.dot(omega) + o3 * o1.dot(omega)) - p.alpha_nu(i) * o3);
   }
   const Vec3 B1u = p.B1 * u;
-  const Vec3 rhs = -omega.cross(J * omega + h) + omega.cross(B1u) - B2u + p.tau_dist;  // (A.11), (A.15)
+  Vec3 rhs = -omega.cross(J * omega + h) + omega.cross(B1u) - B2u + p.tau_dist;  // (A.11), (A.15)
+  if constexpr (kServo) rhs += p.B1 * u_dot;                                     // (A.12): B₁ẇ
   Eigen::Map<Mat3>(xdot.data()) = R * cross_matrix(omega);                          // (A.1)
   xdot.segment<3>(9) = solve_spd3(J, rhs);
-  xdot.tail<4>() = u;                                                                // θ̇ = u
+  xdot.tail<4>() = u;                                                                // θ̇ = u (or w)
+}
+}  // namespace
+
+void cmg_rhs(const CmgPlant& p, const CmgState& x, const Vec4& u, CmgState& xdot) {
+  cmg_rhs_impl<false>(p, x, u, u, xdot);
+}
+
+void cmg_rhs_servo(const CmgPlant& p, const CmgState& x, const Vec4& w, const Vec4& w_dot, CmgState& xdot) {
+  cmg_rhs_impl<true>(p, x, w, w_dot, xdot);
 }
 
 void thruster_rhs(const ThrusterPlant& p, const ThrusterState& x, const Vec3& u, ThrusterState& xdot) {

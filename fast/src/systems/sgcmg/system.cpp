@@ -56,13 +56,44 @@ template <class Derived, int N> class LoopSystemBase {
 class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
  public:
   CmgLoopSystem(const Scenario& sc, bool allow_structured)
-      : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)) {}
+      : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)),
+        servo_(reference::sgcmg::gimbal_servo_on(p_)), tau_g_(p_.options.gimbal_servo_time_constant_s),
+        servo_B1_term_(p_.options.gimbal_servo_B1_term == rcac::sgcmg::GimbalServoB1Term::Kept) {}
+  /// The common sample, and with the servo of A-14 w(t_k) from the previous interval's closed form.
+  Sample sample(int k, double t_s, const State& x) {
+    Sample smp = LoopSystemBase::sample(k, t_s, x);
+    if (servo_) {
+      if (k == 0) {
+        w_at_sample_.setZero();
+      } else {
+        Vec4 w, w_dot;
+        reference::sgcmg::gimbal_servo(u_prev_, w_at_sample_, t_s - t_prev_sample_, tau_g_, w, w_dot);
+        w_at_sample_ = w;
+      }
+      t_prev_sample_ = t_s;
+      smp.gimbal_rate_rad_s = w_at_sample_;
+    }
+    return smp;
+  }
+  void control(int k, Sample& smp) {
+    LoopSystemBase::control(k, smp);
+    u_prev_ = smp.u.head<4>();
+  }
   State initial_state() const {
     State x = initial_attitude_and_rate();
     for (int i = 0; i < kWheels; ++i) x(12 + i) = rcac::deg_to_rad(p_.initial_gimbal_deg[i]);
     return x;
   }
-  void rhs(double, const State& x, const Sample& held, State& xdot) const { cmg_rhs(plant_, x, held.u.head<4>(), xdot); }
+  void rhs(double t, const State& x, const Sample& held, State& xdot) const {
+    if (!servo_) {
+      cmg_rhs(plant_, x, held.u.head<4>(), xdot);
+      return;
+    }
+    Vec4 w, w_dot;  // the servo's known forcing at s = t − t_k
+    reference::sgcmg::gimbal_servo(Vec4(held.u.head<4>()), w_at_sample_, t - held.t_s, tau_g_, w, w_dot);
+    if (!servo_B1_term_) w_dot.setZero();  // options.gimbal_servo_B1_term = dropped: the lag only
+    cmg_rhs_servo(plant_, x, w, w_dot, xdot);
+  }
   SmallVec gimbal_angle(const State& x) const { return x.tail<4>(); }
   double min_sv(const State& x) const {
     CmgMatrices m;
@@ -72,6 +103,12 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
 
  private:
   CmgPlant plant_;
+  bool servo_;                       ///< A-14 on
+  double tau_g_;                     ///< τ_g, s
+  Vec4 u_prev_ = Vec4::Zero();       ///< u_k of the current interval
+  Vec4 w_at_sample_ = Vec4::Zero();  ///< w(t_k) of the current interval
+  double t_prev_sample_ = 0;         ///< t_k of the current interval
+  bool servo_B1_term_;               ///< B₁ẇ in (A.12) (options.gimbal_servo_B1_term = kept)
 };
 
 class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {

@@ -1,6 +1,6 @@
 // System A's part of a scenario: the bus with a pyramid of four SGCMGs, or its thruster variant
 // (docs/MODEL.md §2–§4; Zhao, Cruz, Bernstein 2019), with the RCAC tuning and the errata options
-// A-1…A-7 of docs/ERRATA.md.
+// A-1… of docs/ERRATA.md.
 #pragma once
 
 #include "rcac/scenario/inputs.hpp"
@@ -34,6 +34,11 @@ enum class ThetaForControl {
   Printed,  ///< u_k = Φ_k Θ_k (A.25). Default.
   Updated,  ///< u_k = Φ_k Θ_{k+1} (Θ updated with z_k first).
 };
+/// with the gimbal-rate servo on, whether (A.12)'s B₁ẇ term is in the dynamics.
+enum class GimbalServoB1Term {
+  Kept,     ///< J ω̇ + … = B_CMG w + B₁ ẇ + τ: h_I of (A.B25) conserved. Default.
+  Dropped,  ///< the servo's lag only (B_CMG w, no B₁ ẇ): separates the two effects of the servo.
+};
 /// sign of the thruster target model.
 enum class ThrusterHSign {
   Corrected,  ///< H = [I₃; I₃; 0], the plant's sign. Default.
@@ -46,6 +51,11 @@ struct ErrataOptions {
   ThetaForControl Theta_for_control = ThetaForControl::Printed;
   bool adapt_during_wait = true;                                     // update Θ for k < k_w
   ThrusterHSign thruster_h_sign = ThrusterHSign::Corrected;
+  /// the dropped B₁u̇ term of (A.12). 0 (default): dropped, as in the paper (u held, u̇ = 0).
+  /// τ_g > 0 (s): the gimbal-rate loop is a first-order servo ẇ = (u_k − w)/τ_g, θ̇ = w, and the
+  /// dynamics keep B₁ẇ (docs/MODEL.md §2).
+  double gimbal_servo_time_constant_s = 0;
+  GimbalServoB1Term gimbal_servo_B1_term = GimbalServoB1Term::Kept;  // A-14, with the servo on
   // A-5 (column-major vec), A-6 ((η_z + η_u)⁻¹ I_{l_z}), A-8 (equations govern), A-11 (literal
   // misalignment) have a single reading and are recorded in every manifest, not switchable.
 };
@@ -114,6 +124,7 @@ std::string to_string(Variant);
 std::string to_string(ControlTerm);
 std::string to_string(ThetaForControl);
 std::string to_string(ThrusterHSign);
+std::string to_string(GimbalServoB1Term);
 
 }  // namespace rcac::sgcmg
 

@@ -65,6 +65,10 @@ Vec3 cmg_omega_dot(const CmgPlant& p, const CmgMatrices& m, const Vec3& omega, c
 /// ẋ of the CMG plant: Poisson (A.1), (A.11), θ̇ = u. No allocation.
 void cmg_rhs(const CmgPlant& p, const CmgState& x, const Vec4& u, CmgState& xdot);
 
+/// ẋ with the gimbal-rate servo of A-14: (A.11) with B₁ẇ kept, the actual rates w in place of u,
+/// θ̇ = w (w, ẇ from reference::sgcmg::gimbal_servo at the stage time). No allocation.
+void cmg_rhs_servo(const CmgPlant& p, const CmgState& x, const Vec4& w, const Vec4& w_dot, CmgState& xdot);
+
 /// ẋ of the thruster variant (A, VI.D.6): J_B ω̇ + ω × J_B ω = τ + τ_dist, τ = u.
 void thruster_rhs(const ThrusterPlant& p, const ThrusterState& x, const Vec3& u, ThrusterState& xdot);
 

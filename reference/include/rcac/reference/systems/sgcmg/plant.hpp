@@ -1,7 +1,7 @@
 // System A plant (docs/MODEL.md §2): rigid bus with a pyramid of n SGCMGs, and the thruster-only variant.
 //
 // State x = [vec R_B (9, column-major); ω (3); θ (n)], θ the gimbal angles, with θ̇ = u (gimbal
-// rates, the control).
+// rates, the control); with the gimbal-rate servo of A-14, θ̇ = w, the servo's rate (cmg_rhs_servo).
 // Written to be read against the paper; equation numbers are those of Zhao, Cruz, Bernstein (2019).
 #pragma once
 
@@ -133,7 +133,30 @@ Vec3<T> cmg_omega_dot(const CmgPlant<T>& p, const CmgMatrices<T>& m, const Vec3<
   return m.J.ldlt().solve(rhs);
 }
 
-/// The inertial angular momentum of (A.B25), N·m·s: R_B (J ω + Σ α ν O e₁ − B₁ u).
+/// (A.11) with the B₁u̇ term of (A.12) kept (A-14, the gimbal-rate servo): the actual gimbal rates
+/// w and their derivative ẇ in place of u and u̇ = 0:
+/// J ω̇ = −ω × (J ω + Σ α ν O e₁) + B_CMG w + τ + B₁ ẇ.
+template <class T>
+Vec3<T> cmg_omega_dot(const CmgPlant<T>& p, const CmgMatrices<T>& m, const Vec3<T>& omega, const VecX<T>& w,
+                      const VecX<T>& w_dot) {
+  const Vec3<T> rhs = -omega.cross(m.J * omega + m.wheel_momentum) + m.B_cmg * w + p.tau_dist + m.B1 * w_dot;
+  return m.J.ldlt().solve(rhs);
+}
+
+/// The gimbal-rate servo of A-14 on one sample interval, in closed form: with u_k held and
+/// ẇ = (u_k − w)/τ_g, w(t_k + s) = u_k + (w(t_k) − u_k) e^(−s/τ_g) and ẇ = −(w(t_k) − u_k) e^(−s/τ_g)/τ_g.
+/// V is any vector type (VecX<T> here, the fast path's Vec4 at double); s ≥ 0 is the time since t_k.
+template <class T, class V>
+void gimbal_servo(const V& u, const V& w_at_sample, const T& s, const T& tau, V& w, V& w_dot) {
+  using std::exp;
+  const T decay = exp(T(-s / tau));
+  const V lag = w_at_sample - u;  // w(t_k) − u_k
+  w = u + lag * decay;
+  w_dot = lag * T(-decay / tau);
+}
+
+/// The inertial angular momentum of (A.B25), N·m·s: R_B (J ω + Σ α ν O e₁ − B₁ u). With the servo
+/// of A-14, u is the actual gimbal rate w.
 template <class T>
 Vec3<T> inertial_momentum(const Mat3<T>& R_B, const CmgMatrices<T>& m, const Vec3<T>& omega,
                           const VecX<T>& u) {
@@ -161,6 +184,17 @@ template <class T> VecX<T> cmg_rhs(const CmgPlant<T>& p, const VecX<T>& x, const
   return pack_state<T>(Rdot, cmg_omega_dot(p, m, omega, u), u);
 }
 
+/// Right-hand side with the gimbal-rate servo of A-14: Poisson (A.1), (A.11) with B₁ẇ kept, θ̇ = w
+/// (w, ẇ from gimbal_servo at the stage time).
+template <class T>
+VecX<T> cmg_rhs_servo(const CmgPlant<T>& p, const VecX<T>& x, const VecX<T>& w, const VecX<T>& w_dot) {
+  const Mat3<T> R = state_R(x);
+  const Vec3<T> omega = state_omega(x);
+  const CmgMatrices<T> m = cmg_matrices(p, state_gimbal_angle(x), omega);
+  const Mat3<T> Rdot = R * cross_matrix(omega);
+  return pack_state<T>(Rdot, cmg_omega_dot(p, m, omega, w, w_dot), w);
+}
+
 /// Right-hand side of the thruster variant (A, VI.D.6): J_B ω̇ + ω × J_B ω = τ, τ = u.
 template <class T> VecX<T> thruster_rhs(const ThrusterPlant<T>& p, const VecX<T>& x, const VecX<T>& u) {
   const Mat3<T> R = state_R(x);
@@ -170,7 +204,8 @@ template <class T> VecX<T> thruster_rhs(const ThrusterPlant<T>& p, const VecX<T>
   return pack_state<T>((R * cross_matrix(omega)).eval(), omega_dot, VecX<T>());
 }
 
-/// Either variant behind one interface. System A is autonomous: ẋ does not depend on t.
+/// Either variant behind one interface, u held (the servo of A-14 is cmg_rhs_servo). This ẋ does not
+/// depend on t.
 template <class T> struct Plant {
   Variant variant;
   CmgPlant<T> cmg;

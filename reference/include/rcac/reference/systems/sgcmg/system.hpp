@@ -39,6 +39,7 @@ template <class T> struct Sample {
   SmallVec<T> u;                 ///< u_k: gimbal rates rad/s (CMG) or torque N·m (thrusters)
   T phi_eig_deg;                 ///< (A.36), true state
   T min_singular_value;          ///< of B_CMG (N·m·s/rad); NaN for thrusters
+  SmallVec<T> gimbal_rate_rad_s; ///< w(t_k), the actual gimbal rates of the servo (A-14); size 0 when it is off
 };
 
 /// (A.23) z = [ω̃; S; s] ∈ R⁷.
@@ -85,13 +86,22 @@ template <class T, class Emit> void trace_channels(const Sample<T>& s, Emit&& em
   for (int i = 0; i < static_cast<int>(s.u.size()); ++i) emit(TraceColumn{"u_", i + 1}, s.u(i));
   emit(TraceColumn{"phi_eig_deg"}, s.phi_eig_deg);
   emit(TraceColumn{"min_sv_B_cmg"}, s.min_singular_value);
+  for (int i = 0; i < static_cast<int>(s.gimbal_rate_rad_s.size()); ++i)  // only with the servo of A-14
+    emit(TraceColumn{"gimbal_rate_", i + 1, 0, "_rad_s"}, s.gimbal_rate_rad_s(i));
 }
 
-/// The column names for a scenario of System A (gimbal columns only for the CMG variant).
+/// Whether the gimbal-rate servo of A-14 is on (CMG variant only; validate() refuses it otherwise).
+inline bool gimbal_servo_on(const rcac::sgcmg::Parameters& p) {
+  return p.variant == Variant::Cmg && p.options.gimbal_servo_time_constant_s > 0;
+}
+
+/// The column names for a scenario of System A (gimbal columns only for the CMG variant, gimbal
+/// rate columns only with the servo of A-14).
 inline std::vector<std::string> trace_column_names(const rcac::sgcmg::Parameters& p) {
   Sample<double> s;
   s.gimbal_angle_rad = SmallVec<double>::Zero(p.variant == Variant::Cmg ? static_cast<int>(p.wheels.size()) : 0);
   s.u = SmallVec<double>::Zero(control_dim(p));
+  s.gimbal_rate_rad_s = SmallVec<double>::Zero(gimbal_servo_on(p) ? static_cast<int>(p.wheels.size()) : 0);
   std::vector<std::string> names;
   trace_channels(s, [&](const TraceColumn& c, double) { names.push_back(c.name()); });
   return names;
@@ -137,7 +147,9 @@ template <class T> class LoopSystem {
 
   explicit LoopSystem(const Scenario& sc)
       : sc_(sc), p_(sc.sgcmg()), plant_(make_plant<T>(p_)), controller_(make_rcac_config<T>(sc)),
-        command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)) {}
+        command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), servo_(gimbal_servo_on(p_)),
+        tau_g_(T(p_.options.gimbal_servo_time_constant_s)),
+        servo_B1_term_(p_.options.gimbal_servo_B1_term == rcac::sgcmg::GimbalServoB1Term::Kept) {}
 
   State initial_state() const {
     VecX<T> gimbal0(p_.variant == Variant::Cmg ? p_.initial_gimbal_deg.size() : 0);
@@ -154,6 +166,17 @@ template <class T> class LoopSystem {
         p_.variant == Variant::Cmg
             ? min_singular_value(cmg_matrices(plant_.cmg, state_gimbal_angle(x), state_omega(x)).B_cmg)
             : std::numeric_limits<T>::quiet_NaN();
+    if (servo_) {  // w(t_k) from the previous interval's closed form; w(0) = 0
+      if (k == 0) {
+        w_at_sample_ = VecX<T>::Zero(plant_.cmg.n());
+      } else {
+        VecX<T> w, w_dot;
+        gimbal_servo(u_held_, w_at_sample_, T(t_s - t_prev_sample_), tau_g_, w, w_dot);
+        w_at_sample_ = w;
+      }
+      t_prev_sample_ = t_s;
+      smp.gimbal_rate_rad_s = w_at_sample_;
+    }
     return smp;
   }
 
@@ -162,9 +185,20 @@ template <class T> class LoopSystem {
     smp.u = u_held_;
   }
 
-  /// f(t, x, u): System A is autonomous; u is the held u_k of the sample, kept by control() in the
+  /// f(t, x, u): System A is autonomous (but for the servo of A-14); u is the held u_k of the sample, kept by control() in the
   /// plant's vector type (held.u has the same values) so that no right-hand side converts it again.
-  void rhs(const T&, const State& x, const Sample&, State& xdot) const { xdot = plant_.rhs(x, u_held_); }
+  /// With the servo of A-14, f(t, x, u_k) has the known forcing w(t), ẇ(t) of gimbal_servo, from
+  /// w(t_k) and u_k, at s = t − t_k; θ̇ = w is integrated with the rest of the state.
+  void rhs(const T& t, const State& x, const Sample& held, State& xdot) const {
+    if (!servo_) {
+      xdot = plant_.rhs(x, u_held_);
+      return;
+    }
+    VecX<T> w, w_dot;
+    gimbal_servo(u_held_, w_at_sample_, T(t - held.t_s), tau_g_, w, w_dot);
+    if (!servo_B1_term_) w_dot.setZero();  // options.gimbal_servo_B1_term = dropped: the lag only
+    xdot = cmg_rhs_servo(plant_.cmg, x, w, w_dot);
+  }
 
   T omega_norm(const State& x) const {
     using std::sqrt;
@@ -183,6 +217,11 @@ template <class T> class LoopSystem {
   NoiseStream noise_;
   Vec3<T> a_;
   VecX<T> u_held_;  ///< u_k of the last control(), held over the interval
+  bool servo_;      ///< A-14 on
+  T tau_g_;         ///< τ_g, s
+  VecX<T> w_at_sample_;  ///< w(t_k) of the current interval (A-14)
+  T t_prev_sample_;      ///< t_k of the current interval
+  bool servo_B1_term_;   ///< B₁ẇ in (A.12) (options.gimbal_servo_B1_term = kept)
 };
 
 template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T>& settings = {}) {
