@@ -192,7 +192,7 @@ TEST(ReferenceClosedLoop, WithoutTheServoTheInertialMomentumJumpsByTheDroppedImp
 
 TEST(ReferenceClosedLoop, TheServoOptionIsCheckedAndRecorded) {
   Scenario sc = builtin_scenario("nominal");
-  for (double bad : {-1.0, NAN, INFINITY}) {
+  for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     sc.sgcmg().options.gimbal_servo_time_constant_s = bad;
     try {
       validate(sc);

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The dropped B₁u̇ term of (A.12) (issue 13, ERRATA A-14): the nominal, slew and passthrough
-scenarios with the gimbal-rate servo ẇ = (u_k − w)/τ_g for τ_g = 1 ms … 1 s, in both paths.
+scenarios with the gimbal-rate servo ẇ = (u_k − w)/τ_g for τ_g = 0.1 ms … 1 s, in both paths.
 
     /usr/bin/python3 tools/gimbal_servo_study.py --rcac build/cli/rcac --out docs/figures/gimbal_servo_study
 
@@ -39,7 +39,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import rcac_closed_loop as py  # noqa: E402  (the independent plant, for h_I)
 
 SCENARIOS = {"nominal": None, "slew": None, "passthrough": np.diag([30.0, 22.0, 15.0])}
-TAUS_MS = [1, 3, 10, 30, 100, 300, 1000]
+TAUS_MS = [0.1, 0.3, 1, 3, 10, 30, 100, 300, 1000]
 PATHS = [("fast", None), ("reference", "long-double")]
 
 
@@ -103,7 +103,11 @@ def main():
     ap.add_argument("--out", default="gimbal_servo_study")
     ap.add_argument("--no-reference", action="store_true", help="fast path only")
     ap.add_argument("--no-dropped", action="store_true", help="skip the lag-only (B1 w_dot dropped) runs")
+    ap.add_argument("--replot", action="store_true", help="only redraw OUT.png/.svg from an existing OUT.csv")
     a = ap.parse_args()
+    if a.replot:
+        plot(read_rows(a.out + ".csv"), a.out)
+        return
     paths = PATHS[:1] if a.no_reference else PATHS
     rows = []
     phi = {}
@@ -156,6 +160,24 @@ def main():
                         f"{fmt(r['final_error_deg'], '.3g')} | {fmt(r['max_abs_w'], '.3g')} | {fmt(r['max_lag'], '.3g')} | "
                         f"{fmt(r['max_momentum_drift'], '.2e')} | {fmt(r['max_dphi_vs_off_deg'], '.3g')} | "
                         f"{fmt(r['max_dphi_fast_vs_reference_deg'], '.2e')} |\n")
+    plot(rows, a.out)
+
+
+def read_rows(path):
+    def value(v):
+        if v == "":
+            return None
+        if v in ("True", "False"):
+            return v == "True"
+        try:
+            return float(v)
+        except ValueError:
+            return v
+    with open(path) as f:
+        return [{k: value(v) for k, v in r.items()} for r in csv.DictReader(l for l in f if not l.startswith("#"))]
+
+
+def plot(rows, out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -175,6 +197,9 @@ def main():
         off = [r for r in rows if r["scenario"] == scenario and r["B1_term"] == "off" and r["path"] == "fast"][0]
         if off["settling_time_s"] is not None:
             axes[0, c].axhline(off["settling_time_s"], color="0.5", linestyle=":", label="off (paper)")
+        if all(r["settling_time_s"] is None for r in rows if r["scenario"] == scenario):
+            axes[0, c].text(0.5, 0.5, "never settles within the run\n(servo off and every τ_g, both paths)",
+                            transform=axes[0, c].transAxes, ha="center", va="center")
         axes[0, c].set_title(scenario)
         axes[0, c].set_ylabel("settling time (s); missing: never")
         axes[1, c].set_ylabel("max |φ_eig − φ_eig,off| (°)")
@@ -185,8 +210,8 @@ def main():
     fig.suptitle("Gimbal-rate servo ẇ = (u_k − w)/τ_g (A-14): with B₁ẇ kept (physical) and dropped (lag only)",
                  fontsize=11)
     for ext in ("png", "svg"):
-        fig.savefig(f"{a.out}.{ext}", dpi=110)
-    print(f"wrote {a.out}.csv, .md, .png, .svg", file=sys.stderr)
+        fig.savefig(f"{out}.{ext}", dpi=110)
+    print(f"wrote {out}.png, .svg (and with a run, .csv and .md)", file=sys.stderr)
 
 
 if __name__ == "__main__":
