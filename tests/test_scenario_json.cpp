@@ -81,9 +81,11 @@ TEST(ScenarioJson, TheJsonHasExactlyTheDocumentedKeys) {
   EXPECT_EQ(j["system"], "sgcmg");
   EXPECT_TRUE(j["H"].is_null());
   EXPECT_EQ(j["wheels"][0].size(), 5u);
-  EXPECT_EQ(j["options"].size(), 5u);
+  EXPECT_EQ(j["options"].size(), 7u);  // and the two of A-14
   EXPECT_EQ(j["options"]["covariance_update"], "symmetric");
   EXPECT_EQ(j["options"]["Theta_for_control"], "printed");
+  EXPECT_EQ(j["options"]["gimbal_servo_time_constant_s"], 0.0);  // A-14 off: the paper's model
+  EXPECT_EQ(j["options"]["gimbal_servo_B1_term"], "kept");
 }
 
 // Each mutation changes one member; the JSON must see it and carry it back. Together they cover
