@@ -8,6 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 
+# Build variants (docs/TOOLCHAINS.md). The default builds everything; the two options below make the
+# quick and the instrumented builds of the toolchain tests (tests/toolchains/).
+option(RCAC_MULTIPRECISION "build the 50- and 100-digit reference path (mp50, mp100; most of the build time)" ON)
+option(RCAC_SANITIZE "instrument everything with AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -g)" OFF)
+# The same bits from every compiler (issue 12): no fused multiply-add contraction. g++ contracts
+# a*b+c by default in GNU mode and clang++ within an expression, wherever the target has FMA.
+add_compile_options(-ffp-contract=off)
+if(RCAC_SANITIZE)
+  # -fsanitize=fuzzer-no-link adds libFuzzer's coverage hooks when the build is clang's (fuzz/), so
+  # one instrumented build serves the sanitizer tests, the clang++ determinism test and the fuzzers.
+  set(RCAC_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    list(APPEND RCAC_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${RCAC_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1")
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -38,6 +57,11 @@ target_include_directories(rcac_reference_headers INTERFACE $<BUILD_INTERFACE:${
                                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_reference_headers INTERFACE rcac_scenario Boost::boost)
 file(GLOB_RECURSE RCAC_REFERENCE_SOURCES CONFIGURE_DEPENDS reference/src/*.cpp)
+if(RCAC_MULTIPRECISION)
+  target_compile_definitions(rcac_reference_headers INTERFACE RCAC_HAVE_MULTIPRECISION=1)
+else()
+  list(FILTER RCAC_REFERENCE_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
+endif()
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
 
@@ -77,6 +101,9 @@ enable_testing()
 add_subdirectory(tests)
 add_subdirectory(proofs_checks)
 add_subdirectory(bench)
+if(RCAC_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)  # the libFuzzer targets (fuzz/README.md)
+endif()
 
 # ---- the Python package rcac (pybind11; built when python3-dev and pybind11-dev are found) ----
 add_subdirectory(python)

@@ -13,6 +13,9 @@ file(READ ${RCAC_COMPARE_PLOT_FILE} RCAC_COMPARE_PLOT_PY)
 configure_file(plot/compare_plot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/compare_plot.cpp @ONLY)
 
 file(GLOB_RECURSE RCAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT RCAC_MULTIPRECISION)  # -DRCAC_MULTIPRECISION=OFF: rcac refuses mp50/mp100 (src/precisions.cpp)
+  list(FILTER RCAC_CLI_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
+endif()
 add_library(rcac_cli_lib STATIC ${RCAC_CLI_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/compare_plot.cpp)
 target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
@@ -42,6 +45,9 @@ target_link_libraries(rcac PRIVATE rcac_cli_lib)
 # each shared library cost more than a whole fast run. A static executable cannot dlopen the MPI
 # plugin, so under mpirun it re-executes rcac-mpi, the same command linked dynamically.
 option(RCAC_LEAN_EXECUTABLE "link rcac statically (fast start-up); rcac-mpi is then its MPI twin" ON)
+if(RCAC_SANITIZE)  # the sanitizers' run-times need the dynamic loader
+  set(RCAC_LEAN_EXECUTABLE OFF)
+endif()
 find_file(RCAC_LIBC_ARCHIVE libc.a PATHS /usr/lib/x86_64-linux-gnu /usr/lib64 /usr/lib NO_DEFAULT_PATH)
 if(RCAC_LEAN_EXECUTABLE AND RCAC_LIBC_ARCHIVE)
   set_target_properties(rcac PROPERTIES RCAC_LINK_STATIC_DEPENDENCIES ON)

@@ -1,5 +1,5 @@
-// Theta.csv of a golden case. Its only reader is `rcac golden verify` (cli/src/golden.cpp, which
-// links the multiprecision engine and is not built here), which reads it with parse_csv, checks that
+// Theta.csv of a golden case. Its only reader is `rcac golden verify` (cli/src/golden.cpp; the whole
+// manifest path is fuzz_golden_manifest), which reads it with parse_csv, checks that
 // the first column is k and that every row's k is a stored step, and compares the stored rows
 // k <= K with re-simulated ones by compare_tables. This target does the same with the code of
 // common/: parse_csv, the k checks (as golden.cpp writes them), and compare_tables of the stored

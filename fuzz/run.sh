@@ -1,38 +1,28 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/CMakeLists.txt, clang-14) and runs each for SECONDS seconds on a
+# Builds the libFuzzer targets (fuzz/CMakeLists.txt, in the instrumented clang-14 build) and runs each for SECONDS seconds on a
 # copy of its seed corpus, after running every input of fuzz/regressions/<target>/ once.
 # Usage: bash fuzz/run.sh SECONDS [TARGET ...]     (fuzz/README.md)
 # Prints exec/s and coverage (cov, ft) of each target from libFuzzer's final stats. Exits 1 on any
-# crash, sanitizer report, leak or timeout, leaving the input in build-fuzz/crashes/<target>/;
+# crash, sanitizer report, leak or timeout, leaving the input in build/instrumented/crashes/<target>/;
 # exits 77 (CTest's skip) when clang-14 or libFuzzer is not installed.
-# Environment: RCAC_FUZZ_BUILD (default <repo>/build-fuzz), RCAC_FUZZ_STRICT=1 (a nlohmann::json or
+# Environment: RCAC_FUZZ_BUILD (default <repo>/build/instrumented), RCAC_FUZZ_STRICT=1 (a nlohmann::json or
 # std::invalid_argument exception is a finding too).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:?usage: bash fuzz/run.sh SECONDS [TARGET ...]}
 shift
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario_json fuzz_trace_csv fuzz_theta_csv)
-build=${RCAC_FUZZ_BUILD:-$root/build-fuzz}
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scenario_json fuzz_trace_csv fuzz_theta_csv fuzz_eval_request fuzz_golden_manifest)
+build=${RCAC_FUZZ_BUILD:-$root/build/instrumented}
 
-if ! command -v clang++-14 >/dev/null 2>&1; then
-  echo "fuzz: clang++-14 not installed (apt-get install clang-14 libfuzzer-14-dev); skipped"; exit 77
-fi
-if [ ! -f "$(clang++-14 -print-resource-dir)/lib/linux/libclang_rt.fuzzer-x86_64.a" ]; then
-  echo "fuzz: libFuzzer not installed (apt-get install libfuzzer-14-dev); skipped"; exit 77
-fi
-
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  CC=clang-14 CXX=clang++-14 nice -n 10 cmake -S "$root/fuzz" -B "$build" >"$build.configure.log" 2>&1 ||
-    { cat "$build.configure.log"; exit 1; }
-  mv "$build.configure.log" "$build/configure.log"
-fi
-nice -n 10 cmake --build "$build" -j 1 >"$build/build.log" 2>&1 || { tail -40 "$build/build.log"; exit 1; }
+# The fuzz targets live in the instrumented build the toolchain tests share (tests/toolchains/).
+bash "$root/tests/toolchains/instrumented_build.sh" "$root" "$build" "${targets[@]}" || exit $?
+mkdir -p "$build/crashes" "$build/logs"
 
 status=0
 printf '%-20s %8s %10s %8s %8s %8s  %s\n' target seconds execs exec/s cov ft result
 for t in "${targets[@]}"; do
-  bin=$build/$t
+  bin=$build/fuzz/$t
   crashes=$build/crashes/$t
   work=$build/work/$t
   mkdir -p "$crashes" "$build/logs"

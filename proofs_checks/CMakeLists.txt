@@ -1,7 +1,12 @@
 # Proof checks: executables that verify the paper's claims in high precision and print the digits
 # each certifies. ctest label "proof"; run them alone with `ctest --test-dir build -L proof -V`.
-foreach(check proof_math proof_dynamics proof_gimbal_servo proof_literal_covariance proof_structured_rls proof_magnetic
-      proof_magnetic_markov proof_gimbal_lock)
+# All but proof_structured_rls (long double) compute in mp50, so -DRCAC_MULTIPRECISION=OFF builds that one only.
+set(RCAC_PROOF_CHECKS proof_structured_rls)
+if(RCAC_MULTIPRECISION)
+  list(APPEND RCAC_PROOF_CHECKS proof_math proof_dynamics proof_gimbal_servo proof_literal_covariance proof_magnetic
+       proof_magnetic_markov proof_gimbal_lock)
+endif()
+foreach(check ${RCAC_PROOF_CHECKS})
   add_executable(${check} ${check}.cpp)
   target_link_libraries(${check} PRIVATE rcac_reference rcac_fast)
   add_test(NAME ${check} COMMAND ${check})
@@ -9,6 +14,9 @@ foreach(check proof_math proof_dynamics proof_gimbal_servo proof_literal_covaria
 endforeach()
 # The structured RLS is the fast path's code run in long double: the same optimization level as there.
 target_compile_options(proof_structured_rls PRIVATE -O2)
+if(NOT RCAC_MULTIPRECISION)
+  return()
+endif()
 # A-13: the growth rate of a perturbation of the gimbal-lock start (60 s in 50 digits, twice), and the
 # two ways the invariance check must fail: a perturbed start and a broken symmetry of the plant or of H.
 add_test(NAME proof_gimbal_lock_growth COMMAND proof_gimbal_lock --growth --seconds 60)

@@ -4,6 +4,10 @@
 #
 # The Debian interpreter /usr/bin/python3 is preferred over a python3 earlier on PATH (pyenv, venv),
 # which has neither NumPy nor the Debian site directories.
+if(RCAC_SANITIZE)  # an instrumented extension would need the sanitizers preloaded into python3
+  message(STATUS "rcac: RCAC_SANITIZE=ON; the Python module is not built")
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()

@@ -2,6 +2,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 file(GLOB RCAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(NOT RCAC_MULTIPRECISION)
+  list(FILTER RCAC_TEST_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
+endif()
 include(GoogleTest)
 foreach(src ${RCAC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -33,11 +36,32 @@ foreach(manifest ${RCAC_GOLDEN_MANIFESTS})
   set_tests_properties(golden_full_resimulation_${name} PROPERTIES LABELS "long" TIMEOUT 3600)
 endforeach()
 # The installed C++ package and the example that builds against it alone (tests/install, label "install").
+# The instrumented build (RCAC_SANITIZE) runs the tests above under the sanitizers; the package
+# test and the toolchain tests below belong to the main build only.
+if(RCAC_SANITIZE)
+  return()
+endif()
 add_test(NAME install_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_package.sh
          ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER})
 set_tests_properties(install_package PROPERTIES LABELS "install" TIMEOUT 600)
 
-# libFuzzer targets of the readers (fuzz/README.md), briefly: 20 s each plus the clang build of
-# build-fuzz; skipped (77) without clang-14 and libfuzzer-14-dev. A long run: bash fuzz/run.sh 600.
-add_test(NAME fuzz_short COMMAND bash ${CMAKE_SOURCE_DIR}/fuzz/run.sh 20)
-set_tests_properties(fuzz_short PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 900)
+# Toolchain tests (docs/TOOLCHAINS.md), label "toolchain": one instrumented clang++-14 build
+# (ASan + UBSan + libFuzzer hooks, no multiprecision units) in build/instrumented, made by the
+# fixture toolchain_build, then the sanitizer run of the tests, the g++/clang++ bit-for-bit
+# comparison, and each libFuzzer target for 20 s (a long run: bash fuzz/run.sh 600). All skip (77)
+# without clang-14 and libfuzzer-14-dev.
+set(RCAC_INSTRUMENTED_BUILD ${CMAKE_BINARY_DIR}/instrumented)
+add_test(NAME toolchain_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/toolchains/instrumented_build.sh
+         ${CMAKE_SOURCE_DIR} ${RCAC_INSTRUMENTED_BUILD})
+set_tests_properties(toolchain_build PROPERTIES FIXTURES_SETUP instrumented TIMEOUT 3600)
+add_test(NAME toolchain_sanitize COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/toolchains/sanitize.sh
+         ${CMAKE_SOURCE_DIR} ${RCAC_INSTRUMENTED_BUILD})
+add_test(NAME toolchain_clang_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/toolchains/clang_determinism.sh
+         $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR} ${RCAC_INSTRUMENTED_BUILD})
+add_test(NAME fuzz_short COMMAND ${CMAKE_COMMAND} -E env RCAC_FUZZ_BUILD=${RCAC_INSTRUMENTED_BUILD}
+         bash ${CMAKE_SOURCE_DIR}/fuzz/run.sh 20)
+set_tests_properties(toolchain_build toolchain_sanitize toolchain_clang_determinism fuzz_short PROPERTIES
+                     LABELS toolchain SKIP_RETURN_CODE 77)
+set_tests_properties(toolchain_sanitize toolchain_clang_determinism fuzz_short PROPERTIES
+                     FIXTURES_REQUIRED instrumented TIMEOUT 1800)
+set_tests_properties(fuzz_short PROPERTIES LABELS "toolchain;fuzz")

@@ -9,7 +9,11 @@
 namespace rcac::testing {
 
 /// The reference path is tested in both of its precisions.
+#if RCAC_HAVE_MULTIPRECISION
 using ReferenceScalars = ::testing::Types<long double, mp50>;
+#else
+using ReferenceScalars = ::testing::Types<long double>;  // -DRCAC_MULTIPRECISION=OFF
+#endif
 
 /// A bound of `units` ulps of T at magnitude `scale`.
 template <class T> T ulps(double units, const T& scale = T(1)) { return T(units) * epsilon<T>() * scale; }

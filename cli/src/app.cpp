@@ -89,7 +89,7 @@ int run_app(int argc, char** argv) {
   auto define = [&](const char* command) { return !known_command || first_arg == command; };
   const std::string status_help = exit_status_help();
   if (!known_command) app.footer(status_help);
-  app.set_version_flag("--version", std::string("rcac ") + RCAC_VERSION);
+  app.set_version_flag("--version", std::string("rcac ") + RCAC_VERSION + " (precisions built: " + precisions_built() + ")");
   app.require_subcommand(1);
   app.get_formatter()->column_width(34);
 

@@ -148,6 +148,14 @@ struct GoldenCase {
   std::map<std::string, Table> tables;  ///< file name → table
 };
 GoldenCase read_golden_case(const std::string& dir);
+/// The same from texts: the manifest's, and read_file(name) for each file it lists (dir only names
+/// the directory in messages). What the fuzz target fuzz_golden_manifest calls.
+GoldenCase golden_case_from_texts(const std::string& dir, const std::string& manifest_text,
+                                  const std::function<std::string(const std::string&)>& read_file);
+/// The checks of form `rcac golden verify` makes before it re-simulates: the trace's columns and
+/// rows against the scenario and the manifest, Theta.csv against Theta_steps and Theta_dim.
+/// Returns Theta_steps. VerifyError naming the file otherwise.
+std::vector<int> check_golden_case(const GoldenCase& g);
 
 struct CompareArgs {
   std::string reference, candidate;

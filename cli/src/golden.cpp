@@ -226,13 +226,7 @@ int cmd_golden_generate(const GoldenGenerateArgs& a) {
 
 namespace {
 
-nlohmann::json read_manifest(const std::string& dir) {
-  std::string text;
-  try {
-    text = read_text_file(dir + "/manifest.json", "manifest.json");
-  } catch (const InputError& e) {
-    throw VerifyError("manifest.json", e.reason());
-  }
+nlohmann::json parse_manifest(const std::string& text, const std::string& dir) {
   nlohmann::json m;
   try {
     m = nlohmann::json::parse(text);
@@ -249,23 +243,34 @@ nlohmann::json read_manifest(const std::string& dir) {
   if (!m["files"].is_object()) throw VerifyError("manifest.json", "files: expected an object");
   if (!m["precision"].is_string()) throw VerifyError("manifest.json", "precision: expected a string");
   if (!m["path"].is_string()) throw VerifyError("manifest.json", "path: expected a string");
+  if (!m["kind"].is_string()) throw VerifyError("manifest.json", "kind: expected a string");
   if (!m["trace_columns"].is_array()) throw VerifyError("manifest.json", "trace_columns: expected an array");
+  for (const auto& c : m["trace_columns"])
+    if (!c.is_string()) throw VerifyError("manifest.json", "trace_columns: expected an array of strings");
   if (!m["results"].is_object() || !m["results"].contains("steps") || !m["results"]["steps"].is_number_unsigned())
     throw VerifyError("manifest.json", "results.steps: missing or not a count");
+  if (m["results"].contains("diverged") && !m["results"]["diverged"].is_boolean())
+    throw VerifyError("manifest.json", "results.diverged: expected true or false");
   if (!m["integrator"].is_object()) throw VerifyError("manifest.json", "integrator: expected an object");
+  for (const char* k : {"tolerance", "rtol", "atol"})
+    if (m["integrator"].contains(k) && !m["integrator"][k].is_string())
+      throw VerifyError("manifest.json", std::string("integrator.") + k + ": expected a decimal string");
+  for (auto it = m["files"].begin(); it != m["files"].end(); ++it) {
+    // A plain file name in the directory: a manifest cannot make verify read /dev/zero or ../x.
+    const std::string& name = it.key();
+    const bool plain = !name.empty() && name[0] != '.' && name.size() <= 64 &&
+                       name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") ==
+                           std::string::npos;
+    if (!plain) throw VerifyError("manifest.json", "files: \"" + name + "\" is not a plain file name of the directory");
+    const nlohmann::json& entry = it.value();
+    if (!entry.is_object() || !entry.contains("sha256") || !entry["sha256"].is_string() || !entry.contains("bytes") ||
+        !entry["bytes"].is_number_unsigned())
+      throw VerifyError("manifest.json", "files." + name + ": needs sha256 and bytes");
+  }
   return m;
 }
 
-Table checked_csv(const std::string& dir, const std::string& name, const nlohmann::json& entry) {
-  if (!entry.is_object() || !entry.contains("sha256") || !entry["sha256"].is_string() || !entry.contains("bytes") ||
-      !entry["bytes"].is_number_unsigned())
-    throw VerifyError("manifest.json", "files." + name + ": needs sha256 and bytes");
-  std::string text;
-  try {
-    text = read_text_file(dir + "/" + name, name);
-  } catch (const InputError& e) {
-    throw VerifyError(name, e.reason());
-  }
+Table checked_csv(const std::string& name, const nlohmann::json& entry, const std::string& text) {
   const auto bytes = entry["bytes"].get<unsigned long long>();
   if (text.size() < bytes)
     throw VerifyError(name, "truncated: " + std::to_string(text.size()) + " bytes, the manifest records " +
@@ -281,11 +286,28 @@ Table checked_csv(const std::string& dir, const std::string& name, const nlohman
   }
 }
 
+std::string read_case_file(const std::string& dir, const std::string& name) {
+  try {
+    return read_text_file(dir + "/" + name, name);
+  } catch (const InputError& e) {
+    throw VerifyError(name, e.reason());
+  }
+}
+
+/// A count in the manifest: a non-negative integer no larger than limit (a float such as 1e300
+/// would make the conversion undefined).
+size_t manifest_count(const nlohmann::json& v, const std::string& field, size_t limit) {
+  if (!v.is_number_unsigned() || v.get<unsigned long long>() > limit)
+    throw VerifyError("manifest.json", field + ": expected a count from 0 to " + std::to_string(limit));
+  return v.get<size_t>();
+}
+
 }  // namespace
 
-GoldenCase read_golden_case(const std::string& dir) {
+GoldenCase golden_case_from_texts(const std::string& dir, const std::string& manifest_text,
+                                  const std::function<std::string(const std::string&)>& read_file) {
   GoldenCase g;
-  g.manifest = read_manifest(dir);
+  g.manifest = parse_manifest(manifest_text, dir);
   const nlohmann::json& m = g.manifest;
   try {
     g.scenario = scenario_from_json(m["scenario"]);
@@ -298,21 +320,21 @@ GoldenCase read_golden_case(const std::string& dir) {
   if (g.golden && !files.contains("Theta.csv")) throw VerifyError("manifest.json", "files: Theta.csv is not listed");
   if (g.golden && !(m.contains("Theta_steps") && m["Theta_steps"].is_array()))
     throw VerifyError("manifest.json", "missing key \"Theta_steps\"");
-  for (auto it = files.begin(); it != files.end(); ++it) g.tables[it.key()] = checked_csv(dir, it.key(), it.value());
+  for (auto it = files.begin(); it != files.end(); ++it)
+    g.tables[it.key()] = checked_csv(it.key(), it.value(), read_file(it.key()));
   return g;
 }
 
-int cmd_golden_verify(const GoldenVerifyArgs& a) {
-  if (a.samples < 0) throw InputError("samples", "must be >= 0");
-  GoldenCase g = read_golden_case(a.dir);
+GoldenCase read_golden_case(const std::string& dir) {
+  const std::string text = read_case_file(dir, "manifest.json");
+  return golden_case_from_texts(dir, text, [&](const std::string& name) { return read_case_file(dir, name); });
+}
+
+std::vector<int> check_golden_case(const GoldenCase& g) {
   const nlohmann::json& m = g.manifest;
   const Scenario& s = g.scenario;
-  const bool golden = g.golden;
-  const nlohmann::json& files = m["files"];
-  std::map<std::string, Table>& tables = g.tables;
-
   // Well-formed trace: the documented columns for this plant, as recorded, rows k = 0, 1, ...
-  const Table& trace = tables["trace.csv"];
+  const Table& trace = g.tables.at("trace.csv");
   const std::vector<std::string> expected = trace_columns(s);
   if (trace.columns != expected) throw VerifyError("trace.csv", "columns differ from docs/TRACE_FORMAT.md for this scenario");
   if (m["trace_columns"].get<std::vector<std::string>>() != expected)
@@ -327,16 +349,33 @@ int cmd_golden_verify(const GoldenVerifyArgs& a) {
   for (size_t i = 0; i < trace.rows.size(); ++i)
     if (trace.rows[i][0] != std::to_string(i)) throw VerifyError("trace.csv", "row " + std::to_string(i) + ": k is not " + std::to_string(i));
   std::vector<int> Theta_steps;
-  if (golden) {
-    Theta_steps = m["Theta_steps"].get<std::vector<int>>();
-    const Table& th = tables["Theta.csv"];
+  if (g.golden) {
+    for (const auto& k : m["Theta_steps"])
+      Theta_steps.push_back(static_cast<int>(manifest_count(k, "Theta_steps", static_cast<size_t>(N))));
+    const Table& th = g.tables.at("Theta.csv");
     if (th.columns.empty() || th.columns[0] != "k") throw VerifyError("Theta.csv", "first column must be k");
-    if (m.contains("Theta_dim") && th.columns.size() != m["Theta_dim"].get<size_t>() + 1)
-      throw VerifyError("Theta.csv", "expected k and " + std::to_string(m["Theta_dim"].get<size_t>()) + " Theta columns");
+    if (m.contains("Theta_dim")) {
+      const size_t dim = manifest_count(m["Theta_dim"], "Theta_dim", 1u << 20);
+      if (th.columns.size() != dim + 1)
+        throw VerifyError("Theta.csv", "expected k and " + std::to_string(dim) + " Theta columns");
+    }
     for (const auto& r : th.rows)
       if (std::find(Theta_steps.begin(), Theta_steps.end(), std::atoi(r[0].c_str())) == Theta_steps.end())
         throw VerifyError("Theta.csv", "row k = " + r[0] + " is not in Theta_steps");
   }
+  return Theta_steps;
+}
+
+int cmd_golden_verify(const GoldenVerifyArgs& a) {
+  if (a.samples < 0) throw InputError("samples", "must be >= 0");
+  GoldenCase g = read_golden_case(a.dir);
+  const std::vector<int> Theta_steps = check_golden_case(g);
+  const nlohmann::json& m = g.manifest;
+  const Scenario& s = g.scenario;
+  const bool golden = g.golden;
+  const nlohmann::json& files = m["files"];
+  std::map<std::string, Table>& tables = g.tables;
+  const Table& trace = tables["trace.csv"];
 
   // Re-simulation of the first samples.
   std::string path = m["path"].get<std::string>();

@@ -14,8 +14,10 @@ const std::vector<Precision>& precisions() {
        u::eval_reference_long_double, true},
       {"reference", "double", std::numeric_limits<double>::digits10, u::run_reference_double, u::eval_reference_double,
        false},
+#if RCAC_HAVE_MULTIPRECISION
       {"reference", "mp50", std::numeric_limits<mp50>::digits10, u::run_reference_mp50, u::eval_reference_mp50, false},
       {"reference", "mp100", std::numeric_limits<mp100>::digits10, u::run_reference_mp100, {}, false},
+#endif
       {"fast", "double", std::numeric_limits<double>::digits10, u::run_fast_double, u::eval_fast_double, true},
   };
   return list;
@@ -32,6 +34,12 @@ const Precision& resolve_path_precision(std::string& path, std::string& precisio
     if (p.name == precision) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }
+#if !RCAC_HAVE_MULTIPRECISION
+  if (path == "reference" && (precision == "mp50" || precision == "mp100"))
+    throw InputError("precision", "\"" + precision +
+                                      "\" is not built into this rcac: it was configured with -DRCAC_MULTIPRECISION=OFF "
+                                      "(reconfigure with -DRCAC_MULTIPRECISION=ON, the default)");
+#endif
   if (path == "fast")
     throw InputError("precision", "the fast path computes in double only, got \"" + precision +
                                       "\" (use --path reference for long-double or mp50)");
@@ -47,6 +55,12 @@ nlohmann::json eval_engine(const std::string& path, const std::string& precision
                            const Scenario& s) {
   std::string p = path, q = precision;
   return resolve_path_precision(p, q, true).eval(request, s);
+}
+
+std::string precisions_built() {
+  std::string out;
+  for (const Precision& p : precisions()) out += (out.empty() ? "" : ", ") + p.path + " " + p.name;
+  return out;
 }
 
 std::vector<std::string> trace_columns(const Scenario& s) { return system_trace_columns(s); }

@@ -15,7 +15,14 @@ std::string read_text_file(const std::string& path, const std::string& field) {
   std::string out;
   char buf[65536];
   size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    out.append(buf, n);
+    if (out.size() > max_input_file_bytes) {
+      std::fclose(f);
+      throw InputError(field, "cannot read " + path + ": longer than " + std::to_string(max_input_file_bytes >> 20) +
+                                  " MiB, more than any input of rcac (a device such as /dev/zero?)");
+    }
+  }
   const int err = std::ferror(f) ? errno : 0;  // e.g. EISDIR: fopen succeeds on a directory
   std::fclose(f);
   if (err) throw InputError(field, "cannot read " + path + ": " + std::strerror(err));

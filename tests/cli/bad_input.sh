@@ -85,7 +85,9 @@ expect_error 2 n_c "$RCAC" scenario show nominal --set n_c=0
 expect_error 2 Theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --Theta-steps 3,x --out "$TMP/g1"
 [ ! -e "$TMP/g1" ] || fail "golden left a directory"
 expect_error 2 Theta-steps "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --Theta-steps 11 --out "$TMP/g2"
-expect_error 2 certify-precision "$RCAC" golden generate --scenario nominal --precision mp50 --duration 1 --certify-precision long-double --out "$TMP/g3"
+if have_mp; then
+  expect_error 2 certify-precision "$RCAC" golden generate --scenario nominal --precision mp50 --duration 1 --certify-precision long-double --out "$TMP/g3"
+fi
 expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --precision long-double --duration 0.55555 --out "$TMP/g4"
 for d in g2 g3 g4; do [ ! -e "$TMP/$d" ] || fail "golden left $d"; done
 echo "bad_input.sh: ok ($n run cases)"

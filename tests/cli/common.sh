@@ -11,6 +11,11 @@ if [ -z "${TMP:-}" ]; then
 fi
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# have_mp: this rcac has the 50- and 100-digit precisions (a -DRCAC_MULTIPRECISION=OFF build, such as
+# the instrumented one of tests/toolchains/, has not; rcac --version lists what is built). Python
+# blocks read RCAC_HAVE_MP (1 or 0).
+have_mp() { [ "$RCAC_HAVE_MP" = 1 ]; }
+if "$RCAC" --version 2>/dev/null | grep -q "reference mp50"; then export RCAC_HAVE_MP=1; else export RCAC_HAVE_MP=0; fi
 # expect_status WANT CMD...: runs CMD, keeps stdout in $OUT and stderr in $ERR, checks the status.
 expect_status() {
   local want=$1; shift
@@ -51,7 +56,12 @@ if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
     printf '%s' "$OUT" | grep -q "Exit status" || fail "rcac $cmd --help lacks the exit statuses"
   done
   expect_status 0 "$RCAC" --version
-  printf '%s' "$OUT" | grep -q '^rcac [0-9]' || fail "--version: $OUT"
+  printf '%s' "$OUT" | grep -q '^rcac [0-9].*(precisions built: reference long-double, .*fast double)' || fail "--version: $OUT"
+  # Without the multiprecision units, mp50 is refused with the option that would build it.
+  if ! have_mp; then
+    expect_error 2 precision "$RCAC" run --precision mp50
+    printf '%s' "$ERR" | grep -q -- "-DRCAC_MULTIPRECISION=OFF" || fail "mp50 refusal: $ERR"
+  fi
   # Usage errors: one line, exit 2.
   expect_error 2 usage "$RCAC" nosuchcommand
   expect_error 2 usage "$RCAC" run --nosuchoption

@@ -20,7 +20,7 @@ same_twice fast-nominal --path fast --scenario nominal
 same_twice fast-angle-sweep-noisy --path fast --scenario angle-sweep
 same_twice fast-M2R-averaged --path fast --scenario M2R-arbitrary-averaged --set duration_s=11230
 same_twice reference-long-double --path reference --precision long-double --set duration_s=2
-same_twice reference-mp50 --path reference --precision mp50 --set duration_s=0.3
+if have_mp; then same_twice reference-mp50 --path reference --precision mp50 --set duration_s=0.3; fi
 
 for j in 1 2 3; do expect_status 0 "$RCAC" sweep misalignment --step 10 --jobs $j --out "$TMP/sweep-j$j"; done
 t1=$(sum "$TMP/sweep-j1/table.csv")

@@ -7,8 +7,9 @@ source "$2/tests/cli/common.sh"
 
 expect_status 0 "$RCAC" run --set duration_s=0.8 --out "$TMP/tr"
 python3 - "$RCAC" "$TMP/tr/trace.csv" <<'PY' || fail "eval round trips"
-import json, math, subprocess, sys
+import json, math, os, subprocess, sys
 rcac, trace = sys.argv[1], sys.argv[2]
+MP50 = [("--precision", "mp50")] if os.environ["RCAC_HAVE_MP"] == "1" else []  # not in a -DRCAC_MULTIPRECISION=OFF build
 
 def ev(req, *args):
     p = subprocess.run([rcac, "eval", *args], input=json.dumps(req), capture_output=True, text=True)
@@ -34,7 +35,7 @@ Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
 plant = {"component": "plant", "state": {"R": Rz, "omega": [0.1, -0.2, 0.3], "gimbal_angle": [0.1, 0.2, 0.3, 0.4]},
          "u": [0.01, 0.02, 0.03, 0.04]}
 out = {}
-for args in [(), ("--path", "fast"), ("--precision", "mp50"), ("--precision", "double")]:
+for args in [(), ("--path", "fast"), ("--precision", "double")] + MP50:
     r = ev(plant, *args)
     for k in ["R_dot", "omega_dot", "gimbal_angle_dot", "J", "B1", "B2", "B_cmg"]:
         assert k in r, k
@@ -58,7 +59,7 @@ for args, r in out.items():  # every path and precision agrees
         close(r[k], ref[k], 1e-12, 1e-15)
 assert isinstance(out[("--path", "fast")]["omega_dot"][0], float)       # double: JSON numbers
 assert isinstance(ref["omega_dot"][0], str)                             # long double: strings
-assert len(out[("--precision", "mp50")]["omega_dot"][0].lstrip("-0.")) >= 45  # mp50: ~53 digits
+assert not MP50 or len(out[("--precision", "mp50")]["omega_dot"][0].lstrip("-0.")) >= 45  # mp50: ~53 digits
 
 # Thruster scenario: no gimbals.
 r = ev({"component": "plant", "scenario": "thrusters", "state": {"R": I, "omega": [0.1, -0.2, 0.3]}, "u": [1, 2, 3]})
@@ -71,7 +72,7 @@ close(r["omega_dot"], [(t - x) / j for t, x, j in zip([1, 2, 3], cr, Jd)])
 
 # ---- performance
 perf = {"component": "performance", "R_B": Rz, "omega": [0.1, -0.2, 0.3], "R_C": I, "omega_C": [0, 0, 0.1], "id": "p1"}
-for args in [(), ("--path", "fast"), ("--precision", "mp50")]:
+for args in [(), ("--path", "fast")] + MP50:
     r = ev(perf, *args)
     assert r["id"] == "p1"
     close(r["eigenangle_deg"], 0.3 * 180 / math.pi)
@@ -110,8 +111,9 @@ for k, row in enumerate(data):
         close(f["u"], r["u"], 1e-12, 1e-15)
         close(f["Theta_next"], r["Theta_next"], 1e-9, 1e-12)
         close(f["P_next"][3], r["P_next"][3], 1e-9, 1e-9)
-        m = ev(req, "--precision", "mp50")
-        close(m["Theta_next"], r["Theta_next"], 1e-12, 1e-14)
+        if MP50:
+            m = ev(req, "--precision", "mp50")
+            close(m["Theta_next"], r["Theta_next"], 1e-12, 1e-14)
     Theta, P = r["Theta_next"], r["P_next"]
     u_prev = r["u"]
     phi_prev = phi
@@ -121,9 +123,10 @@ assert any(float(x) != 0 for x in u_prev), "the chain reached k >= k_w"
 
 # mp50: decimal strings are read in 50 digits (not through a double) and written back to 50 digits.
 x = "0.12345678901234567890123456789012345678901234567891"
-r = ev({"component": "performance", "R_B": I, "omega": [x, 0, 0], "R_C": I, "omega_C": [0, 0, 0]}, "--precision", "mp50")
-decimal.getcontext().prec = 80
-assert abs(decimal.Decimal(r["omega_tilde"][0]) - decimal.Decimal(x)) < decimal.Decimal("1e-50"), r["omega_tilde"][0]
+if MP50:
+    r = ev({"component": "performance", "R_B": I, "omega": [x, 0, 0], "R_C": I, "omega_C": [0, 0, 0]}, "--precision", "mp50")
+    decimal.getcontext().prec = 80
+    assert abs(decimal.Decimal(r["omega_tilde"][0]) - decimal.Decimal(x)) < decimal.Decimal("1e-50"), r["omega_tilde"][0]
 print("eval ok")
 PY
 

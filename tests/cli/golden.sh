@@ -4,7 +4,9 @@
 set -u
 source "$2/tests/cli/common.sh"
 
-# Long double, certified by mp50, over 1 s (11 samples).
+# Long double, certified by mp50, over 1 s (11 samples). Without mp50 (have_mp), the parts that
+# need it are left out.
+if have_mp; then
 expect_status 0 "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 \
   --Theta-steps 0,5,10 --certify-precision mp50 --certify-window 0.5 --out "$TMP/ld"
 printf '%s\n' "$OUT" | grep -q "certified *mp50" || fail "no certification line: $OUT"
@@ -27,14 +29,19 @@ ev = c["evolution"]
 assert ev["window_s"] == 0.5 and ev["t_end_s"] == [0.5, 1.0] and len(ev["min_digits"]) == 2, ev
 assert "Theta" in c and c["Theta"]["min_digits"] > 5
 PY
+else
+  expect_status 0 "$RCAC" golden generate --scenario nominal --precision long-double --duration 1 --Theta-steps 0,5,10 --out "$TMP/ld"
+fi
 expect_status 0 "$RCAC" golden verify "$TMP/ld"
 printf '%s\n' "$OUT" | grep -q "golden verify: OK" || fail "verify output: $OUT"
 
 # mp50 (the default precision), re-simulated in mp50 and, faster, in long double.
-expect_status 0 "$RCAC" golden generate --scenario slew --duration 1 --out "$TMP/mp50"
-expect_status 0 "$RCAC" golden verify "$TMP/mp50"
-expect_status 0 "$RCAC" golden verify "$TMP/mp50" --precision long-double --samples 10
-printf '%s\n' "$OUT" | grep -q "long-double agreement only" || fail "lower-precision verify not labelled: $OUT"
+if have_mp; then
+  expect_status 0 "$RCAC" golden generate --scenario slew --duration 1 --out "$TMP/mp50"
+  expect_status 0 "$RCAC" golden verify "$TMP/mp50"
+  expect_status 0 "$RCAC" golden verify "$TMP/mp50" --precision long-double --samples 10
+  printf '%s\n' "$OUT" | grep -q "long-double agreement only" || fail "lower-precision verify not labelled: $OUT"
+fi
 # A run --out directory verifies too (no Theta.csv).
 expect_status 0 "$RCAC" run --path fast --set duration_s=2 --out "$TMP/run"
 expect_status 0 "$RCAC" golden verify "$TMP/run"
@@ -60,6 +67,14 @@ expect_error 4 manifest.json "$RCAC" golden verify "$TMP/does-not-exist"
 # Scenario in the manifest edited: not a valid scenario.
 fresh; python3 -c 'import json,sys; p=sys.argv[1]; m=json.load(open(p)); m["scenario"]["n_c"]=0; json.dump(m, open(p, "w"))' "$TMP/t/manifest.json"
 expect_error 4 manifest.json "$RCAC" golden verify "$TMP/t"
+# Hostile manifests (issue 12): counts that do not fit (a float such as 1e300 made the conversion
+# undefined, found by UBSan), a listed file that is not a plain name of the directory.
+for edit in 'm["Theta_dim"]=1e300' 'm["Theta_steps"]=[1e300]' 'm["Theta_steps"]=[-1]' 'm["results"]["diverged"]="no"' \
+            'm["files"]["../../etc/passwd"]=m["files"]["trace.csv"]' 'm["files"]["/dev/zero"]={"sha256":"0","bytes":0}' \
+            'm["trace_columns"]=[1,2]' 'm["integrator"]["tolerance"]=1e-16'; do
+  fresh; python3 -c 'import json,sys; p=sys.argv[1]; m=json.load(open(p)); exec(sys.argv[2]); json.dump(m, open(p, "w"))' "$TMP/t/manifest.json" "$edit"
+  expect_error 4 manifest.json "$RCAC" golden verify "$TMP/t"
+done
 # A changed value with a matching checksum: caught by the re-simulation.
 fresh; python3 - "$TMP/t" <<'PY'
 import hashlib, json, sys

@@ -15,8 +15,12 @@ expect_error 2 duration_s "$RCAC" run --path fast --set duration_s=31536000 --ou
 printf '%s' "$ERR" | grep -q "3.154e+08 samples of sample_time_s = 0.1 s, more than the limit of 1e8: its trace alone would be about .* GB" ||
   fail "duration: $ERR"
 expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --duration 31536000 --out "$TMP/gyear"
-expect_error 2 tolerance "$RCAC" run --precision mp100 --tolerance 1e-120 --out "$TMP/tol"
-printf '%s' "$ERR" | grep -q "below the resolution of mp100 (epsilon 5.71e-101)" || fail "tolerance: $ERR"
+if have_mp; then
+  expect_error 2 tolerance "$RCAC" run --precision mp100 --tolerance 1e-120 --out "$TMP/tol"
+  printf '%s' "$ERR" | grep -q "below the resolution of mp100 (epsilon 5.71e-101)" || fail "tolerance: $ERR"
+else
+  expect_error 2 tolerance "$RCAC" run --precision long-double --tolerance 1e-30 --out "$TMP/tol"
+fi
 for d in nc year gyear tol; do [ ! -e "$TMP/$d" ] || fail "$d: $TMP/$d was created"; done
 
 # A full and a read-only file system (64 kB tmpfs).

@@ -41,7 +41,8 @@ def cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 results = {}
-for args, digits in [((), 17), (("--precision", "mp50"), 45), (("--path", "fast"), 14)]:
+import os
+for args, digits in [((), 17), (("--path", "fast"), 14)] + ([(("--precision", "mp50"), 45)] if os.environ["RCAC_HAVE_MP"] == "1" else []):
     for t in ["0", "1234.5"]:
         r = ev({"component": "magnetic_plant", "scenario": "orbit-uncontrolled", "t_s": t,
                 "state": {"R": R, "omega": omega}, "dipole_Am2": d}, *args)

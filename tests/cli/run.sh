@@ -70,10 +70,12 @@ expect_status 0 "$RCAC" run --path fast --set duration_s=1 --out "$TMP/new/dir"
 [ "$(ls -A "$TMP/new/dir" | wc -l)" -eq 2 ] || fail "temporary files left: $(ls -A "$TMP/new/dir")"
 
 # mp50 over a few samples: 50-digit values.
-expect_status 0 "$RCAC" run --precision mp50 --set duration_s=1 --out "$TMP/mp50" --json
-pyjson "$(json_last_line "$OUT")" 'j["precision"] == "mp50" and j["steps"] == 11 or sys.exit(1)' >/dev/null || fail "mp50 json"
-V=$(grep -v '^#' "$TMP/mp50/trace.csv" | tail -n 1 | cut -d, -f4)
-[ "${#V}" -ge 50 ] || fail "mp50 value has too few digits: $V"
+if have_mp; then
+  expect_status 0 "$RCAC" run --precision mp50 --set duration_s=1 --out "$TMP/mp50" --json
+  pyjson "$(json_last_line "$OUT")" 'j["precision"] == "mp50" and j["steps"] == 11 or sys.exit(1)' >/dev/null || fail "mp50 json"
+  V=$(grep -v '^#' "$TMP/mp50/trace.csv" | tail -n 1 | cut -d, -f4)
+  [ "${#V}" -ge 50 ] || fail "mp50 value has too few digits: $V"
+fi
 
 # Thrusters: no gimbal columns, min singular value null.
 expect_status 0 "$RCAC" run --scenario thrusters --path fast --set duration_s=2 --json --out "$TMP/thr"

@@ -61,6 +61,9 @@ struct Precision {
   bool is_default = false;  ///< the path's default precision
 };
 const std::vector<Precision>& precisions();
+/// "reference long-double, reference double, …, fast double": what this rcac was built with
+/// (-DRCAC_MULTIPRECISION=OFF leaves out mp50 and mp100); printed by `rcac --version`.
+std::string precisions_built();
 
 /// Checks path and precision and fills in the path's default precision. InputError("path" /
 /// "precision", …) otherwise. eval = true: only the precisions `rcac eval` offers.

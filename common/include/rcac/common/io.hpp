@@ -3,11 +3,17 @@
 
 #include "rcac/common/errors.hpp"
 
+#include <cstddef>
 #include <string>
 
 namespace rcac {
 
-/// The whole file as bytes; InputError(field, "cannot read <path>: <reason>").
+/// The largest file read_text_file reads: no input of the project comes near it, and a name such
+/// as /dev/zero must end in an error, not in a read without end.
+constexpr std::size_t max_input_file_bytes = std::size_t(1) << 30;
+
+/// The whole file as bytes; InputError(field, "cannot read <path>: <reason>"), also for a file
+/// longer than max_input_file_bytes.
 std::string read_text_file(const std::string& path, const std::string& field);
 
 /// Writes a temporary file in the same directory, then renames it over path, so that readers see

@@ -38,6 +38,29 @@ template <class T> T rad_to_deg(const T& rad) { return rad * T(180) / pi<T>(); }
 
 template <class T> T epsilon() { return std::numeric_limits<T>::epsilon(); }
 
+/// ε^(5/6), the reference integrator's default tolerance, computed with + − × ÷ only, so that it is
+/// the same bits from every compiler. It was std::pow(ε, T(5)/T(6)): in long double that is the C
+/// library's powl, which g++ folds at compile time and clang++ calls at run time, and the two
+/// differed in the last bit (issue 12, docs/TOOLCHAINS.md). ε = 2^−b, so ε^(5/6) = 2^−q · 2^−r/6
+/// with 5b = 6q + r; the sixth root c = 2^−r/6 is Newton's iteration for c⁶ = 2^−r from c = 1,
+/// which decreases to the root. Within an ulp of the exact value (pow was some ten ulps off in
+/// long double, from the rounded exponent 5/6).
+template <class T> T eps_five_sixths() {
+  const int b = std::numeric_limits<T>::digits - 1;
+  const int q = 5 * b / 6, r = 5 * b % 6;
+  T target = T(1);
+  for (int i = 0; i < r; ++i) target /= T(2);
+  T c = T(1);
+  for (int it = 0; it < 200; ++it) {
+    const T c2 = c * c, c5 = c2 * c2 * c;
+    const T next = (T(5) * c + target / c5) / T(6);
+    if (!(next < c)) break;  // no longer decreasing: converged to the last bit
+    c = next;
+  }
+  for (int i = 0; i < q; ++i) c /= T(2);  // exact: powers of two
+  return c;
+}
+
 /// Decimal digits needed to round-trip T (max_digits10).
 template <class T> int round_trip_digits() { return std::numeric_limits<T>::max_digits10; }
 

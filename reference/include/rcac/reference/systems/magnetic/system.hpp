@@ -258,10 +258,7 @@ RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrato
 }
 
 /// Default tolerance of the reference integrator: ε^(5/6), as for System A.
-template <class T> T default_tolerance() {
-  using std::pow;
-  return pow(epsilon<T>(), T(5) / T(6));
-}
+template <class T> T default_tolerance() { return eps_five_sixths<T>(); }
 
 /// The reference path's run: its own environment and the extrapolation integrator.
 template <class T> struct ReferenceRun {

@@ -127,10 +127,7 @@ template <class T> struct RunSettings {
 };
 
 /// Default tolerance: ε^(5/6), e.g. 1e-16 in long double, 1e-42 in mp50, 1e-84 in mp100.
-template <class T> T default_tolerance() {
-  using std::pow;
-  return pow(epsilon<T>(), T(5) / T(6));
-}
+template <class T> T default_tolerance() { return eps_five_sixths<T>(); }
 
 /// σ_min(B_CMG) (3 × n).
 template <class T> T min_singular_value(const MatX<T>& B) {

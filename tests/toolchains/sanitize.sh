@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# ASan + UBSan (issue 12): the unit and property tests of common/, scenario/, reference/ (long double),
+# fast/ and cli/, the long-double proof check, and the command-line tests listed below, all run in
+# the instrumented build (instrumented_build.sh). A sanitizer report aborts its test
+# (-fno-sanitize-recover=all), so any report fails this one. Not here: the mp50/mp100 units
+# (not built; docs/TOOLCHAINS.md says how they are covered) and the tests that need them.
+# Usage: bash sanitize.sh SOURCE_DIR BUILD_DIR
+set -uo pipefail
+src=${1:?usage: sanitize.sh SOURCE_DIR BUILD_DIR}
+build=${2:?usage: sanitize.sh SOURCE_DIR BUILD_DIR}
+bash "$src/tests/toolchains/instrumented_build.sh" "$src" "$build"; rc=$?
+[ $rc -eq 0 ] || exit $rc
+# Leaks are findings too; the reports name the source line.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cli_tests="cli_common|cli_run|cli_scenario|cli_eval|cli_compare|cli_bad_input|cli_limits|cli_diverge|cli_golden|cli_determinism|cli_kill9|cli_magnetic_plant|cli_sweep"
+start=$(date +%s)
+: >"$build/sanitize.log"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -L unit >>"$build/sanitize.log" 2>&1; rc_unit=$?
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -R "^(${cli_tests}|proof_structured_rls)$" \
+  >>"$build/sanitize.log" 2>&1; rc_cli=$?
+ran=$(grep -cE "Test +#[0-9]+: " "$build/sanitize.log")
+grep -E "tests passed|tests failed|\*\*\*Failed|Failed|Timeout" "$build/sanitize.log" | tail -n 30
+echo "sanitize: $ran tests under ASan + UBSan in $(( $(date +%s) - start )) s (log $build/sanitize.log)"
+[ $rc_unit -eq 0 ] && [ $rc_cli -eq 0 ]
