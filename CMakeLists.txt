@@ -18,9 +18,13 @@ add_compile_options(-ffp-contract=off)
 if(RCAC_SANITIZE)
   # -fsanitize=fuzzer-no-link adds libFuzzer's coverage hooks when the build is clang's (fuzz/), so
   # one instrumented build serves the sanitizer tests, the clang++ determinism test and the fuzzers.
-  set(RCAC_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # Line tables only: reports name file and line, and the Eigen-heavy units compile several times
+  # faster than with full debug information (-g made 45 MB objects).
+  set(RCAC_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    list(APPEND RCAC_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
+    list(APPEND RCAC_SANITIZE_FLAGS -gline-tables-only -fsanitize=fuzzer-no-link)
+  else()
+    list(APPEND RCAC_SANITIZE_FLAGS -g1)
   endif()
   add_compile_options(${RCAC_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)
@@ -100,7 +104,9 @@ add_subdirectory(cli)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(proofs_checks)
-add_subdirectory(bench)
+if(NOT RCAC_SANITIZE)  # benchmarks of an instrumented build would measure the sanitizers
+  add_subdirectory(bench)
+endif()
 if(RCAC_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_subdirectory(fuzz)  # the libFuzzer targets (fuzz/README.md)
 endif()

@@ -61,4 +61,6 @@ target_include_directories(rcac_fast PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen
                       PRIVATE GeographicLib::GeographicLib ${RCAC_ERFA_TARGET})
-target_compile_options(rcac_fast PRIVATE -O3)
+if(NOT RCAC_SANITIZE)  # the instrumented build (docs/TOOLCHAINS.md) keeps its -O1
+  target_compile_options(rcac_fast PRIVATE -O3)
+endif()

@@ -465,7 +465,8 @@ TEST(ScenarioJson, BadOverridesAreInputErrorsAndLeaveTheScenarioUnchanged) {
       {"base=slew", "base"},
       {"name=\xff", "name"},  // not JSON, and not UTF-8 either
   };
-  for (const auto& [kv, field] : cases) {
+  for (const auto& [kv_binding, field] : cases) {
+    const std::string kv = kv_binding;  // C++17 lambdas cannot capture a structured binding (clang++ refuses)
     SCOPED_TRACE(kv);
     Scenario s = original;
     const InputError e = error_of([&] { rcac::apply_override(s, kv); });

@@ -14,7 +14,7 @@ printf '%s' "$ERR" | grep -q "3 blocks of 3e+06 x 3e+06" || fail "System B n_c: 
 expect_error 2 duration_s "$RCAC" run --path fast --set duration_s=31536000 --out "$TMP/year"
 printf '%s' "$ERR" | grep -q "3.154e+08 samples of sample_time_s = 0.1 s, more than the limit of 1e8: its trace alone would be about .* GB" ||
   fail "duration: $ERR"
-expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --duration 31536000 --out "$TMP/gyear"
+expect_error 2 duration_s "$RCAC" golden generate --scenario nominal --precision long-double --duration 31536000 --out "$TMP/gyear"
 if have_mp; then
   expect_error 2 tolerance "$RCAC" run --precision mp100 --tolerance 1e-120 --out "$TMP/tol"
   printf '%s' "$ERR" | grep -q "below the resolution of mp100 (epsilon 5.71e-101)" || fail "tolerance: $ERR"

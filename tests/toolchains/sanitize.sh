@@ -13,10 +13,22 @@ bash "$src/tests/toolchains/instrumented_build.sh" "$src" "$build"; rc=$?
 # Leaks are findings too; the reports name the source line.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-cli_tests="cli_common|cli_run|cli_scenario|cli_eval|cli_compare|cli_bad_input|cli_limits|cli_diverge|cli_golden|cli_determinism|cli_kill9|cli_magnetic_plant|cli_sweep"
+# Open MPI's own leaks (the MPI sweeps of cli_determinism and cli_sweep) are not ours: suppressed
+# by library (lsan_mpi.supp), with its components kept loaded so that their frames have names.
+export LSAN_OPTIONS=suppressions=$src/tests/toolchains/lsan_mpi.supp:print_suppressions=0
+export OMPI_MCA_mca_component_disable_dlclose=1
+# The command-line tests of single runs, eval, compare, golden files, bad inputs, limits, divergence
+# and determinism (MPI included). Not here: kill9 and sweep (6 min and more each under the
+# sanitizers: hundreds of runs; their runs are the fast path of cli_run, and they are about
+# processes and files, which the main build's run checks), and the tests that need mp50.
+cli_tests="cli_common|cli_run|cli_scenario|cli_eval|cli_compare|cli_bad_input|cli_limits|cli_diverge|cli_golden|cli_determinism|cli_magnetic_plant"
 start=$(date +%s)
 : >"$build/sanitize.log"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -L unit >>"$build/sanitize.log" 2>&1; rc_unit=$?
+# Left out: one unit test that takes 84 s at -O2 (the printed control term's diverging long-double
+# run, with ever smaller steps) and about 15 min under the sanitizers; the same closed-loop code
+# runs in the shorter ReferenceClosedLoop tests.
+slow='ReferenceClosedLoop.TheUnfilteredControlTermAsPrintedDivergesTheNominalScenario'
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -L unit -E "$slow" >>"$build/sanitize.log" 2>&1; rc_unit=$?
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -R "^(${cli_tests}|proof_structured_rls)$" \
   >>"$build/sanitize.log" 2>&1; rc_cli=$?
 ran=$(grep -cE "Test +#[0-9]+: " "$build/sanitize.log")
