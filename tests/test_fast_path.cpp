@@ -135,6 +135,82 @@ TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
   }
 }
 
+// σ_min(B_CMG): the fast √λ_min(B Bᵀ) against Eigen's JacobiSVD of B (min_singular_value_svd).
+//  * Where the fast form applies (σ_min ≥ 1e-2 σ_max): |Δσ| ≤ 16 ε κ² σ, κ = σ_max/σ_min. Forming
+//    B Bᵀ and the Jacobi rotations perturb λ_min by a few ε λ_max (Weyl), i.e. σ_min by ~ε κ²
+//    relative; JacobiSVD's own relative error is ~ε κ. Measured over 3e5 random cases against a
+//    long double SVD: ≤ 1.5 ε κ² for the fast form, ≤ 8.5 ε κ for JacobiSVD, ≤ 8.5 ε κ² between
+//    the two, so 16 is twice the worst seen. The cases include clustered singular values (Eigen's
+//    closed-form 3 × 3 eigenvalues were off by 1e-5 relative there).
+//  * Nearer singularity, down to exactly singular (gimbal lock, A, VI.D.5): |Δσ| ≤ 16 ε σ_max, the
+//    SVD's absolute accuracy. This needs the fallback to the SVD: √λ_min(B Bᵀ) is off by ~ε κ σ_max
+//    there (~1e-8 σ_max at σ_min = 0). Checked once by removing the fallback: ~1000 of the
+//    near-singular random cases then fail (Δσ up to ~1e-8 σ_max). The gimbal-lock B_CMG itself
+//    passed even then (its small direction is nearly a row of B, which Jacobi resolves accurately),
+//    so it is here as the case that matters, not as the one that proves the fallback.
+TEST(FastPlant, MinSingularValueAgreesWithJacobiSvd) {
+  using fast::sgcmg::Mat34;
+  Rng rng;
+  auto check = [](const Mat34& B, const char* what) {
+    const Eigen::JacobiSVD<Mat34> svd(B);
+    const double s_max = svd.singularValues().maxCoeff(), s_min = svd.singularValues().minCoeff();
+    const double fast_sv = fast::sgcmg::min_singular_value(B);
+    const double svd_sv = fast::sgcmg::min_singular_value_svd(B);
+    EXPECT_EQ(svd_sv, s_min);
+    if (s_min >= 1e-2 * s_max) {
+      const double kappa = s_max / s_min;
+      EXPECT_LE(std::abs(fast_sv - svd_sv), 16 * kEps * kappa * kappa * svd_sv) << what << " kappa " << kappa;
+    } else {
+      EXPECT_LE(std::abs(fast_sv - svd_sv), 16 * kEps * s_max) << what << " sigma_min/sigma_max " << s_min / s_max;
+    }
+  };
+  // B = Q₁ diag(σ) Q₂ᵀ (3 × 4) with random orthogonal Q₁, Q₂.
+  auto with_singular_values = [&](double s0, double s1, double s2) {
+    Mat3 A;
+    Eigen::Matrix4d C;
+    for (int i = 0; i < 9; ++i) A(i) = rng.normal();
+    for (int i = 0; i < 16; ++i) C(i) = rng.normal();
+    const Mat3 Q1 = A.householderQr().householderQ();
+    const Eigen::Matrix4d Q2 = C.householderQr().householderQ();
+    Mat34 S = Mat34::Zero();
+    S(0, 0) = s0, S(1, 1) = s1, S(2, 2) = s2;
+    return Mat34(Q1 * S * Q2.transpose());
+  };
+  // B_CMG of the plants at random gimbal angles and rates.
+  for (const Scenario& sc : plant_scenarios()) {
+    const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(sc.sgcmg());
+    for (int trial = 0; trial < 500; ++trial) {
+      Vec4 gimbal_angle;
+      for (int i = 0; i < 4; ++i) gimbal_angle(i) = rng.uniform(-M_PI, M_PI);
+      fast::sgcmg::CmgMatrices m;
+      fast::sgcmg::cmg_matrices(fp, gimbal_angle, rng.vec3(trial % 2 ? 1.0 : 0.05), m);
+      check(m.B_cmg, "B_CMG");
+    }
+  }
+  for (int trial = 0; trial < 2000; ++trial) {
+    Mat34 B;
+    for (int i = 0; i < 12; ++i) B(i) = rng.normal();
+    check(B, "gaussian");
+    const double s = std::pow(10.0, rng.uniform(-2, 0));  // σ_min/σ_max in [1e-2, 1]
+    check(with_singular_values(10, 10 * rng.uniform(s, 1), 10 * s), "spread");
+    check(with_singular_values(10, 10 * s * (1 + 1e-8 * rng.normal()), 10 * s), "clustered pair");
+    check(with_singular_values(10, 10 * (1 + 1e-9 * rng.normal()), 10 * (1 + 1e-9 * rng.normal())), "cluster of 3");
+  }
+  // Near and at singularity, including the gimbal-lock start (σ_min ~ 1e-15 N·m·s/rad).
+  for (double ratio : {0.99e-2, 5e-3, 1e-3, 1e-5, 1e-8, 1e-12, 1e-16, 0.0})
+    for (int trial = 0; trial < 200; ++trial) check(with_singular_values(10, rng.uniform(ratio, 10), 10 * ratio), "near-singular");
+  const Scenario lock = builtin_scenario("gimbal-lock");
+  const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(lock.sgcmg());
+  Vec4 lock_angle;
+  for (int i = 0; i < 4; ++i) lock_angle(i) = deg_to_rad(lock.sgcmg().initial_gimbal_deg[i]);
+  for (int trial = 0; trial < 20; ++trial) {
+    fast::sgcmg::CmgMatrices m;
+    fast::sgcmg::cmg_matrices(fp, lock_angle, trial == 0 ? Vec3(lock.initial_omega_rad_s) : rng.vec3(1e-3), m);
+    check(m.B_cmg, "gimbal lock");
+    if (trial == 0) EXPECT_LT(fast::sgcmg::min_singular_value(m.B_cmg), 1e-12);
+  }
+}
+
 TEST(FastPlant, ThrusterRhsMatchesReference) {
   Rng rng;
   Scenario sc = builtin_scenario("thrusters");

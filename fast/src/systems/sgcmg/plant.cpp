@@ -2,7 +2,9 @@
 
 #include "rcac/reference/systems/sgcmg/plant.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rcac::fast::sgcmg {
 namespace {
@@ -147,7 +149,58 @@ void thruster_rhs(const ThrusterPlant& p, const ThrusterState& x, const Vec3& u,
   xdot.segment<3>(9) = p.J_B_llt.solve(Vec3(-omega.cross(p.J_B * omega) + u + p.tau_dist));
 }
 
+namespace {
+/// The smallest and the largest eigenvalue of the symmetric 3 × 3 matrix a by cyclic Jacobi
+/// rotations (Golub & Van Loan, Alg. 8.5.3), which reach |a_pq| ≤ ε tr a in 2–4 sweeps. Each rotation
+/// is backward stable, so the eigenvalues have an absolute error of a few ε λ_max whatever their
+/// spacing. (Eigen's closed form, SelfAdjointEigenSolver::computeDirect, does not: with two
+/// eigenvalues close together its smallest one was off by ~1e-5 relative at λ_min/λ_max ~ 1e-3.)
+/// False if not converged in kMaxSweeps sweeps (NaN or Inf in a).
+inline bool extreme_eigenvalues3(double a[3][3], double& lambda_min, double& lambda_max) {
+  constexpr int kMaxSweeps = 10;
+  const double tol = std::numeric_limits<double>::epsilon() * (a[0][0] + a[1][1] + a[2][2]);
+  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+    if (std::abs(a[0][1]) <= tol && std::abs(a[0][2]) <= tol && std::abs(a[1][2]) <= tol) {
+      lambda_min = std::min({a[0][0], a[1][1], a[2][2]});
+      lambda_max = std::max({a[0][0], a[1][1], a[2][2]});
+      return true;
+    }
+    for (int p = 0; p < 2; ++p)
+      for (int q = p + 1; q < 3; ++q) {
+        const double apq = a[p][q];
+        if (apq == 0) continue;
+        const int r = 3 - p - q;
+        // The rotation that zeroes a_pq: t = tan θ, the root of t² + 2τ t − 1 = 0 of smaller modulus.
+        const double tau = (a[q][q] - a[p][p]) / (2 * apq);
+        const double t = (tau >= 0 ? 1.0 : -1.0) / (std::abs(tau) + std::sqrt(1 + tau * tau));
+        const double c = 1 / std::sqrt(1 + t * t), s = t * c;
+        a[p][p] -= t * apq;
+        a[q][q] += t * apq;
+        a[p][q] = a[q][p] = 0;
+        const double arp = a[r][p], arq = a[r][q];
+        a[r][p] = a[p][r] = c * arp - s * arq;
+        a[r][q] = a[q][r] = s * arp + c * arq;
+      }
+  }
+  return false;
+}
+}  // namespace
+
 double min_singular_value(const Mat34& B) {
+  // σ_min² = λ_min(B Bᵀ). Forming G = B Bᵀ and the rotations perturb its eigenvalues by a few ε λ_max
+  // (Weyl), i.e. λ_min by a few ε κ² relative and σ_min by half that (κ = σ_max/σ_min). Used only
+  // where λ_min ≥ 1e-4 λ_max (relative error of σ_min ≲ 1e-12); closer to singularity (gimbal lock,
+  // passthrough), where the squaring loses what matters, the SVD of B itself (absolute error ~ε σ_max).
+  double G[3][3];
+  for (int r = 0; r < 3; ++r)
+    for (int c = r; c < 3; ++c) G[r][c] = G[c][r] = B.row(r).dot(B.row(c));
+  double lambda_min = 0, lambda_max = 0;
+  if (extreme_eigenvalues3(G, lambda_min, lambda_max) && lambda_max > 0 && lambda_min >= 1e-4 * lambda_max)
+    return std::sqrt(lambda_min);
+  return min_singular_value_svd(B);
+}
+
+double min_singular_value_svd(const Mat34& B) {
   const Eigen::JacobiSVD<Mat34> svd(B);
   return svd.singularValues().minCoeff();
 }

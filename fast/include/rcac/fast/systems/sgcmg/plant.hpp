@@ -72,8 +72,12 @@ void cmg_rhs_servo(const CmgPlant& p, const CmgState& x, const Vec4& w, const Ve
 /// ẋ of the thruster variant (A, VI.D.6): J_B ω̇ + ω × J_B ω = τ + τ_dist, τ = u.
 void thruster_rhs(const ThrusterPlant& p, const ThrusterState& x, const Vec3& u, ThrusterState& xdot);
 
-/// σ_min(B_CMG) by a one-sided Jacobi SVD of the fixed 3 × 4 matrix (no heap).
+/// σ_min(B_CMG), no heap: √λ_min(B Bᵀ) by Jacobi rotations of the 3 × 3 B Bᵀ where
+/// λ_min ≥ 1e-4 λ_max (relative error ≲ 1e-12), else min_singular_value_svd.
 double min_singular_value(const Mat34& B);
+/// σ_min(B_CMG) by Eigen's JacobiSVD of the fixed 3 × 4 matrix: the fallback of min_singular_value
+/// near singularity, and its check (tests/test_fast_path.cpp).
+double min_singular_value_svd(const Mat34& B);
 
 // ---- state packing (column-major vec R_B) ----
 template <class State> Mat3 state_R(const State& x) { return Eigen::Map<const Mat3>(x.data()); }
