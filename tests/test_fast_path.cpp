@@ -534,6 +534,57 @@ TEST(FastRcac, StructuredEqualsDenseAndKeepsItsStructure) {
   for (int j = 0; j < 3; ++j) EXPECT_EQ(s.P_block(j), s.P_block(j).transpose());
 }
 
+// Shared work of the structured update (structured_rls.hpp, issue 10): rows of equal σ share one P,
+// and with phi_next the pass over P forms P_{k+1} φ_k for the next step.
+//  * Sharing: in double the (A.35) σ's 2, 2 and the thruster H's three √2 come out bitwise equal,
+//    so separate P_j for them would be the same numbers (same w_j, same φ, same operations); the
+//    agreement of the shared update with the dense one is FastRcac.StructuredEqualsDense... above.
+//    Here: the groups are found, and σ's that differ (by 1e-3 relative) are not grouped.
+//  * Fused P φ: only the summation order of P φ changes, so Θ and P agree with the plain update to
+//    the bound of the structured-vs-dense check above (1000 ε κ(P), proofs_checks/proof_structured_rls);
+//    a phi_next that is not the next φ_{k−1} is not used (the results are then bit for bit the plain update's).
+TEST(FastRcac, StructuredSharesEqualSigmaBlocksAndReusesTheFusedProduct) {
+  for (auto form : {CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
+    for (const char* name : {"nominal", "thrusters"}) {
+      const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(builtin_scenario(name));
+      const int p = fc.phi_dim();
+      fast::sgcmg::StructuredRls<double> plain(fc.H, p, 1.5, 0.5, 0.01, form), fused(fc.H, p, 1.5, 0.5, 0.01, form),
+          wrong_next(fc.H, p, 1.5, 0.5, 0.01, form);
+      ASSERT_EQ(plain.distinct_P_blocks(), std::string(name) == "nominal" ? 2 : 1) << name;
+      ASSERT_EQ(&plain.P_block(1), &plain.P_block(2));
+      Rng rng;
+      VectorXd phi_prev = VectorXd::Zero(p), phi(p), u(fc.l_u), z(fc.l_z);
+      for (int k = 0; k < 200; ++k) {
+        for (auto* v : {&phi, &u, &z})
+          for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = (v == &z && i < 3 ? 0.1 : 1.0) * rng.normal();
+        plain.update(phi_prev, u, z);
+        fused.update(phi_prev, u, z, phi);
+        wrong_next.update(phi_prev, u, z, VectorXd(phi * 2.0));
+        phi_prev = phi;
+      }
+      EXPECT_EQ(wrong_next.P_dense(), plain.P_dense()) << name << " " << to_string(form);
+      EXPECT_EQ(wrong_next.Theta_dense(), plain.Theta_dense()) << name << " " << to_string(form);
+      const MatrixXd Pp = plain.P_dense();
+      Eigen::SelfAdjointEigenSolver<MatrixXd> es(Pp, Eigen::EigenvaluesOnly);
+      const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
+      const double bound = 1000 * kEps * kappa;
+      EXPECT_LE((fused.P_dense() - Pp).cwiseAbs().maxCoeff(), bound * Pp.cwiseAbs().maxCoeff()) << name;
+      EXPECT_LE((fused.Theta_dense() - plain.Theta_dense()).cwiseAbs().maxCoeff(),
+                bound * plain.Theta_dense().cwiseAbs().maxCoeff()) << name;
+      // Symmetric: the fused product was used (its rounding differs; measured 1e-16…1e-13 relative in
+      // P, 4e-13…1.4e-12 in Θ). Joseph forms P φ_next by the same product as the plain update's P φ,
+      // so reusing it gives the same bits.
+      if (form == CovarianceUpdate::Symmetric) EXPECT_NE(fused.Theta_dense(), plain.Theta_dense()) << name;
+      else EXPECT_EQ(fused.Theta_dense(), plain.Theta_dense()) << name;
+      for (int j = 0; j < fused.rank(); ++j) EXPECT_EQ(fused.P_block(j), fused.P_block(j).transpose());
+    }
+  const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(builtin_scenario("nominal"));
+  MatrixXd H_split = fc.H;
+  H_split.col(0) *= 1 + 1e-3;
+  fast::sgcmg::StructuredRls<double> split(H_split, fc.phi_dim(), 1, 1, 0.01, CovarianceUpdate::Symmetric);
+  EXPECT_EQ(split.distinct_P_blocks(), split.rank());
+}
+
 // ---------------------------------------------------------------- integrator
 
 TEST(FastDopri5, ConvergesToExactSolutionAndLandsOnTheBoundary) {

@@ -40,7 +40,7 @@ void Controller::step(int k, const Vec7& z, SmallVec& u) {
         if (k < c_.k_w) u.setZero();
         else structured_->control(phi_, u);
       },
-      [&] { structured_->update(phi_prev_, u_prev_, z); });
+      [&] { structured_->update(phi_prev_, u_prev_, z, phi_); });  // φ_k: the next step's φ_{k−1}
   // φ_{k+1} = [u_k; u_{k−1} …; z_k; z_{k−1} …] (A.26).
   phi_prev_ = phi_;
   const int base = n_c * l_u;

@@ -29,6 +29,17 @@
 // rest of the step.) With the Joseph option the product (I − K φᵀ) P_j (I − K φᵀ)ᵀ + K Kᵀ/w_j is
 // formed in O(p²) (I − Kφᵀ is a rank-one change of I).
 //
+// Work shared between the rows (issue 10):
+//  * Rows with equal σ_j have equal weights w_j and the same regressor, so their P_j are the same
+//    matrix at every step: one P per distinct σ (the (A.35) H has σ = 2√2, 2, 2, the thruster H
+//    √2 three times). σ's within max(l_z, l_u) ε σ_max of each other (the rank cutoff, below the
+//    SVD's own accuracy) count as equal and take the first one's value; in double the (A.35) and
+//    thruster σ's come out bitwise equal, so nothing changes in the results there.
+//  * Given φ_k (update with phi_next, as the controller does: φ_k is known at step k), the pass that
+//    updates P_j also forms P_{j,k+1} φ_k, a dot product per column (P_j is exactly symmetric, so
+//    column c · φ is (P φ)_c). The next update, if its φ_{k−1} is bitwise that φ_k, starts from it
+//    instead of a separate P φ. This changes P φ only in its summation order (rounding level).
+//
 // A template so that the proof check can run the same code in long double; the fast path uses double.
 #pragma once
 
@@ -64,9 +75,24 @@ template <class T> class StructuredRls {
     rank_ = 0;
     while (rank_ < sv.size() && sv(rank_) > cutoff) ++rank_;
     sigma_ = sv.head(rank_);
+    // Groups of equal σ (descending, so consecutive), one P each (see the head of this file).
+    group_of_.resize(rank_);
+    int groups = 0;
+    for (int j = 0; j < rank_; ++j) {
+      if (j > 0 && sigma_(j - 1) - sigma_(j) <= cutoff) {
+        sigma_(j) = sigma_(j - 1);
+      } else {
+        group_begin_.push_back(j);
+        ++groups;
+      }
+      group_of_[j] = groups - 1;
+    }
+    group_begin_.push_back(rank_);
     Ur_ = svd.matrixU().leftCols(rank_);
     M_rotated_ = Mat::Zero(l_u, p);  // M' = Vᵀ M₀, M₀ = 0
-    P_.assign(rank_, Mat::Identity(p, p) / eta_Theta);
+    P_.assign(groups, Mat::Identity(p, p) / eta_Theta);
+    Pphi_next_.assign(groups, Vec::Zero(p));
+    phi_next_ = Vec::Zero(p);
     c_.resize(H.rows());
     d_.resize(rank_);
     u_.resize(p);
@@ -81,37 +107,24 @@ template <class T> class StructuredRls {
   const Mat& V() const { return V_; }
   const Vec& sigma() const { return sigma_; }
   const Mat& rotated_gains() const { return M_rotated_; }  ///< M' = Vᵀ M
-  const Mat& P_block(int j) const { return P_[j]; }
+  const Mat& P_block(int j) const { return P_[group_of_[j]]; }  ///< P_j, j < rank()
+  int distinct_P_blocks() const { return static_cast<int>(P_.size()); }  ///< one per distinct σ
 
   /// One step (A.30–A.31): Θ_k, P_k → Θ_{k+1}, P_{k+1} from φ_{k−1}, u_{k−1}, z_k. No allocation.
   template <class A, class B, class C>
   void update(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z) {
-    const T W = eta_z_ + eta_u_;
-    c_.noalias() = H_ * u_prev;  // u_f = H u_{k−1} (A.34)
-    c_ = z - c_;                 // c = z − u_f (elementwise: no temporary)
-    d_.noalias() = Ur_.transpose() * c_;
-    for (int j = 0; j < rank_; ++j) {
-      const T w = W * sigma_(j) * sigma_(j);             // weight of row j
-      const T target = -(eta_z_ / W) * d_(j) / sigma_(j);  // t_j
-      Mat& P = P_[j];
-      u_.noalias() = P * phi_prev;                        // P_j φ
-      const T s = phi_prev.dot(u_);
-      const T g = T(1) / w + s;                           // scalar Γ (A.30)
-      const T innovation = M_rotated_.row(j).dot(phi_prev) - target;
-      M_rotated_.row(j) -= (innovation / g) * u_.transpose();    // (A.30)
-      if (form_ == CovarianceUpdate::Joseph) {
-        joseph(P, phi_prev, g, w);
-      } else {
-        // (A.31) P − u uᵀ/g as P − v vᵀ, v = u/√g: exactly symmetric (see the head of this file).
-        K_ = u_ / std::sqrt(g);
-        const T* __restrict const v = K_.data();  // restrict: K_ is not in P (no alias check per column)
-        for (int col = 0; col < p_; ++col) {
-          const T vc = v[col];
-          T* __restrict const Pc = P.data() + static_cast<Eigen::Index>(col) * p_;
-          for (int row = 0; row < p_; ++row) Pc[row] -= v[row] * vc;
-        }
-      }
-    }
+    step(phi_prev, u_prev, z, false);
+  }
+  /// The same step, and P_{k+1} φ_k formed on the way for the next step, whose φ_{k−1} is normally
+  /// this phi_next = φ_k (used only if it is bitwise the same vector).
+  template <class A, class B, class C, class D>
+  void update(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z,
+              const Eigen::MatrixBase<D>& phi_next) {
+    if (phi_next.size() != p_) throw std::invalid_argument("StructuredRls::update: phi_next must have size p");
+    const bool reuse = reusable(phi_prev);  // before phi_next_ is overwritten
+    next_phi_valid_ = false;
+    phi_next_ = phi_next;
+    step(phi_prev, u_prev, z, true, reuse);
   }
 
   /// u = M φ = V (M' φ) (A.25) for the gains held now.
@@ -133,7 +146,7 @@ template <class T> class StructuredRls {
       const Mat vvT = V_.col(j) * V_.col(j).transpose();
       for (int cc = 0; cc < p_; ++cc)
         for (int dd = 0; dd < p_; ++dd) {
-          const T Pj = j < rank_ ? P_[j](cc, dd) : (cc == dd ? T(1) / eta_Theta_ : T(0));
+          const T Pj = j < rank_ ? P_block(j)(cc, dd) : (cc == dd ? T(1) / eta_Theta_ : T(0));
           if (Pj != T(0)) P.block(cc * l_u, dd * l_u, l_u, l_u) += Pj * vvT;
         }
     }
@@ -141,6 +154,76 @@ template <class T> class StructuredRls {
   }
 
  private:
+  template <class A> bool reusable(const Eigen::MatrixBase<A>& phi_prev) const {
+    return next_phi_valid_ && phi_prev.size() == p_ && (phi_prev.array() == phi_next_.array()).all();
+  }
+
+  template <class A, class B, class C>
+  void step(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z,
+            bool form_next, bool reuse = false) {
+    if (!form_next) {
+      reuse = reusable(phi_prev);
+      next_phi_valid_ = false;
+    }
+    const T W = eta_z_ + eta_u_;
+    c_.noalias() = H_ * u_prev;  // u_f = H u_{k−1} (A.34)
+    c_ = z - c_;                 // c = z − u_f (elementwise: no temporary)
+    d_.noalias() = Ur_.transpose() * c_;
+    for (int grp = 0; grp < static_cast<int>(P_.size()); ++grp) {
+      const int j0 = group_begin_[grp], j1 = group_begin_[grp + 1];
+      const T w = W * sigma_(j0) * sigma_(j0);  // weight of the rows j0 … j1−1
+      Mat& P = P_[grp];
+      if (reuse) u_.swap(Pphi_next_[grp]);  // P_j φ from the previous step's pass (no copy)
+      else u_.noalias() = P * phi_prev;      // P_j φ
+      const T s = phi_prev.dot(u_);
+      const T g = T(1) / w + s;  // scalar Γ (A.30)
+      for (int j = j0; j < j1; ++j) {
+        const T target = -(eta_z_ / W) * d_(j) / sigma_(j);  // t_j
+        const T innovation = M_rotated_.row(j).dot(phi_prev) - target;
+        M_rotated_.row(j) -= (innovation / g) * u_.transpose();  // (A.30)
+      }
+      if (form_ == CovarianceUpdate::Joseph) {
+        joseph(P, phi_prev, g, w);
+        if (form_next) Pphi_next_[grp].noalias() = P * phi_next_;
+      } else {
+        // (A.31) P − u uᵀ/g as P − v vᵀ, v = u/√g: exactly symmetric (see the head of this file).
+        K_ = u_ / std::sqrt(g);
+        const T* __restrict const v = K_.data();  // restrict: K_ is not in P (no alias check per column)
+        if (form_next) {
+          // The same update, and (P φ_k)_c = (column c of the updated P) · φ_k, two partial sums.
+          const T* __restrict const f = phi_next_.data();
+          T* __restrict const y = Pphi_next_[grp].data();
+          for (int col = 0; col < p_; ++col) {
+            const T vc = v[col];
+            T* __restrict const Pc = P.data() + static_cast<Eigen::Index>(col) * p_;
+            T acc0 = 0, acc1 = 0;
+            int row = 0;
+            for (; row + 1 < p_; row += 2) {
+              const T a0 = Pc[row] - v[row] * vc, a1 = Pc[row + 1] - v[row + 1] * vc;
+              Pc[row] = a0;
+              Pc[row + 1] = a1;
+              acc0 += a0 * f[row];
+              acc1 += a1 * f[row + 1];
+            }
+            if (row < p_) {
+              const T a0 = Pc[row] - v[row] * vc;
+              Pc[row] = a0;
+              acc0 += a0 * f[row];
+            }
+            y[col] = acc0 + acc1;
+          }
+        } else {
+          for (int col = 0; col < p_; ++col) {
+            const T vc = v[col];
+            T* __restrict const Pc = P.data() + static_cast<Eigen::Index>(col) * p_;
+            for (int row = 0; row < p_; ++row) Pc[row] -= v[row] * vc;
+          }
+        }
+      }
+    }
+    next_phi_valid_ = form_next;
+  }
+
   // (I − K φᵀ) P (I − K φᵀ)ᵀ + K Kᵀ / w with K = P φ / g, as two rank-one changes:
   // Q = P − K (Pφ)ᵀ = (I − Kφᵀ) P, then Q (I − φKᵀ) = Q − (Q φ) Kᵀ.
   template <class A> void joseph(Mat& P, const Eigen::MatrixBase<A>& phi, const T& g, const T& w) {
@@ -161,7 +244,12 @@ template <class T> class StructuredRls {
   T eta_z_, eta_u_, eta_Theta_;
   CovarianceUpdate form_;
   Mat M_rotated_;
-  std::vector<Mat> P_;
+  std::vector<Mat> P_;              ///< one per group of equal σ
+  std::vector<int> group_of_;       ///< row j → its group
+  std::vector<int> group_begin_;    ///< group g has the rows group_begin_[g] … group_begin_[g+1] − 1
+  std::vector<Vec> Pphi_next_;      ///< P_g φ_next_ (valid if next_phi_valid_)
+  Vec phi_next_;
+  bool next_phi_valid_ = false;
   Vec c_, d_, u_, K_, Qphi_, Mphi_;
 };
 
