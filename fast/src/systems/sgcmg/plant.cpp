@@ -36,6 +36,16 @@ inline Vec3 solve_spd3(const Mat3& J, const Vec3& b) {
   return Vec3(x0, x1, x2);
 }
 
+/// vec(R [ω]×) (A.1), column-major into out[0..8]: column j of R [ω]× is Σ_k R_{:,k} [ω]×_{kj}
+/// without the zero term, the same sums (in the same order) as R * cross_matrix(ω).
+inline void set_R_cross(const Eigen::Map<const Mat3>& R, const Vec3& w, double* out) {
+  for (int i = 0; i < 3; ++i) {
+    out[i] = R(i, 1) * w(2) + R(i, 2) * -w(1);
+    out[3 + i] = R(i, 0) * -w(2) + R(i, 2) * w(0);
+    out[6 + i] = R(i, 0) * w(1) + R(i, 1) * -w(0);
+  }
+}
+
 }  // namespace
 
 CmgPlant make_cmg_plant(const Parameters& s) {
@@ -128,7 +138,7 @@ inline void cmg_rhs_impl(const CmgPlant& p, const CmgState& x, const Vec4& u, co
   const Vec3 B1u = p.B1 * u;
   Vec3 rhs = -omega.cross(J * omega + h) + omega.cross(B1u) - B2u + p.tau_dist;  // (A.11), (A.15)
   if constexpr (kServo) rhs += p.B1 * u_dot;                                     // (A.12): B₁ẇ
-  Eigen::Map<Mat3>(xdot.data()) = R * cross_matrix(omega);                          // (A.1)
+  set_R_cross(R, omega, xdot.data());                                                // (A.1)
   xdot.segment<3>(9) = solve_spd3(J, rhs);
   xdot.tail<4>() = u;                                                                // θ̇ = u (or w)
 }
