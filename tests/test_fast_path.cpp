@@ -145,6 +145,82 @@ TEST(FastPlant, MatricesAndRhsMatchReferenceAtRandomStates) {
   }
 }
 
+// σ_min(B_CMG): the fast √λ_min(B Bᵀ) against Eigen's JacobiSVD of B (min_singular_value_svd).
+//  * Where the fast form applies (σ_min ≥ 1e-2 σ_max): |Δσ| ≤ 16 ε κ² σ, κ = σ_max/σ_min. Forming
+//    B Bᵀ and the Jacobi rotations perturb λ_min by a few ε λ_max (Weyl), i.e. σ_min by ~ε κ²
+//    relative; JacobiSVD's own relative error is ~ε κ. Measured over 3e5 random cases against a
+//    long double SVD: ≤ 1.5 ε κ² for the fast form, ≤ 8.5 ε κ for JacobiSVD, ≤ 8.5 ε κ² between
+//    the two, so 16 is twice the worst seen. The cases include clustered singular values (Eigen's
+//    closed-form 3 × 3 eigenvalues were off by 1e-5 relative there).
+//  * Nearer singularity, down to exactly singular (gimbal lock, A, VI.D.5): |Δσ| ≤ 16 ε σ_max, the
+//    SVD's absolute accuracy. This needs the fallback to the SVD: √λ_min(B Bᵀ) is off by ~ε κ σ_max
+//    there (~1e-8 σ_max at σ_min = 0). Checked once by removing the fallback: ~1000 of the
+//    near-singular random cases then fail (Δσ up to ~1e-8 σ_max). The gimbal-lock B_CMG itself
+//    passed even then (its small direction is nearly a row of B, which Jacobi resolves accurately),
+//    so it is here as the case that matters, not as the one that proves the fallback.
+TEST(FastPlant, MinSingularValueAgreesWithJacobiSvd) {
+  using fast::sgcmg::Mat34;
+  Rng rng;
+  auto check = [](const Mat34& B, const char* what) {
+    const Eigen::JacobiSVD<Mat34> svd(B);
+    const double s_max = svd.singularValues().maxCoeff(), s_min = svd.singularValues().minCoeff();
+    const double fast_sv = fast::sgcmg::min_singular_value(B);
+    const double svd_sv = fast::sgcmg::min_singular_value_svd(B);
+    EXPECT_EQ(svd_sv, s_min);
+    if (s_min >= 1e-2 * s_max) {
+      const double kappa = s_max / s_min;
+      EXPECT_LE(std::abs(fast_sv - svd_sv), 16 * kEps * kappa * kappa * svd_sv) << what << " kappa " << kappa;
+    } else {
+      EXPECT_LE(std::abs(fast_sv - svd_sv), 16 * kEps * s_max) << what << " sigma_min/sigma_max " << s_min / s_max;
+    }
+  };
+  // B = Q₁ diag(σ) Q₂ᵀ (3 × 4) with random orthogonal Q₁, Q₂.
+  auto with_singular_values = [&](double s0, double s1, double s2) {
+    Mat3 A;
+    Eigen::Matrix4d C;
+    for (int i = 0; i < 9; ++i) A(i) = rng.normal();
+    for (int i = 0; i < 16; ++i) C(i) = rng.normal();
+    const Mat3 Q1 = A.householderQr().householderQ();
+    const Eigen::Matrix4d Q2 = C.householderQr().householderQ();
+    Mat34 S = Mat34::Zero();
+    S(0, 0) = s0, S(1, 1) = s1, S(2, 2) = s2;
+    return Mat34(Q1 * S * Q2.transpose());
+  };
+  // B_CMG of the plants at random gimbal angles and rates.
+  for (const Scenario& sc : plant_scenarios()) {
+    const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(sc.sgcmg());
+    for (int trial = 0; trial < 500; ++trial) {
+      Vec4 gimbal_angle;
+      for (int i = 0; i < 4; ++i) gimbal_angle(i) = rng.uniform(-M_PI, M_PI);
+      fast::sgcmg::CmgMatrices m;
+      fast::sgcmg::cmg_matrices(fp, gimbal_angle, rng.vec3(trial % 2 ? 1.0 : 0.05), m);
+      check(m.B_cmg, "B_CMG");
+    }
+  }
+  for (int trial = 0; trial < 2000; ++trial) {
+    Mat34 B;
+    for (int i = 0; i < 12; ++i) B(i) = rng.normal();
+    check(B, "gaussian");
+    const double s = std::pow(10.0, rng.uniform(-2, 0));  // σ_min/σ_max in [1e-2, 1]
+    check(with_singular_values(10, 10 * rng.uniform(s, 1), 10 * s), "spread");
+    check(with_singular_values(10, 10 * s * (1 + 1e-8 * rng.normal()), 10 * s), "clustered pair");
+    check(with_singular_values(10, 10 * (1 + 1e-9 * rng.normal()), 10 * (1 + 1e-9 * rng.normal())), "cluster of 3");
+  }
+  // Near and at singularity, including the gimbal-lock start (σ_min ~ 1e-15 N·m·s/rad).
+  for (double ratio : {0.99e-2, 5e-3, 1e-3, 1e-5, 1e-8, 1e-12, 1e-16, 0.0})
+    for (int trial = 0; trial < 200; ++trial) check(with_singular_values(10, rng.uniform(ratio, 10), 10 * ratio), "near-singular");
+  const Scenario lock = builtin_scenario("gimbal-lock");
+  const fast::sgcmg::CmgPlant fp = fast::sgcmg::make_cmg_plant(lock.sgcmg());
+  Vec4 lock_angle;
+  for (int i = 0; i < 4; ++i) lock_angle(i) = deg_to_rad(lock.sgcmg().initial_gimbal_deg[i]);
+  for (int trial = 0; trial < 20; ++trial) {
+    fast::sgcmg::CmgMatrices m;
+    fast::sgcmg::cmg_matrices(fp, lock_angle, trial == 0 ? Vec3(lock.initial_omega_rad_s) : rng.vec3(1e-3), m);
+    check(m.B_cmg, "gimbal lock");
+    if (trial == 0) EXPECT_LT(fast::sgcmg::min_singular_value(m.B_cmg), 1e-12);
+  }
+}
+
 TEST(FastPlant, ThrusterRhsMatchesReference) {
   Rng rng;
   Scenario sc = builtin_scenario("thrusters");
@@ -466,6 +542,57 @@ TEST(FastRcac, StructuredEqualsDenseAndKeepsItsStructure) {
   EXPECT_TRUE(s.rotated_gains().row(3).isZero(0.0));
   EXPECT_FALSE(s.rotated_gains().row(0).isZero(0.0));
   for (int j = 0; j < 3; ++j) EXPECT_EQ(s.P_block(j), s.P_block(j).transpose());
+}
+
+// Shared work of the structured update (structured_rls.hpp, issue 10): rows of equal σ share one P,
+// and with phi_next the pass over P forms P_{k+1} φ_k for the next step.
+//  * Sharing: in double the (A.35) σ's 2, 2 and the thruster H's three √2 come out bitwise equal,
+//    so separate P_j for them would be the same numbers (same w_j, same φ, same operations); the
+//    agreement of the shared update with the dense one is FastRcac.StructuredEqualsDense... above.
+//    Here: the groups are found, and σ's that differ (by 1e-3 relative) are not grouped.
+//  * Fused P φ: only the summation order of P φ changes, so Θ and P agree with the plain update to
+//    the bound of the structured-vs-dense check above (1000 ε κ(P), proofs_checks/proof_structured_rls);
+//    a phi_next that is not the next φ_{k−1} is not used (the results are then bit for bit the plain update's).
+TEST(FastRcac, StructuredSharesEqualSigmaBlocksAndReusesTheFusedProduct) {
+  for (auto form : {CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
+    for (const char* name : {"nominal", "thrusters"}) {
+      const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(builtin_scenario(name));
+      const int p = fc.phi_dim();
+      fast::sgcmg::StructuredRls<double> plain(fc.H, p, 1.5, 0.5, 0.01, form), fused(fc.H, p, 1.5, 0.5, 0.01, form),
+          wrong_next(fc.H, p, 1.5, 0.5, 0.01, form);
+      ASSERT_EQ(plain.distinct_P_blocks(), std::string(name) == "nominal" ? 2 : 1) << name;
+      ASSERT_EQ(&plain.P_block(1), &plain.P_block(2));
+      Rng rng;
+      VectorXd phi_prev = VectorXd::Zero(p), phi(p), u(fc.l_u), z(fc.l_z);
+      for (int k = 0; k < 200; ++k) {
+        for (auto* v : {&phi, &u, &z})
+          for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = (v == &z && i < 3 ? 0.1 : 1.0) * rng.normal();
+        plain.update(phi_prev, u, z);
+        fused.update(phi_prev, u, z, phi);
+        wrong_next.update(phi_prev, u, z, VectorXd(phi * 2.0));
+        phi_prev = phi;
+      }
+      EXPECT_EQ(wrong_next.P_dense(), plain.P_dense()) << name << " " << to_string(form);
+      EXPECT_EQ(wrong_next.Theta_dense(), plain.Theta_dense()) << name << " " << to_string(form);
+      const MatrixXd Pp = plain.P_dense();
+      Eigen::SelfAdjointEigenSolver<MatrixXd> es(Pp, Eigen::EigenvaluesOnly);
+      const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
+      const double bound = 1000 * kEps * kappa;
+      EXPECT_LE((fused.P_dense() - Pp).cwiseAbs().maxCoeff(), bound * Pp.cwiseAbs().maxCoeff()) << name;
+      EXPECT_LE((fused.Theta_dense() - plain.Theta_dense()).cwiseAbs().maxCoeff(),
+                bound * plain.Theta_dense().cwiseAbs().maxCoeff()) << name;
+      // Symmetric: the fused product was used (its rounding differs; measured 1e-16…1e-13 relative in
+      // P, 4e-13…1.4e-12 in Θ). Joseph forms P φ_next by the same product as the plain update's P φ,
+      // so reusing it gives the same bits.
+      if (form == CovarianceUpdate::Symmetric) EXPECT_NE(fused.Theta_dense(), plain.Theta_dense()) << name;
+      else EXPECT_EQ(fused.Theta_dense(), plain.Theta_dense()) << name;
+      for (int j = 0; j < fused.rank(); ++j) EXPECT_EQ(fused.P_block(j), fused.P_block(j).transpose());
+    }
+  const fast::sgcmg::RcacConfig fc = reference::sgcmg::make_rcac_config<double>(builtin_scenario("nominal"));
+  MatrixXd H_split = fc.H;
+  H_split.col(0) *= 1 + 1e-3;
+  fast::sgcmg::StructuredRls<double> split(H_split, fc.phi_dim(), 1, 1, 0.01, CovarianceUpdate::Symmetric);
+  EXPECT_EQ(split.distinct_P_blocks(), split.rank());
 }
 
 // ---------------------------------------------------------------- integrator
