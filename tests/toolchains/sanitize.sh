@@ -11,12 +11,14 @@ build=${2:?usage: sanitize.sh SOURCE_DIR BUILD_DIR}
 bash "$src/tests/toolchains/instrumented_build.sh" "$src" "$build"; rc=$?
 [ $rc -eq 0 ] || exit $rc
 # Leaks are findings too; the reports name the source line.
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+# fast_unwind_on_malloc=0: whole allocation stacks, through libraries built without frame pointers,
+# so that the suppressions below can see Open MPI's frames.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Open MPI's own leaks (the MPI sweeps of cli_determinism and cli_sweep) are not ours: suppressed
 # by library (lsan_mpi.supp), with its components kept loaded so that their frames have names.
 export LSAN_OPTIONS=suppressions=$src/tests/toolchains/lsan_mpi.supp:print_suppressions=0
-export OMPI_MCA_mca_component_disable_dlclose=1
+export OMPI_MCA_mca_base_component_disable_dlclose=1
 # The command-line tests of single runs, eval, compare, golden files, bad inputs, limits, divergence
 # and determinism (MPI included). Not here: kill9 and sweep (6 min and more each under the
 # sanitizers: hundreds of runs; their runs are the fast path of cli_run, and they are about
