@@ -17,23 +17,27 @@ inline Mat3 cross_matrix(const Vec3& x) {
   return m;
 }
 
-/// J⁻¹ b for a symmetric positive definite 3 × 3 J, by Cholesky J = L Lᵀ written out: the same
-/// arithmetic as Eigen's unblocked LLT, without its general-size bookkeeping (which cost more than
-/// the rest of the right-hand side). Reads J's lower triangle.
-inline Vec3 solve_spd3(const Mat3& J, const Vec3& b) {
-  const double l00 = std::sqrt(J(0, 0));
-  const double l10 = J(1, 0) / l00, l20 = J(2, 0) / l00;
-  const double l11 = std::sqrt(J(1, 1) - l10 * l10);
-  const double l21 = (J(2, 1) - l20 * l10) / l11;
-  const double l22 = std::sqrt(J(2, 2) - l20 * l20 - l21 * l21);
-  // L y = b, then Lᵀ x = y.
-  const double y0 = b(0) / l00;
-  const double y1 = (b(1) - l10 * y0) / l11;
-  const double y2 = (b(2) - l20 * y0 - l21 * y1) / l22;
-  const double x2 = y2 / l22;
-  const double x1 = (y1 - l21 * x2) / l11;
-  const double x0 = (y0 - l10 * x1 - l20 * x2) / l00;
-  return Vec3(x0, x1, x2);
+/// J⁻¹ b for a symmetric positive definite 3 × 3 J given by its lower triangle (j00, j10, j20, j11,
+/// j21, j22), by J = L D Lᵀ written out: no square root and three divisions (Cholesky L Lᵀ needs
+/// three square roots and eight divisions, and these dominated the right-hand side's latency).
+/// For SPD J, LDLᵀ without pivoting is as stable as Cholesky (Higham, Accuracy and Stability of
+/// Numerical Algorithms, 2nd ed., §10.4: the same backward error bound).
+inline void solve_spd3_ldlt(double j00, double j10, double j20, double j11, double j21, double j22, const double b[3],
+                            double* x) {
+  const double inv_d0 = 1 / j00;
+  const double l10 = j10 * inv_d0, l20 = j20 * inv_d0;
+  const double inv_d1 = 1 / (j11 - l10 * j10);
+  const double t21 = j21 - l20 * j10;  // d1 l21
+  const double l21 = t21 * inv_d1;
+  const double inv_d2 = 1 / (j22 - l20 * j20 - l21 * t21);
+  // L y = b, D z = y, Lᵀ x = z.
+  const double y1 = b[1] - l10 * b[0];
+  const double y2 = b[2] - l20 * b[0] - l21 * y1;
+  const double x2 = y2 * inv_d2;
+  const double x1 = y1 * inv_d1 - l21 * x2;
+  x[2] = x2;
+  x[1] = x1;
+  x[0] = b[0] * inv_d0 - l10 * x1 - l20 * x2;
 }
 
 /// vec(R [ω]×) (A.1), column-major into out[0..8]: column j of R [ω]× is Σ_k R_{:,k} [ω]×_{kj}
@@ -119,28 +123,77 @@ Vec3 cmg_omega_dot(const CmgPlant& p, const CmgMatrices& m, const Vec3& omega, c
 namespace {
 /// The right-hand side of cmg_rhs, and with kServo that of cmg_rhs_servo (+ B₁ẇ, the same
 /// arithmetic otherwise): u is the held u_k, or the servo's rate w.
+///
+/// The same equations as cmg_matrices + cmg_omega_dot, rearranged for the ~6 000 calls of a 50 s
+/// run (issue 10); tests/test_fast_path.cpp holds it to the long-double reference at 1e-13 of the
+/// size of the terms. In scalars rather than Eigen 3-vectors (whose SSE2 shuffles and spills cost
+/// more than the arithmetic), with:
+///  * J by its lower triangle: J = J_const + Σ (α_i − β_i) o₁ o₁ᵀ is symmetric (A.9–A.10);
+///  * −ω × (J ω + h) + ω × (B₁u) as one cross product ω × (B₁u − J ω − h), h = Σ α ν o₁;
+///  * B₂u (A.14) = Σ u_i [(β−α)((o₃·ω) o₁ + (o₁·ω) o₃) − αν o₃] as Σ (a_i o₁ + b_i o₃), B₂ not formed;
+///  * J⁻¹ by LDLᵀ (solve_spd3_ldlt).
 template <bool kServo>
 inline void cmg_rhs_impl(const CmgPlant& p, const CmgState& x, const Vec4& u, const Vec4& u_dot, CmgState& xdot) {
-  const Eigen::Map<const Mat3> R(x.data());
-  const Vec3 omega = x.segment<3>(9);
-  // J and the terms of (A.11) without forming B₂: B_CMG u = ω × (B₁ u) − B₂ u.
-  Mat3 J = p.J_const;
-  Vec3 h = Vec3::Zero();     // Σ α ν O e₁
-  Vec3 B2u = Vec3::Zero();   // B₂ u (A.14)
+  const double w0 = x(9), w1 = x(10), w2 = x(11);
+  const double* Jc = p.J_const.data();  // column-major
+  double j00 = Jc[0], j10 = Jc[1], j20 = Jc[2], j11 = Jc[4], j21 = Jc[5], j22 = Jc[8];
+  double h0 = 0, h1 = 0, h2 = 0;  // h = Σ α ν O e₁, N·m·s
+  double q0 = 0, q1 = 0, q2 = 0;  // B₂ u
+  // The sines and cosines first: a call clobbers every xmm register, so calls inside the loop
+  // below would spill and reload its twelve accumulators four times.
+  double cos_theta[kWheels], sin_theta[kWheels];
   for (int i = 0; i < kWheels; ++i) {
-    const double c = std::cos(x(12 + i)), s = std::sin(x(12 + i));
-    const Vec3 o1 = c * p.C_e1.col(i) - s * p.C_e3.col(i);
-    const Vec3 o3 = s * p.C_e1.col(i) + c * p.C_e3.col(i);
-    J.noalias() += (p.alpha(i) - p.beta(i)) * (o1 * o1.transpose());
-    h += p.alpha_nu(i) * o1;
-    B2u += u(i) * (p.beta_minus_alpha(i) * (o1 * o3.dot(omega) + o3 * o1.dot(omega)) - p.alpha_nu(i) * o3);
+    cos_theta[i] = std::cos(x(12 + i));
+    sin_theta[i] = std::sin(x(12 + i));
   }
-  const Vec3 B1u = p.B1 * u;
-  Vec3 rhs = -omega.cross(J * omega + h) + omega.cross(B1u) - B2u + p.tau_dist;  // (A.11), (A.15)
-  if constexpr (kServo) rhs += p.B1 * u_dot;                                     // (A.12): B₁ẇ
-  set_R_cross(R, omega, xdot.data());                                                // (A.1)
-  xdot.segment<3>(9) = solve_spd3(J, rhs);
-  xdot.tail<4>() = u;                                                                // θ̇ = u (or w)
+  for (int i = 0; i < kWheels; ++i) {
+    const double c = cos_theta[i], s = sin_theta[i];
+    const double* e1 = p.C_e1.data() + 3 * i;  // C_i e₁
+    const double* e3 = p.C_e3.data() + 3 * i;  // C_i e₃
+    const double o10 = c * e1[0] - s * e3[0], o11 = c * e1[1] - s * e3[1], o12 = c * e1[2] - s * e3[2];  // O_i e₁
+    const double o30 = s * e1[0] + c * e3[0], o31 = s * e1[1] + c * e3[1], o32 = s * e1[2] + c * e3[2];  // O_i e₃
+    const double k = -p.beta_minus_alpha(i);  // α_i − β_i
+    const double k0 = k * o10, k1 = k * o11, k2 = k * o12;
+    j00 += k0 * o10;
+    j10 += k1 * o10;
+    j20 += k2 * o10;
+    j11 += k1 * o11;
+    j21 += k2 * o11;
+    j22 += k2 * o12;
+    const double an = p.alpha_nu(i);
+    h0 += an * o10;
+    h1 += an * o11;
+    h2 += an * o12;
+    const double bma = p.beta_minus_alpha(i);
+    const double a = u(i) * (bma * (o30 * w0 + o31 * w1 + o32 * w2));
+    const double b = u(i) * (bma * (o10 * w0 + o11 * w1 + o12 * w2) - an);
+    q0 += a * o10 + b * o30;
+    q1 += a * o11 + b * o31;
+    q2 += a * o12 + b * o32;
+  }
+  const double* B1 = p.B1.data();  // column-major 3 × 4
+  double g0 = -h0, g1 = -h1, g2 = -h2;  // B₁u − J ω − h
+  for (int i = 0; i < kWheels; ++i) {
+    g0 += B1[3 * i] * u(i);
+    g1 += B1[3 * i + 1] * u(i);
+    g2 += B1[3 * i + 2] * u(i);
+  }
+  g0 -= j00 * w0 + j10 * w1 + j20 * w2;
+  g1 -= j10 * w0 + j11 * w1 + j21 * w2;
+  g2 -= j20 * w0 + j21 * w1 + j22 * w2;
+  double rhs[3] = {w1 * g2 - w2 * g1 - q0 + p.tau_dist(0),  // (A.11), (A.15)
+                   w2 * g0 - w0 * g2 - q1 + p.tau_dist(1),
+                   w0 * g1 - w1 * g0 - q2 + p.tau_dist(2)};
+  if constexpr (kServo) {  // (A.12): B₁ẇ
+    for (int i = 0; i < kWheels; ++i) {
+      rhs[0] += B1[3 * i] * u_dot(i);
+      rhs[1] += B1[3 * i + 1] * u_dot(i);
+      rhs[2] += B1[3 * i + 2] * u_dot(i);
+    }
+  }
+  set_R_cross(Eigen::Map<const Mat3>(x.data()), x.segment<3>(9), xdot.data());  // (A.1)
+  solve_spd3_ldlt(j00, j10, j20, j11, j21, j22, rhs, xdot.data() + 9);
+  xdot.tail<4>() = u;  // θ̇ = u (or w)
 }
 }  // namespace
 
