@@ -17,6 +17,7 @@
 #include "rcac/common/metrics.hpp"
 #include "rcac/common/noise.hpp"
 #include "rcac/fast/dopri5.hpp"
+#include "rcac/fast/sincos.hpp"
 #include "rcac/fast/systems/sgcmg/controller.hpp"
 #include "rcac/fast/systems/sgcmg/plant.hpp"
 #include "rcac/fast/systems/sgcmg/structured_rls.hpp"
@@ -95,6 +96,74 @@ std::vector<Scenario> plant_scenarios() {
   p.disturbance_torque_Nm = Vec3(1e-3, -2e-3, 5e-4);
   v.push_back(odd);
   return v;
+}
+
+// ---------------------------------------------------------------- sin and cos (fast/sincos.hpp)
+
+// The error of sincos_rad in units in the last place of the exact value, against long double
+// (whose own error, ~2⁻¹¹ ulp of a double, is negligible at this scale).
+double ulps_off(double got, long double exact) {
+  const double e = static_cast<double>(exact);
+  const double ulp = std::nextafter(std::abs(e), std::numeric_limits<double>::infinity()) - std::abs(e);
+  return static_cast<double>(std::abs(static_cast<long double>(got) - exact)) / ulp;
+}
+
+// The bound of msun's kernels (fast/sincos.hpp), over the ranges that occur (gimbal angles of a few
+// rad, up to thousands in long tumbling runs) and those that stress the reduction: near multiples
+// of π/2 (cancellation, the second and third rounds) and up to the fallback limit 2²⁰ π/2.
+TEST(FastSincos, WithinOneUlpOfLongDouble) {
+  Rng rng;
+  struct Range { double lo, hi; int n; };
+  const Range ranges[] = {{-M_PI, M_PI, 1000000}, {-1e-3, 1e-3, 100000}, {-100, 100, 500000}, {-1.6e6, 1.6e6, 300000}};
+  double worst = 0;
+  long differs_from_libm = 0, count = 0;
+  auto check = [&](double x) {
+    double s, c;
+    fast::sincos_rad(x, s, c);
+    const double es = ulps_off(s, std::sin(static_cast<long double>(x)));
+    const double ec = ulps_off(c, std::cos(static_cast<long double>(x)));
+    worst = std::max({worst, es, ec});
+    ASSERT_LE(std::max(es, ec), 1.0) << "x = " << x;
+    differs_from_libm += (s != std::sin(x)) + (c != std::cos(x));
+    count += 2;
+  };
+  for (const Range& r : ranges)
+    for (int i = 0; i < r.n; ++i) check(rng.uniform(r.lo, r.hi));
+  // Within a few ulps of k π/2 (k up to 10⁶): y is tiny and the reduction needs every round.
+  for (int i = 0; i < 100000; ++i) {
+    const long k = static_cast<long>(rng.uniform(-1e6, 1e6));
+    const double x = static_cast<double>(k * (M_PIl / 2));
+    check(x);
+    check(std::nextafter(x, 0.0));
+    check(std::nextafter(x, x > 0 ? 1e300 : -1e300));
+  }
+  std::printf("sincos_rad: worst %.3f ulp over %ld values; %.2f %% differ from libm's\n", worst, count,
+              100.0 * differs_from_libm / count);
+}
+
+TEST(FastSincos, SpecialValues) {
+  double s, c;
+  fast::sincos_rad(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_FALSE(std::signbit(s));
+  EXPECT_EQ(c, 1.0);
+  fast::sincos_rad(-0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_TRUE(std::signbit(s));  // sin(−0) = −0
+  EXPECT_EQ(c, 1.0);
+  fast::sincos_rad(1e-300, s, c);
+  EXPECT_EQ(s, 1e-300);
+  EXPECT_EQ(c, 1.0);
+  for (double x : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+    fast::sincos_rad(x, s, c);
+    EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << x;
+  }
+  // Past 2²⁰ π/2 the library's own reduction takes over (bit for bit std::sin, std::cos).
+  for (double x : {1.7e6, -1e9, 1e300}) {
+    fast::sincos_rad(x, s, c);
+    EXPECT_EQ(s, std::sin(x));
+    EXPECT_EQ(c, std::cos(x));
+  }
 }
 
 // ---------------------------------------------------------------- plant (A.9–A.15)

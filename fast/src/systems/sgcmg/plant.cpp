@@ -1,5 +1,7 @@
 #include "rcac/fast/systems/sgcmg/plant.hpp"
 
+#include "rcac/fast/sincos.hpp"
+
 #include "rcac/reference/systems/sgcmg/plant.hpp"
 
 #include <algorithm>
@@ -89,7 +91,8 @@ ThrusterPlant make_thruster_plant(const Parameters& s) {
 }
 
 Mat3 gimbal_orientation(const CmgPlant& p, int i, double gimbal_angle_rad) {
-  const double c = std::cos(gimbal_angle_rad), s = std::sin(gimbal_angle_rad);
+  double s, c;
+  sincos_rad(gimbal_angle_rad, s, c);
   Mat3 R;  // R(θ, e₂) (A.33)
   R << c, 0, s,
        0, 1, 0,
@@ -101,7 +104,8 @@ void cmg_matrices(const CmgPlant& p, const Vec4& gimbal_angle_rad, const Vec3& o
   m.J = p.J_const;
   m.wheel_momentum.setZero();
   for (int i = 0; i < kWheels; ++i) {
-    const double c = std::cos(gimbal_angle_rad(i)), s = std::sin(gimbal_angle_rad(i));
+    double s, c;
+    sincos_rad(gimbal_angle_rad(i), s, c);
     const Vec3 o1 = c * p.C_e1.col(i) - s * p.C_e3.col(i);  // O_i e₁
     const Vec3 o3 = s * p.C_e1.col(i) + c * p.C_e3.col(i);  // O_i e₃
     m.o1.col(i) = o1;
@@ -139,13 +143,10 @@ inline void cmg_rhs_impl(const CmgPlant& p, const CmgState& x, const Vec4& u, co
   double j00 = Jc[0], j10 = Jc[1], j20 = Jc[2], j11 = Jc[4], j21 = Jc[5], j22 = Jc[8];
   double h0 = 0, h1 = 0, h2 = 0;  // h = Σ α ν O e₁, N·m·s
   double q0 = 0, q1 = 0, q2 = 0;  // B₂ u
-  // The sines and cosines first: a call clobbers every xmm register, so calls inside the loop
-  // below would spill and reload its twelve accumulators four times.
+  // The sines and cosines first (sincos_rad falls back to a call for |θ| > 1.6e6 rad, and a call
+  // clobbers every xmm register: inside the loop below it would spill its twelve accumulators).
   double cos_theta[kWheels], sin_theta[kWheels];
-  for (int i = 0; i < kWheels; ++i) {
-    cos_theta[i] = std::cos(x(12 + i));
-    sin_theta[i] = std::sin(x(12 + i));
-  }
+  for (int i = 0; i < kWheels; ++i) sincos_rad(x(12 + i), sin_theta[i], cos_theta[i]);
   for (int i = 0; i < kWheels; ++i) {
     const double c = cos_theta[i], s = sin_theta[i];
     const double* e1 = p.C_e1.data() + 3 * i;  // C_i e₁
