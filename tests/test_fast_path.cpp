@@ -613,6 +613,46 @@ TEST(FastRcac, StructuredEqualsDenseAndKeepsItsStructure) {
   for (int j = 0; j < 3; ++j) EXPECT_EQ(s.P_block(j), s.P_block(j).transpose());
 }
 
+// The fused downdate-and-product of the structured update: the AVX2 build of it gives the same
+// bits as the baseline one (so results do not depend on the CPU), and both compute P − v vᵀ
+// exactly as written and (P − v vᵀ) f to rounding.
+TEST(FastRcac, DowndateTimesIsTheSameBitsWithAndWithoutAvx2) {
+#if !(defined(__x86_64__) && defined(__GNUC__))
+  GTEST_SKIP() << "no AVX2 variant on this architecture";
+#else
+  if (!fast::sgcmg::detail::cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  Rng rng;
+  for (int p = 1; p <= 40; ++p) {
+    MatrixXd A = MatrixXd::Zero(p, p);
+    for (int r = 0; r < p; ++r)
+      for (int c = 0; c < p; ++c) A(r, c) = rng.normal();
+    const MatrixXd P0 = A * A.transpose();
+    VectorXd v(p), f(p);
+    for (int r = 0; r < p; ++r) {
+      v(r) = rng.normal();
+      f(r) = rng.normal();
+    }
+    MatrixXd P_base = P0, P_avx2 = P0;
+    VectorXd y_base(p), y_avx2(p);
+    fast::sgcmg::detail::downdate_times(P_base.data(), v.data(), f.data(), y_base.data(), p, false);
+    fast::sgcmg::detail::downdate_times(P_avx2.data(), v.data(), f.data(), y_avx2.data(), p, true);
+    EXPECT_EQ(P_base, P_avx2) << "p = " << p;
+    EXPECT_EQ(y_base, y_avx2) << "p = " << p;
+    for (int c = 0; c < p; ++c)
+      for (int r = 0; r < p; ++r) ASSERT_EQ(P_base(r, c), P0(r, c) - v(r) * v(c)) << p;
+    using MatLD = Eigen::Matrix<LD, Eigen::Dynamic, Eigen::Dynamic>;
+    using VecLD = Eigen::Matrix<LD, Eigen::Dynamic, 1>;
+    const MatLD P_exact = P0.cast<LD>() - v.cast<LD>() * v.cast<LD>().transpose();
+    const VectorXd y_exact = VecLD(P_exact * f.cast<LD>()).cast<double>();
+    // Each entry is rounded once from |P0| + |v v| in size (the subtraction), then the p-term sum
+    // of products: (p + 2) ε of Σ (|P0| + |v vᵀ|) |f|.
+    const MatrixXd sizes = P0.cwiseAbs() + v.cwiseAbs() * v.cwiseAbs().transpose();
+    const double scale = (sizes * f.cwiseAbs()).maxCoeff();
+    EXPECT_LE((y_base - y_exact).cwiseAbs().maxCoeff(), (p + 2) * kEps * scale) << "p = " << p;
+  }
+#endif
+}
+
 // Shared work of the structured update (structured_rls.hpp, issue 10): rows of equal σ share one P,
 // and with phi_next the pass over P forms P_{k+1} φ_k for the next step.
 //  * Sharing: in double the (A.35) σ's 2, 2 and the thruster H's three √2 come out bitwise equal,

@@ -48,11 +48,69 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace rcac::fast::sgcmg {
+
+namespace detail {
+/// P ← P − v vᵀ column by column (P is p × p, column-major) and y = P f with the updated P (P is
+/// exactly symmetric, so column c · f is (P f)_c), in four partial sums per column, rows ≡ 0…3
+/// mod 4, added as (s₀ + s₁) + (s₂ + s₃). Written so that any vector width computes the same
+/// sums in the same order: the SSE2 build (two lanes) and the AVX2 one (four) give the same bits.
+template <class T>
+inline __attribute__((always_inline)) void downdate_times_body(T* __restrict P, const T* __restrict v,
+                                                               const T* __restrict f, T* __restrict y, int p) {
+  for (int col = 0; col < p; ++col) {
+    const T vc = v[col];
+    T* __restrict const Pc = P + static_cast<std::ptrdiff_t>(col) * p;
+    T acc[4] = {0, 0, 0, 0};
+    int row = 0;
+    for (; row + 3 < p; row += 4)
+      for (int l = 0; l < 4; ++l) {
+        const T a = Pc[row + l] - v[row + l] * vc;
+        Pc[row + l] = a;
+        acc[l] += a * f[row + l];
+      }
+    for (int l = 0; row < p; ++row, ++l) {
+      const T a = Pc[row] - v[row] * vc;
+      Pc[row] = a;
+      acc[l] += a * f[row];
+    }
+    y[col] = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// The same code for CPUs with AVX2 (no FMA: -ffp-contract=off keeps products and sums apart).
+__attribute__((target("avx2"))) inline void downdate_times_avx2(double* P, const double* v, const double* f, double* y,
+                                                                int p) {
+  downdate_times_body(P, v, f, y, p);
+}
+inline bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#endif
+
+/// downdate_times_body, on AVX2 where the CPU has it (double only); use_avx2 = false forces the
+/// baseline code (tests/test_fast_path.cpp compares the two bit for bit).
+template <class T> inline void downdate_times(T* P, const T* v, const T* f, T* y, int p, bool use_avx2 = true) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if constexpr (std::is_same_v<T, double>) {
+    if (use_avx2 && cpu_has_avx2()) {
+      downdate_times_avx2(P, v, f, y, p);
+      return;
+    }
+  }
+#endif
+  (void)use_avx2;
+  downdate_times_body(P, v, f, y, p);
+}
+}  // namespace detail
 
 template <class T> class StructuredRls {
  public:
@@ -190,28 +248,8 @@ template <class T> class StructuredRls {
         K_ = u_ / std::sqrt(g);
         const T* __restrict const v = K_.data();  // restrict: K_ is not in P (no alias check per column)
         if (form_next) {
-          // The same update, and (P φ_k)_c = (column c of the updated P) · φ_k, two partial sums.
-          const T* __restrict const f = phi_next_.data();
-          T* __restrict const y = Pphi_next_[grp].data();
-          for (int col = 0; col < p_; ++col) {
-            const T vc = v[col];
-            T* __restrict const Pc = P.data() + static_cast<Eigen::Index>(col) * p_;
-            T acc0 = 0, acc1 = 0;
-            int row = 0;
-            for (; row + 1 < p_; row += 2) {
-              const T a0 = Pc[row] - v[row] * vc, a1 = Pc[row + 1] - v[row + 1] * vc;
-              Pc[row] = a0;
-              Pc[row + 1] = a1;
-              acc0 += a0 * f[row];
-              acc1 += a1 * f[row + 1];
-            }
-            if (row < p_) {
-              const T a0 = Pc[row] - v[row] * vc;
-              Pc[row] = a0;
-              acc0 += a0 * f[row];
-            }
-            y[col] = acc0 + acc1;
-          }
+          // The same update, and (P φ_k)_c = (column c of the updated P) · φ_k (detail::downdate_times).
+          detail::downdate_times(P.data(), v, phi_next_.data(), Pphi_next_[grp].data(), p_);
         } else {
           for (int col = 0; col < p_; ++col) {
             const T vc = v[col];
