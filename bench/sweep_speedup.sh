@@ -3,7 +3,8 @@
 # the whole default study's time with --jobs 2 (asked: <= 8 s).
 # On a shared virtual machine one sweep's time drifts by tens of per cent from one run to the next
 # (docs/SPEED.md), so the two settings are run alternately ROUNDS times; each pair's ratio is printed,
-# and the ratio of the minima, the figure least disturbed by the drift.
+# and the ratio of the minima, the figure least disturbed by the drift. Then one --jobs 1 process
+# alone against two at once (the machine's own contention), and the default study.
 # Usage: bash bench/sweep_speedup.sh [RCAC] [SWEEP] [ROUNDS]   (defaults: build/cli/rcac angle-sweep 6)
 set -euo pipefail
 rcac=${1:-build/cli/rcac}
@@ -29,6 +30,15 @@ r = [x / y for x, y in zip(a, b)]
 print(f"{len(a)} rounds: min --jobs 1 {min(a):.2f} s / min --jobs 2 {min(b):.2f} s = {min(a)/min(b):.2f}x; "
       f"median of the pair ratios {statistics.median(r):.2f}x")
 EOF
+# The machine's share: two separate --jobs 1 processes at once share nothing of the program, so
+# if each takes longer than one alone, the second core's work slows the first by itself (caches,
+# memory bandwidth, the host), and --jobs 2 cannot reach 2x either.
+rm -rf "$tmp/alone" "$tmp/p1" "$tmp/p2"
+"$rcac" sweep "$sweep" --jobs 1 --out "$tmp/alone" >/dev/null 2>&1
+"$rcac" sweep "$sweep" --jobs 1 --out "$tmp/p1" >/dev/null 2>&1 & pid=$!
+"$rcac" sweep "$sweep" --jobs 1 --out "$tmp/p2" >/dev/null 2>&1
+wait "$pid"
+echo "one --jobs 1 process alone: $(wall "$tmp/alone") s; two at once: $(wall "$tmp/p1") s and $(wall "$tmp/p2") s"
 start=$(date +%s.%N)
 for s in angle-sweep inertia-grid rotated-inertia passthrough misalignment; do
   "$rcac" sweep "$s" --jobs 2 --out "$tmp/study/$s" >/dev/null 2>&1

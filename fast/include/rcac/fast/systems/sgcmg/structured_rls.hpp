@@ -171,7 +171,8 @@ template <class T> class StructuredRls {
   /// One step (A.30–A.31): Θ_k, P_k → Θ_{k+1}, P_{k+1} from φ_{k−1}, u_{k−1}, z_k. No allocation.
   template <class A, class B, class C>
   void update(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z) {
-    step(phi_prev, u_prev, z, false);
+    const bool reuse = begin_step(phi_prev);
+    step(phi_prev, u_prev, z, false, reuse);
   }
   /// The same step, and P_{k+1} φ_k formed on the way for the next step, whose φ_{k−1} is normally
   /// this phi_next = φ_k (used only if it is bitwise the same vector).
@@ -179,8 +180,7 @@ template <class T> class StructuredRls {
   void update(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z,
               const Eigen::MatrixBase<D>& phi_next) {
     if (phi_next.size() != p_) throw std::invalid_argument("StructuredRls::update: phi_next must have size p");
-    const bool reuse = reusable(phi_prev);  // before phi_next_ is overwritten
-    next_phi_valid_ = false;
+    const bool reuse = begin_step(phi_prev);  // before phi_next_ is overwritten
     phi_next_ = phi_next;
     step(phi_prev, u_prev, z, true, reuse);
   }
@@ -212,17 +212,17 @@ template <class T> class StructuredRls {
   }
 
  private:
-  template <class A> bool reusable(const Eigen::MatrixBase<A>& phi_prev) const {
-    return next_phi_valid_ && phi_prev.size() == p_ && (phi_prev.array() == phi_next_.array()).all();
+  /// Whether the previous step's P φ_next is this step's P φ_{k−1} (φ_{k−1} bitwise that φ_next);
+  /// either way it is used up.
+  template <class A> bool begin_step(const Eigen::MatrixBase<A>& phi_prev) {
+    const bool reuse = next_phi_valid_ && phi_prev.size() == p_ && (phi_prev.array() == phi_next_.array()).all();
+    next_phi_valid_ = false;
+    return reuse;
   }
 
   template <class A, class B, class C>
   void step(const Eigen::MatrixBase<A>& phi_prev, const Eigen::MatrixBase<B>& u_prev, const Eigen::MatrixBase<C>& z,
-            bool form_next, bool reuse = false) {
-    if (!form_next) {
-      reuse = reusable(phi_prev);
-      next_phi_valid_ = false;
-    }
+            bool form_next, bool reuse) {
     const T W = eta_z_ + eta_u_;
     c_.noalias() = H_ * u_prev;  // u_f = H u_{k−1} (A.34)
     c_ = z - c_;                 // c = z − u_f (elementwise: no temporary)
