@@ -1,8 +1,8 @@
 # Bit-for-bit determinism (issue 12), by SHA-256 of the files: the same run twice gives the same
 # trace (fast path for both systems; reference path in long double and in 50 digits), and a sweep's
 # table is the same for --jobs 1, 2 and 3 and for 1 and 2 MPI processes. The sums are printed, so
-# that two machines or two compilers can be compared by hand (the g++/clang++ comparison is not
-# automated yet; see the closing note of issue 12).
+# that two machines can be compared by hand. The g++/clang++ comparison is the toolchain test
+# toolchain_clang_determinism (tests/toolchains/clang_determinism.sh, docs/TOOLCHAINS.md).
 # Usage: bash determinism.sh RCAC SOURCE_DIR
 set -u
 source "$2/tests/cli/common.sh"
