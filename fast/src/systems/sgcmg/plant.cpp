@@ -22,8 +22,10 @@ inline Mat3 cross_matrix(const Vec3& x) {
 /// J⁻¹ b for a symmetric positive definite 3 × 3 J given by its lower triangle (j00, j10, j20, j11,
 /// j21, j22), by J = L D Lᵀ written out: no square root and three divisions (Cholesky L Lᵀ needs
 /// three square roots and eight divisions, and these dominated the right-hand side's latency).
-/// For SPD J, LDLᵀ without pivoting is as stable as Cholesky (Higham, Accuracy and Stability of
-/// Numerical Algorithms, 2nd ed., §10.4: the same backward error bound).
+/// LDLᵀ without pivoting is Gaussian elimination without pivoting, which is stable for symmetric
+/// positive definite matrices (Wilkinson; Higham, Accuracy and Stability of Numerical Algorithms,
+/// 2nd ed., ch. 10); J is one (A.9–A.10). Checked against the long-double reference by
+/// FastPlant.MatricesAndRhsMatchReferenceAtRandomStates.
 inline void solve_spd3_ldlt(double j00, double j10, double j20, double j11, double j21, double j22, const double b[3],
                             double* x) {
   const double inv_d0 = 1 / j00;
