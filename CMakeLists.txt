@@ -12,6 +12,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 # quick and the instrumented builds of the toolchain tests (tests/toolchains/).
 option(RCAC_MULTIPRECISION "build the 50- and 100-digit reference path (mp50, mp100; most of the build time)" ON)
 option(RCAC_SANITIZE "instrument everything with AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -g)" OFF)
+# OFF builds the libraries and rcac only, without GoogleTest, RapidCheck, Google Benchmark or
+# pybind11 (scripts/setup.sh run: README command 1).
+option(RCAC_BUILD_TESTS "the tests, proof checks, benchmarks and the Python module" ON)
 # The same bits from every compiler (issue 12): no fused multiply-add contraction. g++ contracts
 # a*b+c by default in GNU mode and clang++ within an expression, wherever the target has FMA.
 add_compile_options(-ffp-contract=off)
@@ -31,10 +34,37 @@ if(RCAC_SANITIZE)
   set(CMAKE_CXX_FLAGS_RELEASE "-O1")
 endif()
 
+# Precompiled headers: the third-party headers that nearly every translation unit parses (Eigen,
+# Boost.Multiprecision, nlohmann-json, the standard library) are parsed once per target instead of
+# once per unit. Header parsing was most of the front end's time (docs/BUILD.md). A library
+# precompiles its own; the single-unit executables of tests/ and proofs_checks/ share one each
+# (rcac_share_precompiled_headers). No code changes: the same headers, included first.
+option(RCAC_PRECOMPILED_HEADERS "precompile the third-party headers (faster builds)" ON)
+set(RCAC_PRECOMPILED_HEADER_LIST <Eigen/Dense> <boost/multiprecision/cpp_bin_float.hpp> <boost/multiprecision/eigen.hpp>
+    <boost/math/constants/constants.hpp> <nlohmann/json.hpp> <algorithm> <cmath> <deque> <functional> <limits>
+    <map> <memory> <optional> <stdexcept> <string> <vector>)
+function(rcac_precompile_headers target)  # target [extra headers ...]
+  if(RCAC_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE ${RCAC_PRECOMPILED_HEADER_LIST} ${ARGN})
+  endif()
+endfunction()
+# Executables with the same flags: the first one listed precompiles, the others reuse its header.
+function(rcac_share_precompiled_headers first)
+  if(RCAC_PRECOMPILED_HEADERS)
+    foreach(t ${ARGN})
+      target_precompile_headers(${t} REUSE_FROM ${first})
+    endforeach()
+  endif()
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(rapidcheck REQUIRED)  # the public generators (rcac_testing) and the tests
+if(RCAC_BUILD_TESTS)
+  find_package(rapidcheck REQUIRED)  # the public generators (rcac_testing) and the tests
+else()
+  find_package(rapidcheck QUIET)  # rcac_testing only if it is there
+endif()
 include(GNUInstallDirs)
 
 # The layers (docs/ARCHITECTURE.md): common → scenario → reference → fast → cli.
@@ -46,6 +76,7 @@ target_include_directories(rcac_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(rcac_common PUBLIC RCAC_VERSION="${PROJECT_VERSION}")
+rcac_precompile_headers(rcac_common)
 
 # ---- scenario: the inputs of a run, a common part plus one part per system (scenario/src/systems) ----
 file(GLOB RCAC_SCENARIO_SOURCES CONFIGURE_DEPENDS scenario/src/*.cpp scenario/src/systems/*.cpp)
@@ -53,6 +84,7 @@ add_library(rcac_scenario STATIC ${RCAC_SCENARIO_SOURCES})
 target_include_directories(rcac_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scenario/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_scenario PUBLIC rcac_common)
+rcac_precompile_headers(rcac_scenario)
 
 # ---- reference path: templates over the scalar type (headers), instantiated once per precision
 # in reference/src so that the slow multiprecision instantiation is compiled once. ----
@@ -68,6 +100,7 @@ else()
 endif()
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
+rcac_precompile_headers(rcac_reference)
 
 # ---- System B field data: data/igrf/igrf14coeffs.txt embedded at build time (so binaries stand
 # alone) with its table parser; the reference headers and the fast field both read it. ----
@@ -86,13 +119,17 @@ target_link_libraries(rcac_reference_headers INTERFACE rcac_igrf_table)
 add_subdirectory(fast)
 
 # ---- testing: the public RapidCheck generators (header only) ----
-add_library(rcac_testing INTERFACE)
-target_include_directories(rcac_testing INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testing/include>
-                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rcac_testing INTERFACE rcac_reference_headers rapidcheck)
+set(RCAC_LIBRARY_NAMES common scenario reference_headers igrf_table reference fast)
+if(TARGET rapidcheck)
+  add_library(rcac_testing INTERFACE)
+  target_include_directories(rcac_testing INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testing/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(rcac_testing INTERFACE rcac_reference_headers rapidcheck)
+  list(APPEND RCAC_LIBRARY_NAMES testing)
+endif()
 
 # The names a user of the installed package links (cmake/install.cmake), also in this build tree.
-foreach(name common scenario reference_headers igrf_table reference fast testing)
+foreach(name ${RCAC_LIBRARY_NAMES})
   add_library(rcac::${name} ALIAS rcac_${name})
   set_target_properties(rcac_${name} PROPERTIES EXPORT_NAME ${name})
 endforeach()
@@ -100,19 +137,20 @@ endforeach()
 # ---- command line ----
 add_subdirectory(cli)
 
-# ---- tests, proof checks, benchmarks ----
-enable_testing()
-add_subdirectory(tests)
-add_subdirectory(proofs_checks)
-if(NOT RCAC_SANITIZE)  # benchmarks of an instrumented build would measure the sanitizers
-  add_subdirectory(bench)
+# ---- tests, proof checks, benchmarks, the Python package ----
+if(RCAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(proofs_checks)
+  if(NOT RCAC_SANITIZE)  # benchmarks of an instrumented build would measure the sanitizers
+    add_subdirectory(bench)
+  endif()
+  if(RCAC_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_subdirectory(fuzz)  # the libFuzzer targets (fuzz/README.md)
+  endif()
+  # the Python package rcac (pybind11; built when python3-dev and pybind11-dev are found)
+  add_subdirectory(python)
 endif()
-if(RCAC_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_subdirectory(fuzz)  # the libFuzzer targets (fuzz/README.md)
-endif()
-
-# ---- the Python package rcac (pybind11; built when python3-dev and pybind11-dev are found) ----
-add_subdirectory(python)
 
 # ---- install: headers, static libraries, CMake package rcac_attitude, pkg-config file, rcac ----
 include(cmake/install.cmake)

@@ -21,6 +21,7 @@ target_include_directories(rcac_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(rcac_cli_lib PUBLIC rcac_reference rcac_fast rcac_common Threads::Threads ${CMAKE_DL_LIBS})
+rcac_precompile_headers(rcac_cli_lib)
 
 # MPI for `mpirun -n N rcac sweep` (docs/SWEEPS.md): a plugin that rcac dlopens only when an MPI
 # launcher started it, so that no other rcac process pays libmpi's start-up. Built when MPI is found

@@ -11,13 +11,18 @@ set(RCAC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rcac_attitude)
 install(DIRECTORY common/include/ scenario/include/ reference/include/ fast/include/ testing/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 
-install(TARGETS rcac_common rcac_scenario rcac_reference_headers rcac_igrf_table rcac_reference rcac_fast
-                rcac_testing
+list(TRANSFORM RCAC_LIBRARY_NAMES PREPEND rcac_ OUTPUT_VARIABLE RCAC_INSTALLED_LIBRARIES)
+install(TARGETS ${RCAC_INSTALLED_LIBRARIES}
         EXPORT rcac_attitudeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS rcac RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(EXPORT rcac_attitudeTargets NAMESPACE rcac:: DESTINATION ${RCAC_INSTALL_CMAKEDIR})
+if(TARGET rcac_testing)
+  set(RCAC_HAVE_TESTING_TARGET TRUE)
+else()
+  set(RCAC_HAVE_TESTING_TARGET FALSE)
+endif()
 configure_package_config_file(cmake/rcac_attitudeConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/rcac_attitudeConfig.cmake
                               INSTALL_DESTINATION ${RCAC_INSTALL_CMAKEDIR})

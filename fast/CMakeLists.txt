@@ -64,3 +64,4 @@ target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen
 if(NOT RCAC_SANITIZE)  # the instrumented build (docs/TOOLCHAINS.md) keeps its -O1
   target_compile_options(rcac_fast PRIVATE -O3)
 endif()
+rcac_precompile_headers(rcac_fast)

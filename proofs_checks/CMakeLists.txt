@@ -12,6 +12,10 @@ foreach(check ${RCAC_PROOF_CHECKS})
   add_test(NAME ${check} COMMAND ${check})
   set_tests_properties(${check} PROPERTIES LABELS "proof" TIMEOUT 900)
 endforeach()
+# One precompiled header for all the proof checks (their flags are the same).
+rcac_precompile_headers(proof_structured_rls)
+list(REMOVE_ITEM RCAC_PROOF_CHECKS proof_structured_rls)
+rcac_share_precompiled_headers(proof_structured_rls ${RCAC_PROOF_CHECKS})
 # The structured RLS is the fast path's code run in long double: the same optimization level as there.
 target_compile_options(proof_structured_rls PRIVATE -O2)
 if(NOT RCAC_MULTIPRECISION)

@@ -15,7 +15,7 @@ using std::abs;
 using std::sqrt;
 
 template <class T> class PerformanceAndRcac : public ::testing::Test {};
-TYPED_TEST_SUITE(PerformanceAndRcac, rcac::testing::ReferenceScalars);
+TYPED_TEST_SUITE(PerformanceAndRcac, rcac::testing::ReferenceScalars, rcac::testing::ScalarName);
 
 /// a: distinct positive weights from integers 1..20.
 template <class T> Vec3<T> random_a() {

@@ -13,7 +13,7 @@ using std::abs;  // ADL finds the multiprecision overloads; these serve long dou
 using std::sqrt;
 
 template <class T> class RotationAndPlant : public ::testing::Test {};
-TYPED_TEST_SUITE(RotationAndPlant, rcac::testing::ReferenceScalars);
+TYPED_TEST_SUITE(RotationAndPlant, rcac::testing::ReferenceScalars, rcac::testing::ScalarName);
 
 TYPED_TEST(RotationAndPlant, RodriguesGivesARotationThatFixesItsAxisAndHasEigenangleAbsPhi) {
   using T = TypeParam;
