@@ -118,6 +118,17 @@ template <class T> BatchProblem<T> random_problem(ControlTerm term, int steps) {
   return b;
 }
 
+/// σ_max/σ_min of a symmetric positive definite matrix, for scaling a tolerance. The SVD is taken in
+/// double: these matrices are at least η_Θ I ≥ 0.01 I, so their condition numbers are modest (checked
+/// below 10⁸ here), and double gives them to far better than the factor 100 of slack a tolerance has.
+/// (A 44 × 44 Jacobi SVD in 50 digits took most of each mp50 property's time.)
+template <class T> double condition_number(const MatX<T>& spd) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(spd.template cast<double>());
+  const double cond = svd.singularValues()(0) / svd.singularValues()(svd.singularValues().size() - 1);
+  RC_ASSERT(cond < 1e8);
+  return cond;
+}
+
 /// The minimizer of (A.29) written directly as a least-squares problem in the stacked residual
 ///   [√η_z (z_i + Φ_{f,i} Θ − u_{f,i}); √η_u (control term_i); √η_Θ (Θ − Θ₀)],
 /// control term = Φ_{f,i} Θ (filtered) or Φ_i Θ (unfiltered, as printed), solved by Householder QR.
@@ -138,9 +149,7 @@ template <class T> std::pair<VecX<T>, T> batch_minimizer(const BatchProblem<T>& 
     else A.block(r + c.l_z, 0, c.l_u, n) = sqrt(c.eta_u) * regressor_matrix(b.phi[i], c.l_u);
   }
   A.bottomRows(n) = sqrt(c.eta_Theta) * MatX<T>::Identity(n, n);
-  // (Eigen's SelfAdjointEigenSolver needs NumTraits that Boost 1.74 lacks for cpp_bin_float; SVD works.)
-  const Eigen::JacobiSVD<MatX<T>> normal(MatX<T>(A.transpose() * A));
-  const T cond = sqrt(normal.singularValues()(0) / normal.singularValues()(n - 1));
+  const T cond = sqrt(T(condition_number(MatX<T>(A.transpose() * A))));
   return {A.householderQr().solve(rhs), cond};
 }
 
@@ -188,8 +197,7 @@ TYPED_TEST(PerformanceAndRcac, CovarianceStaysSymmetricPositiveDefiniteAndEquals
     }
     RC_ASSERT((P - P.transpose()).norm() <= ulps<T>(10, P.norm()));
     const MatX<T> product = P * hessian;
-    const Eigen::JacobiSVD<MatX<T>> svd(hessian);
-    const T cond = svd.singularValues()(0) / svd.singularValues()(c.Theta_dim() - 1);
+    const T cond = T(condition_number(hessian));
     RC_ASSERT((product - MatX<T>::Identity(c.Theta_dim(), c.Theta_dim())).norm() <= T(100) * cond * epsilon<T>());
   }));
 }
