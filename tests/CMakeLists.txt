@@ -17,6 +17,8 @@ endforeach()
 # docs/EQUATIONS.md names existing functions and tests, and maps every equation the code cites.
 add_test(NAME docs_equations COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_equations.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_equations PROPERTIES LABELS "unit")
+add_test(NAME docs_output_keys COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_output_keys.py $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_output_keys PROPERTIES LABELS "cli")
 # Tests that drive the rcac executable (tests/cli/*.sh).
 file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${RCAC_CLI_TESTS})
