@@ -59,7 +59,7 @@ file(GLOB_RECURSE RCAC_FAST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(rcac_fast STATIC ${RCAC_FAST_SOURCES})
 target_include_directories(rcac_fast PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rcac_fast PUBLIC rcac_reference_headers Eigen3::Eigen
+target_link_libraries(rcac_fast PUBLIC rcac_reference Eigen3::Eigen
                       PRIVATE GeographicLib::GeographicLib ${RCAC_ERFA_TARGET})
 if(NOT RCAC_SANITIZE)  # the instrumented build (docs/TOOLCHAINS.md) keeps its -O1
   target_compile_options(rcac_fast PRIVATE -O3)

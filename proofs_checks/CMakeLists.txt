@@ -21,6 +21,9 @@ target_compile_options(proof_structured_rls PRIVATE -O2)
 if(NOT RCAC_MULTIPRECISION)
   return()
 endif()
+# A-1's table with its 50-digit literal row too (reporting only; the checks are the default run's).
+add_test(NAME proof_literal_covariance_with_mp50_literal COMMAND proof_literal_covariance --with-mp50-literal)
+set_tests_properties(proof_literal_covariance_with_mp50_literal PROPERTIES LABELS "long" TIMEOUT 900)
 # A-13: the growth rate of a perturbation of the gimbal-lock start (60 s in 50 digits, twice), and the
 # two ways the invariance check must fail: a perturbed start and a broken symmetry of the plant or of H.
 add_test(NAME proof_gimbal_lock_growth COMMAND proof_gimbal_lock --growth --seconds 60)

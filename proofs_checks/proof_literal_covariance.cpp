@@ -57,8 +57,11 @@ double max_difference(const std::vector<double>& a, const std::vector<double>& b
 }  // namespace
 }  // namespace rcac
 
-int main() {
+int main(int argc, char** argv) {
   using namespace rcac;
+  // The 50-digit run of the literal form is a row of the table only (no check depends on it) and
+  // half the run time: the default suite leaves it out, --with-mp50-literal (label long) adds it.
+  const bool with_mp50_literal = argc > 1 && std::string(argv[1]) == "--with-mp50-literal";
   proofs::Report rep;
   const Stats truth = run<mp50>(CovarianceUpdate::Symmetric);
   struct Row { std::string precision; std::string form; Stats s; };
@@ -67,7 +70,7 @@ int main() {
     rows.push_back({"double", to_string(form), run<double>(form)});
     rows.push_back({"long-double", to_string(form), run<long double>(form)});
   }
-  rows.push_back({"mp50", "literal", run<mp50>(CovarianceUpdate::Literal)});
+  if (with_mp50_literal) rows.push_back({"mp50", "literal", run<mp50>(CovarianceUpdate::Literal)});
   rows.push_back({"mp50", "symmetric", truth});
   std::printf("%-12s %-10s %-14s %-18s %-10s %-9s %s\n", "precision", "form", "max asym", "first indefinite k", "settling", "diverged",
               "max |phi - phi_mp50| deg");

@@ -3,6 +3,7 @@
 // fit of the controller to the retrospective controls in System B (B.32–B.33).
 #pragma once
 
+#include "rcac/reference/instantiation.hpp"
 #include "rcac/reference/scalar.hpp"
 #include "rcac/scenario/inputs.hpp"
 
@@ -46,5 +47,12 @@ void weighted_rls_step(VecX<T>& Theta, MatX<T>& P, const MatX<T>& Psi, const Mat
     }
   }
 }
+
+// Compiled once per precision, in System A's closed loop (reference/src/systems/sgcmg/).
+#define RCAC_REFERENCE_RLS_TEMPLATES(EXTERN, T) \
+  EXTERN template void weighted_rls_step<T>(VecX<T>&, MatX<T>&, const MatX<T>&, const MatX<T>&, const VecX<T>&, \
+                                            CovarianceUpdate);
+#define RCAC_REFERENCE_RLS_EXTERN(T) RCAC_REFERENCE_RLS_TEMPLATES(extern, T)
+RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_RLS_EXTERN)
 
 }  // namespace rcac::reference

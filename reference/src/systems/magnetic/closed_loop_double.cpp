@@ -3,4 +3,6 @@
 
 namespace rcac::reference::magnetic {
 template ReferenceRun<double> simulate<double>(const Scenario&, const double&, const RunSettings&);
+// The heavy pieces that other translation units declare extern (rcac/reference/instantiation.hpp).
+RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(, double)
 }  // namespace rcac::reference::magnetic

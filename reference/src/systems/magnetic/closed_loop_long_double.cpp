@@ -3,4 +3,6 @@
 
 namespace rcac::reference::magnetic {
 template ReferenceRun<long double> simulate<long double>(const Scenario&, const long double&, const RunSettings&);
+// The heavy pieces that other translation units declare extern (rcac/reference/instantiation.hpp).
+RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(, long double)
 }  // namespace rcac::reference::magnetic

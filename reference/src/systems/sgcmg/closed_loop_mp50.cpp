@@ -4,4 +4,11 @@
 
 namespace rcac::reference::sgcmg {
 template RunResult<mp50> simulate<mp50>(const Scenario&, const RunSettings<mp50>&);
+// The heavy pieces that other translation units declare extern (rcac/reference/instantiation.hpp).
+RCAC_REFERENCE_SGCMG_PLANT_TEMPLATES(, mp50)
+RCAC_REFERENCE_SGCMG_RCAC_TEMPLATES(, mp50)
+RCAC_REFERENCE_SGCMG_SYSTEM_TEMPLATES(, mp50)
 }  // namespace rcac::reference::sgcmg
+namespace rcac::reference {
+RCAC_REFERENCE_RLS_TEMPLATES(, mp50)
+}  // namespace rcac::reference

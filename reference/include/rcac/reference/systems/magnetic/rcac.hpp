@@ -14,6 +14,7 @@
 //  3. u(k) = Θ φ(k−1) (B.28), φ(k−1) = [u(k−1); …; u(k−n_c); z(k−1); …; z(k−n_c)] (B.30).
 #pragma once
 
+#include "rcac/reference/instantiation.hpp"
 #include "rcac/reference/rotation.hpp"
 #include "rcac/scenario/systems/magnetic.hpp"
 
@@ -156,5 +157,16 @@ template <class T> class RcacBlock {
   std::deque<VecX<T>> z_, u_, phi_;
   std::deque<Retrospect> window_;  ///< refit_all: the newest horizon_ pairs, newest first
 };
+
+// Compiled once per precision, in System B's closed loop (reference/src/systems/magnetic/).
+#define RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(EXTERN, T)                                                       \
+  EXTERN template VecX<T> retrospective_control<T>(const MatX<T>&, const VecX<T>&, const VecX<T>&,              \
+                                                   const VecX<T>&, const VecX<T>&);                            \
+  EXTERN template void rls_step<T>(MatX<T>&, MatX<T>&, const VecX<T>&, const VecX<T>&,                        \
+                                   rcac::magnetic::RlsNormalization);                                         \
+  EXTERN template MatX<T> batch_fit<T>(const std::vector<VecX<T>>&, const std::vector<VecX<T>>&, const T&,      \
+                                       Eigen::Index);
+#define RCAC_REFERENCE_MAGNETIC_RCAC_EXTERN(T) RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(extern, T)
+RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_MAGNETIC_RCAC_EXTERN)
 
 }  // namespace rcac::reference::magnetic

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "rcac/scenario/scenario.hpp"
+#include "rcac/reference/instantiation.hpp"
 #include "rcac/reference/rotation.hpp"
 
 #include <vector>
@@ -222,5 +223,17 @@ template <class T> Plant<T> make_plant(const Parameters& s) {
   else p.thrusters = make_thruster_plant<T>(s);
   return p;
 }
+
+// Compiled once per precision, in System A's closed loop (reference/src/systems/sgcmg/).
+#define RCAC_REFERENCE_SGCMG_PLANT_TEMPLATES(EXTERN, T)                                                           \
+  EXTERN template CmgPlant<T> make_cmg_plant<T>(const Parameters&);                                               \
+  EXTERN template Plant<T> make_plant<T>(const Parameters&);                                                      \
+  EXTERN template CmgMatrices<T> cmg_matrices<T>(const CmgPlant<T>&, const VecX<T>&, const Vec3<T>&);             \
+  EXTERN template Mat3<T> inertia_rate<T>(const CmgPlant<T>&, const CmgMatrices<T>&, const VecX<T>&);             \
+  EXTERN template VecX<T> cmg_rhs<T>(const CmgPlant<T>&, const VecX<T>&, const VecX<T>&);                         \
+  EXTERN template VecX<T> cmg_rhs_servo<T>(const CmgPlant<T>&, const VecX<T>&, const VecX<T>&, const VecX<T>&);   \
+  EXTERN template VecX<T> thruster_rhs<T>(const ThrusterPlant<T>&, const VecX<T>&, const VecX<T>&);
+#define RCAC_REFERENCE_SGCMG_PLANT_EXTERN(T) RCAC_REFERENCE_SGCMG_PLANT_TEMPLATES(extern, T)
+RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_PLANT_EXTERN)
 
 }  // namespace rcac::reference::sgcmg

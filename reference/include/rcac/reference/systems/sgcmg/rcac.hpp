@@ -182,4 +182,13 @@ template <class T> class RcacController {
   RcacState<T> s_;
 };
 
+// Compiled once per precision, in System A's closed loop (reference/src/systems/sgcmg/).
+#define RCAC_REFERENCE_SGCMG_RCAC_TEMPLATES(EXTERN, T)                                                          \
+  EXTERN template void rcac_update<T>(const RcacConfig<T>&, VecX<T>&, MatX<T>&, const VecX<T>&, const VecX<T>&, \
+                                      const VecX<T>&, const VecX<T>&);                                          \
+  EXTERN template RcacStepResult<T> rcac_step<T>(const RcacConfig<T>&, int, const VecX<T>&, const MatX<T>&,     \
+                                                 const VecX<T>&, const VecX<T>&, const VecX<T>&, const VecX<T>&);
+#define RCAC_REFERENCE_SGCMG_RCAC_EXTERN(T) RCAC_REFERENCE_SGCMG_RCAC_TEMPLATES(extern, T)
+RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_RCAC_EXTERN)
+
 }  // namespace rcac::reference::sgcmg
