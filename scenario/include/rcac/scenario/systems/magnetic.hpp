@@ -21,8 +21,8 @@ struct Scenario;
 
 namespace rcac::magnetic {
 
-/// Which controller computes the desired torque u. The paper's RCAC controllers are issue 9's;
-/// until then the loop runs the uncontrolled plant or a test controller.
+/// Which controller computes the desired torque u: none, a test controller, or one of the paper's
+/// two RCAC controllers.
 enum class Controller {
   None,               ///< u = 0: the uncontrolled plant (d = 0, τ = 0)
   Pd,                 ///< u = −k_S S − k_ω ω̃ (N·m): a textbook test controller, not the paper's

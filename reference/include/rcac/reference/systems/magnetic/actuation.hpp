@@ -1,4 +1,5 @@
-// System B's controllers until issue 9 brings RCAC, and the coils' saturation (docs/MODEL.md §8).
+// System B's non-RCAC controllers (none, pd) and the coils' saturation (docs/MODEL.md §8.1a). The
+// paper's RCAC controllers are in rcac.hpp and system.hpp (rcac_torque_Nm).
 //
 // A controller gives the desired torque u (N·m); the allocation (B.53) turns it into the coil
 // dipole d with the measured field; the saturation then keeps each coil within its limit.
