@@ -37,3 +37,11 @@ run double-nominal --scenario nominal --path reference --precision double
 run mp50-nominal-2s --scenario nominal --path reference --precision mp50 --set duration_s=2
 run mp50-slew-1s --scenario slew --path reference --precision mp50 --set duration_s=1
 run mp100-nominal-0.3s --scenario nominal --path reference --precision mp100 --set duration_s=0.3
+# System B: both controllers (and B-3 refit_all) in both paths over a quarter orbit, the 50-digit path over 30 samples.
+for s in M2R-arbitrary-averaged M2S-cylinder-decentralized orbit-pd; do
+  run "fast-$s" --scenario "$s" --path fast --set duration_s=1400
+  run "ld-$s" --scenario "$s" --path reference --set duration_s=1400
+done
+run fast-M2R-refit-all --scenario M2R-arbitrary-averaged --path fast --set duration_s=1400 --set retrospective_fit=refit_all --set horizon_samples=20
+run mp50-M2R-300s --scenario M2R-arbitrary-averaged --path reference --precision mp50 --set duration_s=300
+run ld-M2R-refit-all --scenario M2R-arbitrary-averaged --path reference --set duration_s=1400 --set retrospective_fit=refit_all --set horizon_samples=20

@@ -31,7 +31,9 @@ for cmd in run "scenario show" "scenario list" eval "golden generate" "golden ve
   first=${cmd%% *}
   rest=${cmd#"$first"}
   # The command's synopsis lines: from "rcac FIRST [REST]" to the next "rcac ..." line.
-  synopsis=$(sed -n '/^```$/,/^```$/p' "$DOC" | sed -n -E "/^rcac +$first +${rest# }/,/^rcac /p" | sed -E '1!{/^rcac /d}')
+  # (A synopsis ends at the next rcac line or at the end of its fenced block.)
+  synopsis=$(awk '/^```/ { inside = !inside; print "```"; next } inside' "$DOC" |
+             sed -n -E "/^rcac +$first +${rest# }/,/^(rcac |\`\`\`)/p" | sed -E '1!{/^(rcac |```)/d}')
   [ -n "$synopsis" ] || fail "docs/CLI.md: no synopsis for rcac $cmd"
   for f in $(printf '%s\n' "$synopsis" | grep -oE -- '--[A-Za-z][A-Za-z-]*' | sort -u); do
     printf '%s\n' "$flags" | grep -qxF -- "$f" || fail "docs/CLI.md gives $f for rcac $cmd; its --help does not"
