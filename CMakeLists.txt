@@ -137,6 +137,20 @@ endforeach()
 # ---- command line ----
 add_subdirectory(cli)
 
+# The libraries are position-independent in every build, so that the Python module (a shared object)
+# can link them, and so that `setup.sh run` and `setup.sh test` compile them with the same flags (the
+# second then reuses the first's objects). -fno-semantic-interposition: -fPIC alone lets the
+# compiler assume any exported function may be replaced at load time, so it stops inlining them;
+# that made the fast RCAC step 20 % slower (docs/SPEED.md, "Position-independent code"). Nothing
+# here is meant to be interposed. (The instrumented build keeps its plain objects.)
+if(NOT RCAC_SANITIZE)
+  set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference rcac_igrf_table rcac_fast rcac_cli_lib)
+  set_target_properties(${RCAC_PIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  foreach(lib ${RCAC_PIC_LIBRARIES})
+    target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
+  endforeach()
+endif()
+
 # ---- tests, proof checks, benchmarks, the Python package ----
 if(RCAC_BUILD_TESTS)
   enable_testing()

@@ -21,15 +21,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "rcac: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
 
-# A shared object takes position-independent code only; these static libraries go into it.
-# -fno-semantic-interposition: -fPIC alone lets the compiler assume any exported function may be
-# replaced at load time, so it stops inlining them; that made the fast RCAC step 20 % slower
-# (docs/SPEED.md, "Position-independent code"). Nothing here is meant to be interposed.
-set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference rcac_igrf_table rcac_fast rcac_cli_lib)
-set_target_properties(${RCAC_PIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-foreach(lib ${RCAC_PIC_LIBRARIES})
-  target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
-endforeach()
+# The static libraries that go into the shared object are position-independent in every build
+# (the top-level CMakeLists.txt), so that this module needs no second compilation of them.
 
 # The package in the build tree: build/python/rcac/, importable with PYTHONPATH=build/python.
 set(RCAC_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
