@@ -363,3 +363,33 @@ BENCHMARK(BM_ProcessRcacRunFastNominal)->Unit(benchmark::kMillisecond)->UseRealT
 
 static void BM_ProcessTrue(benchmark::State& state) { spawn_and_wait(state, {"/bin/true"}); }
 BENCHMARK(BM_ProcessTrue)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// `rcac eval --lines --path fast` with 100 000 plant requests (distinct gimbal angles and rates)
+// through one process: items per second is the throughput an outside implementation checked at
+// 10⁵ points gets (the goal is ≥ 100 000/s), process start and the writing of the responses included.
+static void BM_ProcessRcacEvalLinesFastPlant100k(benchmark::State& state) {
+  constexpr int kLines = 100000;
+  char path[] = "/tmp/rcac_bench_eval_lines_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) {
+    state.SkipWithError("cannot create the request file");
+    return;
+  }
+  std::string text;
+  for (int i = 0; i < kLines; ++i) {
+    const double a = 1e-4 * i;
+    text += "{\"component\":\"plant\",\"state\":{\"R\":[[1,0,0],[0,1,0],[0,0,1]],\"omega\":[" + std::to_string(0.01 + a) +
+            ",0.02,-0.03],\"gimbal_angle\":[" + std::to_string(a) + ",0.5,-0.25,1.0]},\"u\":[0.1,-0.2," +
+            std::to_string(0.3 - a) + ",0.05]}\n";
+  }
+  const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
+  close(fd);
+  if (!written) {
+    state.SkipWithError("cannot write the request file");
+  } else {
+    spawn_and_wait(state, {RCAC_EXECUTABLE, "eval", "--lines", "--path", "fast", "--request", path});
+    state.SetItemsProcessed(state.iterations() * kLines);
+  }
+  unlink(path);
+}
+BENCHMARK(BM_ProcessRcacEvalLinesFastPlant100k)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -207,7 +207,8 @@ int run_app(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant, magnetic_retrospective_control, magnetic_rls_step): JSON in, JSON out");
   if (define("eval")) {
     const std::string eval_details =
-        "Read one JSON request on stdin, write one JSON response (one line) on stdout.\n"
+        "Read one JSON request on stdin, write one JSON response (one line) on stdout; with --lines, one request\n"
+        "per line, one response line each, in order (many requests through one process).\n"
         "  {\"component\":\"plant\", \"state\":{\"R\":[[..],[..],[..]], \"omega\":[3], \"gimbal_angle\":[4]}, \"u\":[4]}\n"
         "     -> R_dot, omega_dot, gimbal_angle_dot, J, B1, B2, B_cmg (thrusters: no gimbal_angle, gimbal_angle_dot, B1, B2, B_cmg)\n"
         "  {\"component\":\"performance\", \"R_B\":3x3, \"omega\":[3], \"R_C\":3x3, \"omega_C\":[3]}\n"
@@ -243,6 +244,10 @@ int run_app(int argc, char** argv) {
                      "reference: long-double (default), mp50, double; fast: double")
         ->type_name("P");
     eval->add_option("--request", ea.request_file, "read the request from FILE instead of stdin")->type_name("FILE");
+    eval->add_flag("--lines", ea.lines,
+                   "one request per line in, one response per line out, in order, each as soon as it is ready; a "
+                   "bad line gets {\"line\": N, \"error\": {\"field\", \"reason\"}} in its place and the rest go on "
+                   "(exit 2 if any line failed)");
     eval->footer(eval_details + "\n\n" + status_help);
   }
 

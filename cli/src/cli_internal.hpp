@@ -111,10 +111,15 @@ struct EvalArgs {
   std::string path = "reference";
   std::string precision;
   std::string request_file;  ///< empty or "-": standard input
+  bool lines = false;        ///< --lines: one request per line, one response per line
 };
 int cmd_eval(const EvalArgs& a);
 /// The response of `rcac eval` to the request text (path and precision as --path, --precision).
 nlohmann::json eval_request_text(const std::string& text, std::string path, std::string precision);
+/// `rcac eval --lines` for one line (numbered from 1): the response, or in its place
+/// {"line": N, "error": {"field": …, "reason": …}} if the line is not a valid request; `failed` says which.
+nlohmann::json eval_line(const std::string& line, long line_number, const std::string& path,
+                         const std::string& precision, bool& failed);
 
 struct GoldenGenerateArgs {
   std::string scenario;

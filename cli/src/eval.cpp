@@ -1,11 +1,13 @@
 // `rcac eval`: one JSON request on standard input → one JSON response on standard output.
 #include "cli_internal.hpp"
+#include "rcac/cli/app.hpp"
 
 #include "rcac/common/json.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 
 #include <iostream>
 #include <iterator>
+#include <sstream>
 
 namespace rcac::cli {
 namespace {
@@ -43,10 +45,54 @@ nlohmann::json eval_request_text(const std::string& text, std::string path, std:
   return out;
 }
 
+nlohmann::json eval_line(const std::string& line, long line_number, const std::string& path,
+                         const std::string& precision, bool& failed) {
+  failed = false;
+  auto error = [&](const std::string& field, const std::string& reason) {
+    failed = true;
+    return nlohmann::json{{"line", line_number}, {"error", {{"field", field}, {"reason", reason}}}};
+  };
+  if (line.find_first_not_of(" \t\r") == std::string::npos) return error("request", "empty line (expected one JSON request)");
+  // The same three kinds of bad input that make `rcac eval` exit with status 2 (app.cpp).
+  try {
+    return eval_request_text(line, path, precision);
+  } catch (const InputError& e) {
+    return error(e.field(), e.reason());
+  } catch (const nlohmann::json::exception& e) {
+    return error("request", e.what());
+  } catch (const std::invalid_argument& e) {
+    return error("request", e.what());
+  }
+}
+
+namespace {
+
+/// --lines: each line of standard input is one request; each response is written and flushed as soon
+/// as it is ready, in order, so that a caller can stream requests through one process.
+int eval_lines(std::istream& in, const std::string& path, const std::string& precision) {
+  bool any_failed = false;
+  std::string line;
+  for (long n = 1; std::getline(in, line); ++n) {
+    bool failed = false;
+    std::cout << eval_line(line, n, path, precision, failed).dump() << "\n";
+    std::cout.flush();
+    any_failed = any_failed || failed;
+  }
+  if (in.bad()) throw InputError("request", "cannot read standard input");
+  return any_failed ? kExitBadInput : 0;
+}
+
+}  // namespace
+
 int cmd_eval(const EvalArgs& a) {
   // Path and precision checked before standard input is read.
   std::string path = a.path, precision = a.precision;
   resolve_path_precision(path, precision, true);
+  if (a.lines) {
+    if (a.request_file.empty() || a.request_file == "-") return eval_lines(std::cin, path, precision);
+    std::istringstream file(read_text_file(a.request_file, "request"));
+    return eval_lines(file, path, precision);
+  }
   std::string text;
   if (a.request_file.empty() || a.request_file == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());

@@ -132,6 +132,32 @@ def _text_arg(x):
 
 # ---------------------------------------------------------------- eval
 
+def eval_many(requests, path="reference", precision=None, decimal=False, errors="raise"):
+    """Evaluate many requests through one call, as ``rcac eval --lines`` does: the responses, in order.
+
+    requests: an iterable of request dicts (as for :func:`eval`). path, precision, decimal: as for
+    :func:`eval`. errors: "raise" (default) raises InputError for the first bad request, with
+    ``.field`` prefixed by its index, e.g. ``"[3].u"``; "return" puts ``{"line": N, "error": {"field":
+    ..., "reason": ...}}`` in its place (N counts from 1, as the command's lines do) and goes on.
+
+    Example::
+
+        >>> rs = rcac.eval_many([{"component": "plant", "state": s, "u": u} for s, u in points], path="fast")
+    """
+    if errors not in ("raise", "return"):
+        raise ValueError('errors must be "raise" or "return"')
+    texts = [_json.dumps(_jsonable(r), allow_nan=False) for r in requests]
+    out = []
+    for i, (line, failed) in enumerate(_core.eval_lines_json(texts, path, precision or "")):
+        r = _json.loads(line)
+        if failed and errors == "raise":
+            e = r["error"]
+            field = f"[{i}]" + ("" if e["field"] == "request" else "." + e["field"])
+            raise InputError(field, e["reason"])
+        out.append(_decimals(r) if decimal and not failed else r)
+    return out
+
+
 def eval(request, path="reference", precision=None, decimal=False):
     """Evaluate one component, as ``rcac eval --path PATH --precision P`` does.
 

@@ -104,6 +104,23 @@ PYBIND11_MODULE(_core, m) {
       py::arg("request"), py::arg("path"), py::arg("precision"),
       "The line `rcac eval --path PATH --precision P` prints for the request text (\"\" = default precision).");
 
+  // `rcac eval --lines` over a list: each request text's response line, or its error object, in order.
+  m.def(
+      "eval_lines_json",
+      [](const std::vector<std::string>& requests, const std::string& path, const std::string& precision) {
+        std::string p = path, q = precision;
+        cli::resolve_path_precision(p, q, true);
+        std::vector<std::pair<std::string, bool>> out;
+        out.reserve(requests.size());
+        for (std::size_t i = 0; i < requests.size(); ++i) {
+          bool failed = false;
+          out.emplace_back(cli::eval_line(requests[i], static_cast<long>(i) + 1, p, q, failed).dump(), failed);
+        }
+        return out;
+      },
+      py::arg("requests"), py::arg("path"), py::arg("precision"),
+      "The lines `rcac eval --lines --path PATH --precision P` prints for these request texts, each with whether it failed.");
+
   m.def(
       "run",
       [](const std::string& scenario, const std::string& path, const std::string& precision,

@@ -64,6 +64,29 @@ class Eval(unittest.TestCase):
                     if precision == "mp50":  # digit strings, not floats
                         self.assertTrue(any(isinstance(v, str) and len(v) > 40 for v in json.dumps(got).split('"')))
 
+    def test_eval_many_is_eval_lines(self):
+        # Every component (a bad request between them) through `rcac eval --lines` and eval_many.
+        rqs = list(REQUESTS.values())
+        bad = dict(REQUESTS["plant"], u=[0.01, 0.02])  # u of the wrong length
+        rqs.insert(2, bad)
+        for path, precision in PRECISIONS:
+            with self.subTest(path=path, precision=precision):
+                p = cli("eval", "--lines", *cli_args(path, precision), check=False,
+                        stdin="\n".join(json.dumps(r) for r in rqs) + "\n")
+                self.assertEqual(p.returncode, 2, p.stderr)
+                expected = [json.loads(line) for line in p.stdout.splitlines()]
+                self.assertEqual(len(expected), len(rqs))
+                self.assertEqual(expected[2]["line"], 3)
+                self.assertEqual(expected[2]["error"]["field"], "u")
+                got = rcac.eval_many(rqs, path=path, precision=precision, errors="return")
+                self.assertEqual(got, expected)
+                for i, rq in enumerate(rqs):
+                    if i != 2:
+                        self.assertEqual(got[i], rcac.eval(rq, path=path, precision=precision))
+        with self.assertRaises(rcac.InputError) as e:
+            rcac.eval_many(rqs, path="fast")
+        self.assertEqual(e.exception.field, "[2].u")
+
     def test_numpy_in_floats_out_on_the_fast_path(self):
         rq = dict(REQUESTS["plant"], state={"R": np.array(Rz), "omega": np.array([0.1, -0.2, 0.3]),
                                             "gimbal_angle": np.array([0.1, 0.2, 0.3, 0.4])}, u=np.array([0.01, 0.02, 0.03, 0.04]))

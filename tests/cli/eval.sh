@@ -167,4 +167,28 @@ ev_bad k '{"component":"rcac_step","k":1.5}'
 ev_bad Theta '{"component":"rcac_step","k":1,"Theta":[0,0]}'
 ev_bad precision '{"component":"plant"}' --path fast --precision mp50
 ev_bad precision '{"component":"plant"}' --precision mp100
+# --lines: every bad request above and good ones between them, one process; each line answered in
+# order, a bad one by {"line": N, "error": {"field", "reason"}} naming the same field; exit 2.
+python3 - "$RCAC" <<'PY' || fail "eval --lines"
+import json, subprocess, sys
+rcac = sys.argv[1]
+P = '"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]}'
+good = '{"component":"plant",%s,"u":[0.1,0,0,0]}' % P
+lines = [good, '{"component":"plant",', "", good, '{"component":"plant",%s,"u":[1,"nan",3,4]}' % P,
+         '{"component":"nope"}', good, '{"component":"plant","scenario":{"n_c":0},%s,"u":[0,0,0,0]}' % P, good]
+fields = {2: "request", 3: "request", 5: "u[1]", 6: "component", 8: "scenario.n_c"}
+for args in [(), ("--path", "fast")]:
+    p = subprocess.run([rcac, "eval", "--lines", *args], input="\n".join(lines) + "\n", capture_output=True, text=True)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    out = [json.loads(l) for l in p.stdout.splitlines()]
+    assert len(out) == len(lines), (len(out), p.stdout)
+    one = json.loads(subprocess.run([rcac, "eval", *args], input=good, capture_output=True, text=True).stdout)
+    for n, r in enumerate(out, 1):
+        if n in fields:
+            assert r["line"] == n and r["error"]["field"] == fields[n] and r["error"]["reason"], (n, r)
+        else:
+            assert r == one, (n, r)
+    p = subprocess.run([rcac, "eval", "--lines", *args], input=good + "\n" + good, capture_output=True, text=True)
+    assert p.returncode == 0 and len(p.stdout.splitlines()) == 2, (p.returncode, p.stdout)  # no final newline needed
+PY
 echo "eval.sh: ok"

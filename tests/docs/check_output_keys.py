@@ -179,6 +179,17 @@ for component, reqs in requests.items():
             resp = json.loads(text)
             check("eval-" + component, resp, f"rcac eval --path {path} ({component})", extra_tables=("eval",))
 
+# ---------------------------------------------------------------- rcac eval --lines: a good line and a bad one
+good = json.dumps(requests["performance"][0])
+text = run(["eval", "--lines", "--path", "fast"], stdin=good + "\n" + '{"component":"plant","u":[1]}' + "\n", expect=(2,))
+if text is not None:
+    lines = [json.loads(l) for l in text.splitlines()]
+    if len(lines) != 2:
+        errors.append(f"rcac eval --lines: expected two response lines, got {len(lines)}")
+    else:
+        check("eval-performance", lines[0], "rcac eval --lines (a good line)", extra_tables=("eval",))
+        check("lines-error", lines[1], "rcac eval --lines (a bad line)")
+
 # ---------------------------------------------------------------- rcac sweep, one point
 sweep_dir = os.path.join(tmp, "sweep")
 text = run(["sweep", "rotated-inertia", "--step", "400", "--set", "duration_s=0.5", "--out", sweep_dir])
