@@ -10,7 +10,8 @@
 # the agreement two integrators at rtol 1e-10 allow through the closed loop (measured: up to 1e-7
 # and 2e-8 relative without noise, 4.4e-9 and 2.4e-9 with it; rotated inertia −90° / 90°: final
 # error 5.4e-10 / 2.4e-9, min sv 1.7e-11 / 9.5e-13; bounds 1e-6, with an absolute floor of 1e-7 deg
-# for the final error, and 1e-5).
+# for the final error, and 1e-5; 1e-5 for the final error of a point that never settles, where the
+# Python side's own result depends on the BLAS that NumPy loads, see check()).
 # Not compared: the misalignment point −40° about e₃ (never settles, σ_min 0.237 at 31.9 s): there
 # the closed loop amplifies integrator error about 1e5-fold, so rcac fast (76.0765°), Python
 # (76.0752°) and rcac reference in mp50 (76.07748°) differ at 1e-5 at rtol 1e-10 and both
@@ -19,6 +20,7 @@
 set -u
 source "$2/tests/cli/common.sh"
 PY=/usr/bin/python3
+export OPENBLAS_NUM_THREADS=1  # where NumPy loads OpenBLAS: the same sums in every run
 $PY -c 'import numpy, scipy' 2>/dev/null || fail "needs /usr/bin/python3 with numpy and scipy (scripts/setup.sh installs them)"
 INDEPENDENT="$SRC/bench/python/rcac_closed_loop.py"
 
@@ -52,7 +54,12 @@ def check(row, res, label):
     print(f"{label}: settling {ts} / {ts_py}, final error {fe:.3g} deg (rel diff {dfe:.1e}), min sv rel diff {dsv:.1e}")
     # Final errors below 1e-7 deg (2e-9 rad) are below what two integrators at rtol 1e-10 resolve
     # after a 50 s closed loop (e.g. 6.28e-10 / 6.10e-10 deg at -60 deg about e3): an absolute floor.
-    return ok and abs(fe - fe_py) <= 1e-6 * abs(fe_py) + 1e-7 and dsv <= 1e-5
+    # A run that never settles tumbles, and its final error carries the Python side's own rounding,
+    # amplified: for diag(20, 20, 20) NumPy's result moves by 4.0e-6 relative between the reference
+    # BLAS and OpenBLAS (156.83316263 / 156.83378408 deg; both are what Debian's numpy may load),
+    # so such a point is held to 1e-5, the others to 1e-6.
+    rel = 1e-5 if math.isnan(ts) and ts_py is None else 1e-6
+    return ok and abs(fe - fe_py) <= rel * abs(fe_py) + 1e-7 and dsv <= 1e-5
 
 cases = []  # (sweep row, arguments of the Python run, label)
 rows = table("pass")

@@ -62,9 +62,12 @@ expect_status 2 timeout 120 "${MPIRUN[@]}" -n 3 "$RCAC" sweep angle-sweep --step
 printf '%s' "$ERR" | grep -q "rcac: error: J_B_kgm2: " || fail "bad input under MPI: $ERR"
 [ ! -e "$TMP/bad" ] || fail "bad input under MPI: $TMP/bad was created"
 # A busy directory: rank 0 refuses, the other ranks are released.
-"$RCAC" sweep angle-sweep --step 1 --jobs 1 --out "$TMP/busy" >/dev/null 2>&1 &
+# The holder is the reference path (1444 closed loops, minutes), so that it still holds the lock however
+# long mpirun takes to start on a loaded machine; it is killed below.
+"$RCAC" sweep angle-sweep --step 1 --jobs 1 --path reference --out "$TMP/busy" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 100); do [ -e "$TMP/busy/.lock" ] && break; sleep 0.02; done
+for _ in $(seq 1500); do [ -e "$TMP/busy/.lock" ] && break; sleep 0.02; done
+[ -e "$TMP/busy/.lock" ] || fail "busy directory: the first sweep did not take $TMP/busy within 30 s"
 expect_status 2 timeout 120 "${MPIRUN[@]}" -n 2 "$RCAC" sweep angle-sweep --step 1 --out "$TMP/busy"
 printf '%s' "$ERR" | grep -q "rcac: error: out: .* is in use" || fail "busy directory under MPI: $ERR"
 kill -9 $pid 2>/dev/null
