@@ -364,8 +364,8 @@ BENCHMARK(BM_ProcessRcacRunFastNominal)->Unit(benchmark::kMillisecond)->UseRealT
 static void BM_ProcessTrue(benchmark::State& state) { spawn_and_wait(state, {"/bin/true"}); }
 BENCHMARK(BM_ProcessTrue)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// `rcac eval --lines --path fast` with 100 000 plant requests (distinct gimbal angles and rates)
-// through one process: items per second is the throughput an outside implementation checked at
+// `rcac eval --lines --jobs N --path fast` with 100 000 plant requests (distinct gimbal angles and
+// rates) through one process: items per second is the throughput an outside implementation checked at
 // 10⁵ points gets (the goal is ≥ 100 000/s), process start and the writing of the responses included.
 static void BM_ProcessRcacEvalLinesFastPlant100k(benchmark::State& state) {
   constexpr int kLines = 100000;
@@ -387,9 +387,10 @@ static void BM_ProcessRcacEvalLinesFastPlant100k(benchmark::State& state) {
   if (!written) {
     state.SkipWithError("cannot write the request file");
   } else {
-    spawn_and_wait(state, {RCAC_EXECUTABLE, "eval", "--lines", "--path", "fast", "--request", path});
+    spawn_and_wait(state, {RCAC_EXECUTABLE, "eval", "--lines", "--jobs", std::to_string(state.range(0)), "--path", "fast",
+                           "--request", path});
     state.SetItemsProcessed(state.iterations() * kLines);
   }
   unlink(path);
 }
-BENCHMARK(BM_ProcessRcacEvalLinesFastPlant100k)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ProcessRcacEvalLinesFastPlant100k)->Arg(1)->Arg(2)->ArgName("jobs")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

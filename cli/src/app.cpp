@@ -248,6 +248,8 @@ int run_app(int argc, char** argv) {
                    "one request per line in, one response per line out, in order, each as soon as it is ready; a "
                    "bad line gets {\"line\": N, \"error\": {\"field\", \"reason\"}} in its place and the rest go on "
                    "(exit 2 if any line failed)");
+    eval->add_option("--jobs,-j", ea.jobs, "with --lines: lines evaluated at once, one thread each (default 1); the "
+                     "responses keep the order of the lines")->type_name("N");
     eval->footer(eval_details + "\n\n" + status_help);
   }
 

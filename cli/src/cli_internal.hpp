@@ -112,6 +112,7 @@ struct EvalArgs {
   std::string precision;
   std::string request_file;  ///< empty or "-": standard input
   bool lines = false;        ///< --lines: one request per line, one response per line
+  int jobs = 1;              ///< --lines --jobs N: lines evaluated at once, one thread each
 };
 int cmd_eval(const EvalArgs& a);
 /// The response of `rcac eval` to the request text (path and precision as --path, --precision).

@@ -5,9 +5,17 @@
 #include "rcac/common/json.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <iostream>
 #include <iterator>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 namespace rcac::cli {
 namespace {
@@ -67,9 +75,9 @@ nlohmann::json eval_line(const std::string& line, long line_number, const std::s
 
 namespace {
 
-/// --lines: each line of standard input is one request; each response is written and flushed as soon
-/// as it is ready, in order, so that a caller can stream requests through one process.
-int eval_lines(std::istream& in, const std::string& path, const std::string& precision) {
+/// --lines: each line of standard input is one request; each response is written as soon as it is
+/// ready, in order, so that a caller can stream requests through one process.
+int eval_lines_sequential(std::istream& in, const std::string& path, const std::string& precision) {
   bool any_failed = false;
   std::string line;
   for (long n = 1; std::getline(in, line); ++n) {
@@ -82,16 +90,145 @@ int eval_lines(std::istream& in, const std::string& path, const std::string& pre
   return any_failed ? kExitBadInput : 0;
 }
 
+/// --lines --jobs N: a reader thread hands out the lines, N workers evaluate them, and this thread
+/// writes the responses in input order, each as soon as it and every earlier one are ready (a caller
+/// that writes one line and waits for its answer gets it). At most kWindow lines are in flight.
+/// An error that is not bad input (e.g. out of memory) is rethrown here when its line's turn comes,
+/// after every earlier response has been written, as the sequential loop would.
+int eval_lines_parallel(std::istream& in, const std::string& path, const std::string& precision, int jobs) {
+  constexpr long kWindow = 4096;
+  struct Done {
+    std::string text;
+    bool failed = false;
+    std::exception_ptr error;
+  };
+  // Shared by the threads; held by a shared_ptr so that a reader left blocked on standard input
+  // after an error (below) still has it.
+  struct Shared {
+    std::mutex m;
+    std::condition_variable work_cv, done_cv, room_cv;
+    std::deque<std::pair<long, std::string>> queue;  // read, not yet taken by a worker
+    std::map<long, Done> done;                       // evaluated, not yet written
+    long read = 0, written = 0;
+    bool input_over = false, stop = false, read_failed = false;
+  };
+  const auto shared = std::make_shared<Shared>();
+  Shared& sh = *shared;
+  std::mutex& m = sh.m;
+  std::condition_variable &work_cv = sh.work_cv, &done_cv = sh.done_cv, &room_cv = sh.room_cv;
+  std::deque<std::pair<long, std::string>>& queue = sh.queue;
+  std::map<long, Done>& done = sh.done;
+  long &read = sh.read, &written = sh.written;
+  bool &input_over = sh.input_over, &stop = sh.stop, &read_failed = sh.read_failed;
+
+  std::thread reader([shared, &in] {
+    Shared& r = *shared;
+    std::string line;
+    while (true) {
+      {
+        std::unique_lock<std::mutex> lk(r.m);
+        r.room_cv.wait(lk, [&] { return r.stop || r.read - r.written < kWindow; });
+        if (r.stop) break;
+      }
+      if (!std::getline(in, line)) break;
+      std::lock_guard<std::mutex> lk(r.m);
+      r.queue.emplace_back(++r.read, std::move(line));
+      r.work_cv.notify_one();
+    }
+    std::lock_guard<std::mutex> lk(r.m);
+    r.read_failed = in.bad();
+    r.input_over = true;
+    r.work_cv.notify_all();
+    r.done_cv.notify_all();
+  });
+  std::vector<std::thread> workers;
+  for (int t = 0; t < jobs; ++t)
+    workers.emplace_back([&] {
+      while (true) {
+        std::pair<long, std::string> item;
+        {
+          std::unique_lock<std::mutex> lk(m);
+          work_cv.wait(lk, [&] { return stop || !queue.empty() || input_over; });
+          if (stop || queue.empty()) return;
+          item = std::move(queue.front());
+          queue.pop_front();
+        }
+        Done d;
+        try {
+          d.text = eval_line(item.second, item.first, path, precision, d.failed).dump();
+        } catch (...) {
+          d.error = std::current_exception();
+        }
+        std::lock_guard<std::mutex> lk(m);
+        done.emplace(item.first, std::move(d));
+        done_cv.notify_all();
+      }
+    });
+
+  bool any_failed = false;
+  std::exception_ptr error;
+  while (true) {
+    Done d;
+    {
+      std::unique_lock<std::mutex> lk(m);
+      if (done.find(written + 1) == done.end()) {
+        lk.unlock();
+        std::cout.flush();  // nothing more to write at once: let the caller see what there is
+        lk.lock();
+      }
+      done_cv.wait(lk, [&] { return done.count(written + 1) > 0 || (input_over && written == read); });
+      auto it = done.find(written + 1);
+      if (it == done.end()) break;  // every line read has been written
+      d = std::move(it->second);
+      done.erase(it);
+    }
+    if (d.error) {
+      error = d.error;
+      break;
+    }
+    std::cout << d.text << "\n";
+    any_failed = any_failed || d.failed;
+    std::lock_guard<std::mutex> lk(m);
+    ++written;
+    room_cv.notify_one();
+  }
+  {
+    std::lock_guard<std::mutex> lk(m);
+    stop = true;
+    work_cv.notify_all();
+    room_cv.notify_all();
+  }
+  std::cout.flush();
+  for (std::thread& w : workers) w.join();
+  if (error) {
+    // The reader may be blocked on standard input, which the caller may keep open: the error ends
+    // the process (main prints it), so that reader is not waited for (it holds the shared state
+    // and touches nothing else). A file's reader never blocks.
+    if (&in == &std::cin) reader.detach();
+    else reader.join();
+    std::rethrow_exception(error);
+  }
+  reader.join();
+  if (read_failed) throw InputError("request", "cannot read standard input");
+  return any_failed ? kExitBadInput : 0;
+}
+
+int eval_lines(std::istream& in, const std::string& path, const std::string& precision, int jobs) {
+  return jobs <= 1 ? eval_lines_sequential(in, path, precision) : eval_lines_parallel(in, path, precision, jobs);
+}
+
 }  // namespace
 
 int cmd_eval(const EvalArgs& a) {
   // Path and precision checked before standard input is read.
   std::string path = a.path, precision = a.precision;
   resolve_path_precision(path, precision, true);
+  if (a.jobs < 1 || a.jobs > 256) throw InputError("jobs", "must be in 1..256, got " + std::to_string(a.jobs));
+  if (a.jobs > 1 && !a.lines) throw InputError("jobs", "only with --lines (one request is evaluated by one thread)");
   if (a.lines) {
-    if (a.request_file.empty() || a.request_file == "-") return eval_lines(std::cin, path, precision);
+    if (a.request_file.empty() || a.request_file == "-") return eval_lines(std::cin, path, precision, a.jobs);
     std::istringstream file(read_text_file(a.request_file, "request"));
-    return eval_lines(file, path, precision);
+    return eval_lines(file, path, precision, a.jobs);
   }
   std::string text;
   if (a.request_file.empty() || a.request_file == "-") {

@@ -190,5 +190,24 @@ for args in [(), ("--path", "fast")]:
             assert r == one, (n, r)
     p = subprocess.run([rcac, "eval", "--lines", *args], input=good + "\n" + good, capture_output=True, text=True)
     assert p.returncode == 0 and len(p.stdout.splitlines()) == 2, (p.returncode, p.stdout)  # no final newline needed
+    # --jobs: the same lines, byte for byte, in the same order, whatever the number of threads.
+    many = "\n".join(lines * 50) + "\n"
+    one_thread = subprocess.run([rcac, "eval", "--lines", *args], input=many, capture_output=True, text=True)
+    for jobs in ("2", "3"):
+        q = subprocess.run([rcac, "eval", "--lines", "--jobs", jobs, *args], input=many, capture_output=True, text=True)
+        assert q.returncode == 2 and q.stdout == one_thread.stdout, ("--jobs", jobs, q.returncode, q.stderr)
+# Streaming: one line written, its answer read before the next is written (no waiting for more input).
+p = subprocess.Popen([rcac, "eval", "--lines", "--jobs", "2", "--path", "fast"], stdin=subprocess.PIPE,
+                     stdout=subprocess.PIPE, text=True)
+for n in range(3):
+    p.stdin.write(good + "\n")
+    p.stdin.flush()
+    assert json.loads(p.stdout.readline()) == one, n
+p.stdin.close()
+assert p.wait(timeout=30) == 0
+for bad_jobs, field in (("0", "jobs"), ("2", "jobs")):
+    args = ["eval", "--jobs", bad_jobs] + (["--lines"] if bad_jobs == "0" else [])
+    p = subprocess.run([rcac, *args], input=good, capture_output=True, text=True)
+    assert p.returncode == 2 and p.stderr.startswith("rcac: error: jobs: "), (args, p.returncode, p.stderr)
 PY
 echo "eval.sh: ok"
