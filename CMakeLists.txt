@@ -138,8 +138,8 @@ endforeach()
 add_subdirectory(cli)
 
 # The libraries are position-independent in every build, so that the Python module (a shared object)
-# can link them, and so that `setup.sh run` and `setup.sh test` compile them with the same flags (the
-# second then reuses the first's objects). -fno-semantic-interposition: -fPIC alone lets the
+# can link them, and so that `setup.sh run` and `setup.sh test` compile them with the same flags.
+# -fno-semantic-interposition: -fPIC alone lets the
 # compiler assume any exported function may be replaced at load time, so it stops inlining them;
 # that made the fast RCAC step 20 % slower (docs/SPEED.md, "Position-independent code"). Nothing
 # here is meant to be interposed. (The instrumented build keeps its plain objects.)
