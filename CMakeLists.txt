@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.22)  # gtest_discover_tests(TEST_FILTER)
 project(rcac_attitude VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -76,6 +76,7 @@ target_include_directories(rcac_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(rcac_common PUBLIC RCAC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rcac_common PRIVATE Boost::boost)  # its precompiled headers include Boost's
 rcac_precompile_headers(rcac_common)
 
 # ---- scenario: the inputs of a run, a common part plus one part per system (scenario/src/systems) ----
@@ -83,7 +84,7 @@ file(GLOB RCAC_SCENARIO_SOURCES CONFIGURE_DEPENDS scenario/src/*.cpp scenario/sr
 add_library(rcac_scenario STATIC ${RCAC_SCENARIO_SOURCES})
 target_include_directories(rcac_scenario PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/scenario/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rcac_scenario PUBLIC rcac_common)
+target_link_libraries(rcac_scenario PUBLIC rcac_common PRIVATE Boost::boost)  # (its precompiled headers)
 rcac_precompile_headers(rcac_scenario)
 
 # ---- reference path: templates over the scalar type (headers), instantiated once per precision
@@ -100,6 +101,8 @@ else()
 endif()
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
+# What links the library uses its once-per-precision instantiations (rcac/reference/instantiation.hpp).
+target_compile_definitions(rcac_reference PUBLIC RCAC_REFERENCE_EXTERN_TEMPLATES=1)
 rcac_precompile_headers(rcac_reference)
 
 # ---- System B field data: data/igrf/igrf14coeffs.txt embedded at build time (so binaries stand

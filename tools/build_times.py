@@ -3,10 +3,11 @@
 
     python3 tools/build_times.py [BUILD_DIR] [--top N]
 
-- build steps: BUILD_DIR/.ninja_log (start and end of every step of the last build, milliseconds);
-  the sum is the CPU the steps took (with -j 2 on 2 cores the wall time is about half);
-- tests: BUILD_DIR/Testing/Temporary/CTestCostData.txt (each test's time in its last run, as ctest
-  keeps it to schedule the next run).
+- build steps: BUILD_DIR/.ninja_log (start and end of each output's newest build, milliseconds); in
+  a tree built once from scratch that is the whole build, and the sum is the CPU its steps took
+  (with -j 2 on 2 cores the wall time is about half); in a tree built several times it mixes builds;
+- tests: BUILD_DIR/Testing/Temporary/CTestCostData.txt (each test's average time over the runs this
+  tree has seen, as ctest keeps it to schedule the next run: its one time after a single run).
 
 docs/BUILD.md quotes its output.
 """

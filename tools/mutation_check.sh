@@ -15,7 +15,7 @@ mutations=(
   "B2-sign|reference/include/rcac/reference/systems/sgcmg/plant.hpp|s/O \* (e2x \* Ji - Ji \* e2x) \* O.transpose() \* omega/O * (Ji * e2x - e2x * Ji) * O.transpose() * omega/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
   "gyroscopic-sign|reference/include/rcac/reference/systems/sgcmg/plant.hpp|s/const Vec3<T> rhs = -omega.cross/const Vec3<T> rhs = omega.cross/|test_reference_rotation_plant|./tests/test_reference_rotation_plant"
   "drop-P-symmetrization|reference/include/rcac/reference/rls.hpp|s/P = ((P + P.transpose()) \/ T(2)).eval();//|proof_literal_covariance|./proofs_checks/proof_literal_covariance"
-  "P-update-half|reference/include/rcac/reference/rls.hpp|s/P = (P - U \* G.solve(MatX<T>(U.transpose()))).eval();/P = (P - U * G.solve(MatX<T>(U.transpose())) \/ T(2)).eval();/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
+  "P-update-half|reference/include/rcac/reference/rls.hpp|s/P = (P - U \* G.solve(MatX<T>(U.transpose()))).eval();/P = (P - U * G.solve(MatX<T>(U.transpose())) \/ T(2)).eval();/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/long_double.*"
   "S-index|reference/include/rcac/reference/performance.hpp|s/S += a(i) \* (R_tilde.transpose() \* ei).cross(ei);/S += a(i) * (R_tilde * ei).cross(ei);/|proof_math|./proofs_checks/proof_math"
   "igrf-east-sign|reference/include/rcac/reference/systems/magnetic/igrf.hpp|s/    B_phi += ratio_pow \* sum_phi;/    B_phi -= ratio_pow * sum_phi;/|proof_magnetic|./proofs_checks/proof_magnetic"
   "igrf-radial-power|reference/include/rcac/reference/systems/magnetic/igrf.hpp|s/    B_r += ratio_pow \* T(n + 1) \* sum_r;/    B_r += ratio_pow * T(n) * sum_r;/|proof_magnetic|./proofs_checks/proof_magnetic"
@@ -27,7 +27,7 @@ mutations=(
   "rls-mirror-dropped|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/    P.row(j).tail(dim - j - 1) = P.col(j).tail(dim - j - 1).transpose();//|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Rls*"
   "fast-rls-unit-term|fast/src/systems/magnetic/rcac_block.cpp|s/UnitTerm ? 1.0 + phiPphi : phiPphi/UnitTerm ? phiPphi : phiPphi/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticRcacFast.Rls*"
   "fast-block-regressor-index|fast/src/systems/magnetic/rcac_block.cpp|s/= z_\[i + 1\];/= z_[i];/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticRcacFast.Block*"
-  "rls-weight|reference/include/rcac/reference/systems/sgcmg/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/0.*"
+  "rls-weight|reference/include/rcac/reference/systems/sgcmg/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/long_double.*"
 )
 
 status=0

@@ -111,6 +111,7 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
     std::map<long, Done> done;                       // evaluated, not yet written
     long read = 0, written = 0;
     bool input_over = false, stop = false, read_failed = false;
+    std::exception_ptr fatal;  // an error in a thread's own bookkeeping (out of memory), for the writer
   };
   const auto shared = std::make_shared<Shared>();
   Shared& sh = *shared;
@@ -124,16 +125,21 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
   std::thread reader([shared, &in] {
     Shared& r = *shared;
     std::string line;
-    while (true) {
-      {
-        std::unique_lock<std::mutex> lk(r.m);
-        r.room_cv.wait(lk, [&] { return r.stop || r.read - r.written < kWindow; });
-        if (r.stop) break;
+    try {
+      while (true) {
+        {
+          std::unique_lock<std::mutex> lk(r.m);
+          r.room_cv.wait(lk, [&] { return r.stop || r.read - r.written < kWindow; });
+          if (r.stop) break;
+        }
+        if (!std::getline(in, line)) break;
+        std::lock_guard<std::mutex> lk(r.m);
+        r.queue.emplace_back(++r.read, std::move(line));
+        r.work_cv.notify_one();
       }
-      if (!std::getline(in, line)) break;
+    } catch (...) {
       std::lock_guard<std::mutex> lk(r.m);
-      r.queue.emplace_back(++r.read, std::move(line));
-      r.work_cv.notify_one();
+      if (!r.fatal) r.fatal = std::current_exception();
     }
     std::lock_guard<std::mutex> lk(r.m);
     r.read_failed = in.bad();
@@ -142,8 +148,8 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
     r.done_cv.notify_all();
   });
   std::vector<std::thread> workers;
-  for (int t = 0; t < jobs; ++t)
-    workers.emplace_back([&] {
+  const auto worker = [&] {
+    try {
       while (true) {
         std::pair<long, std::string> item;
         {
@@ -163,7 +169,18 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
         done.emplace(item.first, std::move(d));
         done_cv.notify_all();
       }
-    });
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(m);
+      if (!sh.fatal) sh.fatal = std::current_exception();
+      done_cv.notify_all();
+    }
+  };
+  try {
+    for (int t = 0; t < jobs; ++t) workers.emplace_back(worker);
+  } catch (...) {  // a thread that cannot be started: the others are stopped, then the error is reported
+    std::lock_guard<std::mutex> lk(m);
+    if (!sh.fatal) sh.fatal = std::current_exception();
+  }
 
   bool any_failed = false;
   std::exception_ptr error;
@@ -176,7 +193,11 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
         std::cout.flush();  // nothing more to write at once: let the caller see what there is
         lk.lock();
       }
-      done_cv.wait(lk, [&] { return done.count(written + 1) > 0 || (input_over && written == read); });
+      done_cv.wait(lk, [&] { return sh.fatal || done.count(written + 1) > 0 || (input_over && written == read); });
+      if (sh.fatal) {
+        error = sh.fatal;
+        break;
+      }
       auto it = done.find(written + 1);
       if (it == done.end()) break;  // every line read has been written
       d = std::move(it->second);

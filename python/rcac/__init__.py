@@ -146,14 +146,26 @@ def eval_many(requests, path="reference", precision=None, decimal=False, errors=
     """
     if errors not in ("raise", "return"):
         raise ValueError('errors must be "raise" or "return"')
-    texts = [_json.dumps(_jsonable(r), allow_nan=False) for r in requests]
+    def prefixed(i, field):
+        return f"[{i}]" + ("" if field == "request" else "." + field)
+
+    texts, local = [], {}  # local: index -> error of a request that cannot even be written as JSON
+    for i, r in enumerate(requests):
+        try:
+            texts.append(_json.dumps(_jsonable(r), allow_nan=False))
+        except InputError as e:
+            if errors == "raise":
+                raise InputError(prefixed(i, e.field), e.reason) from None
+            local[i] = {"line": i + 1, "error": {"field": e.field, "reason": e.reason}}
+            texts.append("")  # answered below from local, not by the module
     out = []
     for i, (line, failed) in enumerate(_core.eval_lines_json(texts, path, precision or "")):
+        if i in local:
+            out.append(local[i])
+            continue
         r = _json.loads(line)
         if failed and errors == "raise":
-            e = r["error"]
-            field = f"[{i}]" + ("" if e["field"] == "request" else "." + e["field"])
-            raise InputError(field, e["reason"])
+            raise InputError(prefixed(i, r["error"]["field"]), r["error"]["reason"])
         out.append(_decimals(r) if decimal and not failed else r)
     return out
 

@@ -86,6 +86,14 @@ class Eval(unittest.TestCase):
         with self.assertRaises(rcac.InputError) as e:
             rcac.eval_many(rqs, path="fast")
         self.assertEqual(e.exception.field, "[2].u")
+        # A request that cannot even be written as JSON (NaN) is answered in place too.
+        nan = dict(REQUESTS["plant"], u=[0.01, float("nan"), 0.03, 0.04])
+        got = rcac.eval_many([REQUESTS["plant"], nan, REQUESTS["performance"]], path="fast", errors="return")
+        self.assertEqual(got[1], {"line": 2, "error": {"field": "u[1]", "reason": "expected a finite number, got nan"}})
+        self.assertEqual(got[2], rcac.eval(REQUESTS["performance"], path="fast"))
+        with self.assertRaises(rcac.InputError) as e:
+            rcac.eval_many([REQUESTS["plant"], nan], path="fast")
+        self.assertEqual(e.exception.field, "[1].u[1]")
 
     def test_numpy_in_floats_out_on_the_fast_path(self):
         rq = dict(REQUESTS["plant"], state={"R": np.array(Rz), "omega": np.array([0.1, -0.2, 0.3]),

@@ -169,7 +169,7 @@ ev_bad precision '{"component":"plant"}' --path fast --precision mp50
 ev_bad precision '{"component":"plant"}' --precision mp100
 # --lines: every bad request above and good ones between them, one process; each line answered in
 # order, a bad one by {"line": N, "error": {"field", "reason"}} naming the same field; exit 2.
-python3 - "$RCAC" <<'PY' || fail "eval --lines"
+timeout 300 python3 - "$RCAC" <<'PY' || fail "eval --lines (or it hung: a streaming answer that never came)"
 import json, subprocess, sys
 rcac = sys.argv[1]
 P = '"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0],"gimbal_angle":[0,0,0,0]}'

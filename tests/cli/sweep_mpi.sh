@@ -66,12 +66,14 @@ printf '%s' "$ERR" | grep -q "rcac: error: J_B_kgm2: " || fail "bad input under 
 # long mpirun takes to start on a loaded machine; it is killed below.
 "$RCAC" sweep angle-sweep --step 1 --jobs 1 --path reference --out "$TMP/busy" >/dev/null 2>&1 &
 pid=$!
+trap 'kill -9 $pid 2>/dev/null; rm -rf "$TMP"' EXIT  # the holder never outlives this test, even when a check fails
 for _ in $(seq 1500); do [ -e "$TMP/busy/.lock" ] && break; sleep 0.02; done
 [ -e "$TMP/busy/.lock" ] || fail "busy directory: the first sweep did not take $TMP/busy within 30 s"
 expect_status 2 timeout 120 "${MPIRUN[@]}" -n 2 "$RCAC" sweep angle-sweep --step 1 --out "$TMP/busy"
 printf '%s' "$ERR" | grep -q "rcac: error: out: .* is in use" || fail "busy directory under MPI: $ERR"
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
+trap 'rm -rf "$TMP"' EXIT
 # Started by a launcher but without the plugin: refused (field mpi), not N independent copies of the sweep.
 cp "$RCAC" "$TMP/rcac-alone"
 expect_error 2 mpi env OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0 "$TMP/rcac-alone" sweep angle-sweep --step 10 --out "$TMP/alone"

@@ -13,3 +13,13 @@
 #else
 #define RCAC_FOR_EACH_REFERENCE_SCALAR(M) M(double) M(long double)
 #endif
+
+// The extern declarations hold only where the definitions are linked: RCAC_REFERENCE_EXTERN_TEMPLATES
+// is set by the library rcac_reference (CMake, for everything that links it). Code that uses the
+// header-only target rcac::reference_headers (or rcac::testing) alone instantiates the templates
+// itself, as before.
+#if RCAC_REFERENCE_EXTERN_TEMPLATES
+#define RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(M) RCAC_FOR_EACH_REFERENCE_SCALAR(M)
+#else
+#define RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(M)
+#endif

@@ -53,6 +53,6 @@ void weighted_rls_step(VecX<T>& Theta, MatX<T>& P, const MatX<T>& Psi, const Mat
   EXTERN template void weighted_rls_step<T>(VecX<T>&, MatX<T>&, const MatX<T>&, const MatX<T>&, const VecX<T>&, \
                                             CovarianceUpdate);
 #define RCAC_REFERENCE_RLS_EXTERN(T) RCAC_REFERENCE_RLS_TEMPLATES(extern, T)
-RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_RLS_EXTERN)
+RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(RCAC_REFERENCE_RLS_EXTERN)
 
 }  // namespace rcac::reference

@@ -167,6 +167,6 @@ template <class T> class RcacBlock {
   EXTERN template MatX<T> batch_fit<T>(const std::vector<VecX<T>>&, const std::vector<VecX<T>>&, const T&,      \
                                        Eigen::Index);
 #define RCAC_REFERENCE_MAGNETIC_RCAC_EXTERN(T) RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(extern, T)
-RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_MAGNETIC_RCAC_EXTERN)
+RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(RCAC_REFERENCE_MAGNETIC_RCAC_EXTERN)
 
 }  // namespace rcac::reference::magnetic

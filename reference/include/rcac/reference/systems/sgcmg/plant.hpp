@@ -234,6 +234,6 @@ template <class T> Plant<T> make_plant(const Parameters& s) {
   EXTERN template VecX<T> cmg_rhs_servo<T>(const CmgPlant<T>&, const VecX<T>&, const VecX<T>&, const VecX<T>&);   \
   EXTERN template VecX<T> thruster_rhs<T>(const ThrusterPlant<T>&, const VecX<T>&, const VecX<T>&);
 #define RCAC_REFERENCE_SGCMG_PLANT_EXTERN(T) RCAC_REFERENCE_SGCMG_PLANT_TEMPLATES(extern, T)
-RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_PLANT_EXTERN)
+RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_PLANT_EXTERN)
 
 }  // namespace rcac::reference::sgcmg

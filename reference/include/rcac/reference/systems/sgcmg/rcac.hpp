@@ -189,6 +189,6 @@ template <class T> class RcacController {
   EXTERN template RcacStepResult<T> rcac_step<T>(const RcacConfig<T>&, int, const VecX<T>&, const MatX<T>&,     \
                                                  const VecX<T>&, const VecX<T>&, const VecX<T>&, const VecX<T>&);
 #define RCAC_REFERENCE_SGCMG_RCAC_EXTERN(T) RCAC_REFERENCE_SGCMG_RCAC_TEMPLATES(extern, T)
-RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_RCAC_EXTERN)
+RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_RCAC_EXTERN)
 
 }  // namespace rcac::reference::sgcmg

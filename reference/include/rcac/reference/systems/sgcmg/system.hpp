@@ -256,7 +256,7 @@ template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T
 namespace rcac::reference::sgcmg {
 #define RCAC_REFERENCE_SGCMG_SYSTEM_TEMPLATES(EXTERN, T) EXTERN template T min_singular_value<T>(const MatX<T>&);
 #define RCAC_REFERENCE_SGCMG_SYSTEM_EXTERN(T) RCAC_REFERENCE_SGCMG_SYSTEM_TEMPLATES(extern, T)
-RCAC_FOR_EACH_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_SYSTEM_EXTERN)
+RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(RCAC_REFERENCE_SGCMG_SYSTEM_EXTERN)
 extern template RunResult<double> simulate<double>(const Scenario&, const RunSettings<double>&);
 extern template RunResult<long double> simulate<long double>(const Scenario&, const RunSettings<long double>&);
 extern template RunResult<mp50> simulate<mp50>(const Scenario&, const RunSettings<mp50>&);
