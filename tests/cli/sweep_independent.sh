@@ -57,6 +57,9 @@ def check(row, res, label):
     # A run that never settles tumbles, and its final error carries the Python side's own rounding,
     # amplified: for diag(20, 20, 20) NumPy's result moves by 4.0e-6 relative between the reference
     # BLAS and OpenBLAS (156.83316263 / 156.83378408 deg; both are what Debian's numpy may load),
+    # measured with `[LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/blas:/usr/lib/x86_64-linux-gnu/lapack]
+    # python3 bench/python/rcac_closed_loop.py --json --scenario inertia-grid --inertia 20,20,20`
+    # on a machine with both installed (the variable selects the reference BLAS),
     # so such a point is held to 1e-5, the others to 1e-6.
     rel = 1e-5 if math.isnan(ts) and ts_py is None else 1e-6
     return ok and abs(fe - fe_py) <= rel * abs(fe_py) + 1e-7 and dsv <= 1e-5
