@@ -115,12 +115,6 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
   };
   const auto shared = std::make_shared<Shared>();
   Shared& sh = *shared;
-  std::mutex& m = sh.m;
-  std::condition_variable &work_cv = sh.work_cv, &done_cv = sh.done_cv, &room_cv = sh.room_cv;
-  std::deque<std::pair<long, std::string>>& queue = sh.queue;
-  std::map<long, Done>& done = sh.done;
-  long &read = sh.read, &written = sh.written;
-  bool &input_over = sh.input_over, &stop = sh.stop, &read_failed = sh.read_failed;
 
   std::thread reader([shared, &in] {
     Shared& r = *shared;
@@ -153,11 +147,11 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
       while (true) {
         std::pair<long, std::string> item;
         {
-          std::unique_lock<std::mutex> lk(m);
-          work_cv.wait(lk, [&] { return stop || !queue.empty() || input_over; });
-          if (stop || queue.empty()) return;
-          item = std::move(queue.front());
-          queue.pop_front();
+          std::unique_lock<std::mutex> lk(sh.m);
+          sh.work_cv.wait(lk, [&] { return sh.stop || !sh.queue.empty() || sh.input_over; });
+          if (sh.stop || sh.queue.empty()) return;
+          item = std::move(sh.queue.front());
+          sh.queue.pop_front();
         }
         Done d;
         try {
@@ -165,20 +159,20 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
         } catch (...) {
           d.error = std::current_exception();
         }
-        std::lock_guard<std::mutex> lk(m);
-        done.emplace(item.first, std::move(d));
-        done_cv.notify_all();
+        std::lock_guard<std::mutex> lk(sh.m);
+        sh.done.emplace(item.first, std::move(d));
+        sh.done_cv.notify_all();
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lk(m);
+      std::lock_guard<std::mutex> lk(sh.m);
       if (!sh.fatal) sh.fatal = std::current_exception();
-      done_cv.notify_all();
+      sh.done_cv.notify_all();
     }
   };
   try {
     for (int t = 0; t < jobs; ++t) workers.emplace_back(worker);
   } catch (...) {  // a thread that cannot be started: the others are stopped, then the error is reported
-    std::lock_guard<std::mutex> lk(m);
+    std::lock_guard<std::mutex> lk(sh.m);
     if (!sh.fatal) sh.fatal = std::current_exception();
   }
 
@@ -187,21 +181,21 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
   while (true) {
     Done d;
     {
-      std::unique_lock<std::mutex> lk(m);
-      if (done.find(written + 1) == done.end()) {
+      std::unique_lock<std::mutex> lk(sh.m);
+      if (sh.done.find(sh.written + 1) == sh.done.end()) {
         lk.unlock();
         std::cout.flush();  // nothing more to write at once: let the caller see what there is
         lk.lock();
       }
-      done_cv.wait(lk, [&] { return sh.fatal || done.count(written + 1) > 0 || (input_over && written == read); });
+      sh.done_cv.wait(lk, [&] { return sh.fatal || sh.done.count(sh.written + 1) > 0 || (sh.input_over && sh.written == sh.read); });
       if (sh.fatal) {
         error = sh.fatal;
         break;
       }
-      auto it = done.find(written + 1);
-      if (it == done.end()) break;  // every line read has been written
+      auto it = sh.done.find(sh.written + 1);
+      if (it == sh.done.end()) break;  // every line read has been written
       d = std::move(it->second);
-      done.erase(it);
+      sh.done.erase(it);
     }
     if (d.error) {
       error = d.error;
@@ -209,15 +203,15 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
     }
     std::cout << d.text << "\n";
     any_failed = any_failed || d.failed;
-    std::lock_guard<std::mutex> lk(m);
-    ++written;
-    room_cv.notify_one();
+    std::lock_guard<std::mutex> lk(sh.m);
+    ++sh.written;
+    sh.room_cv.notify_one();
   }
   {
-    std::lock_guard<std::mutex> lk(m);
-    stop = true;
-    work_cv.notify_all();
-    room_cv.notify_all();
+    std::lock_guard<std::mutex> lk(sh.m);
+    sh.stop = true;
+    sh.work_cv.notify_all();
+    sh.room_cv.notify_all();
   }
   std::cout.flush();
   for (std::thread& w : workers) w.join();
@@ -230,7 +224,7 @@ int eval_lines_parallel(std::istream& in, const std::string& path, const std::st
     std::rethrow_exception(error);
   }
   reader.join();
-  if (read_failed) throw InputError("request", "cannot read standard input");
+  if (sh.read_failed) throw InputError("request", "cannot read standard input");
   return any_failed ? kExitBadInput : 0;
 }
 
