@@ -67,7 +67,7 @@ else()
 endif()
 include(GNUInstallDirs)
 
-# The layers (docs/ARCHITECTURE.md): common → scenario → reference → fast → cli.
+# The layers (docs/ARCHITECTURE.md): common → scenario → reference → fast → engine → cli.
 
 # ---- common: precision-independent infrastructure (I/O, CSV, decimals, SHA-256, JSON, accuracy, noise) ----
 file(GLOB RCAC_COMMON_SOURCES CONFIGURE_DEPENDS common/src/*.cpp)
@@ -137,7 +137,8 @@ foreach(name ${RCAC_LIBRARY_NAMES})
   set_target_properties(rcac_${name} PROPERTIES EXPORT_NAME ${name})
 endforeach()
 
-# ---- command line ----
+# ---- the engine (what the commands compute) and the command line (argv, help, printing) ----
+add_subdirectory(engine)
 add_subdirectory(cli)
 
 # The libraries are position-independent in every build, so that the Python module (a shared object)
@@ -147,7 +148,7 @@ add_subdirectory(cli)
 # that made the fast RCAC step 20 % slower (docs/SPEED.md, "Position-independent code"). Nothing
 # here is meant to be interposed. (The instrumented build keeps its plain objects.)
 if(NOT RCAC_SANITIZE)
-  set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference rcac_igrf_table rcac_fast rcac_cli_lib)
+  set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference rcac_igrf_table rcac_fast rcac_engine)
   set_target_properties(${RCAC_PIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   foreach(lib ${RCAC_PIC_LIBRARIES})
     target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)

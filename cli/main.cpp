@@ -1,4 +1,4 @@
-// The rcac executable: everything is in rcac_cli_lib (cli/src), so the unit tests can call it too.
+// The rcac executable: the command line is in rcac_cli (cli/src), what it computes in rcac_engine.
 #include "rcac/cli/app.hpp"
 
 int main(int argc, char** argv) {

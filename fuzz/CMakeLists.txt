@@ -3,10 +3,9 @@
 #   CC=clang-14 CXX=clang++-14 cmake -S . -B build/instrumented -DRCAC_SANITIZE=ON -DRCAC_MULTIPRECISION=OFF
 # Every library there is compiled with ASan + UBSan and -fsanitize=fuzzer-no-link (top-level
 # CMakeLists.txt), so the targets below only add libFuzzer's main. The readers of the CLI (eval
-# requests, golden manifests) come from rcac_cli_lib, without the multiprecision units.
+# requests, golden manifests) come from rcac_engine, without the multiprecision units.
 foreach(t fuzz_scenario_json fuzz_trace_csv fuzz_theta_csv fuzz_eval_request fuzz_golden_manifest)
   add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE rcac_cli_lib)
-  target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/cli/src)
+  target_link_libraries(${t} PRIVATE rcac_engine)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()

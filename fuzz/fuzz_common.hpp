@@ -38,7 +38,7 @@ inline bool strict() {
   return s;
 }
 
-/// Runs f; the exceptions `rcac` reports as bad input (cli/src/app.cpp main: InputError, and the
+/// Runs f; the exceptions `rcac` reports as bad input (rcac/engine/status.hpp current_failure: InputError, and the
 /// nlohmann::json and std::invalid_argument exceptions it maps to exit 2) are expected, anything
 /// else escapes to libFuzzer (an uncaught exception is a crash, hence a finding).
 template <class F>

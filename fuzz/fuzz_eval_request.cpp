@@ -1,4 +1,4 @@
-// `rcac eval` requests, read and evaluated as the command does (cli/src/eval.cpp
+// `rcac eval` requests, read and evaluated as the command does (engine/src/eval.cpp
 // eval_request_text): every component, System B's included (plant, performance, rcac_step, igrf,
 // orbit, dipole_allocation, magnetic_plant), with an inline scenario object or a built-in name.
 // Input: one byte choosing the path and precision (byte % 3: fast double, reference long-double,
@@ -7,7 +7,7 @@
 // is not a JSON object or does not serialize, or one without the component, path and precision.
 #include "fuzz_common.hpp"
 
-#include "cli_internal.hpp"
+#include "rcac/engine/commands.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // A scenario named by a file would read the file system; the fuzzer keeps to texts and built-ins.
   if (request.find('/') != std::string::npos) return 0;
   rcac_fuzz::expect_input_errors([&] {
-    const nlohmann::json out = rcac::cli::eval_request_text(request, pp[0], pp[1]);
+    const nlohmann::json out = rcac::engine::eval_request_text(request, pp[0], pp[1]);
     if (!out.is_object()) rcac_fuzz::fail("eval: the response is not an object");
     if (!out.contains("component") || out["path"] != pp[0] || out["precision"] != pp[1])
       rcac_fuzz::fail("eval: the response lacks its component, path or precision");

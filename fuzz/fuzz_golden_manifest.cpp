@@ -1,5 +1,5 @@
 // Golden manifests, read and checked as `rcac golden verify` does before it re-simulates
-// (cli/src/golden.cpp golden_case_from_texts, check_golden_case).
+// (engine/src/golden.cpp golden_case_from_texts, check_golden_case).
 // Input: the manifest's JSON text, then optionally the listed files, each after a line
 // "=== NAME" (a file the input does not give reads as empty):
 //   {"format": "rcac-manifest/2", ...}
@@ -11,7 +11,7 @@
 // Findings: a crash, a sanitizer report, an exception other than the input errors.
 #include "fuzz_common.hpp"
 
-#include "cli_internal.hpp"
+#include "rcac/engine/commands.hpp"
 #include "rcac/common/sha256.hpp"
 
 #include <map>
@@ -45,11 +45,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   rcac_fuzz::expect_input_errors([&] {
-    const rcac::cli::GoldenCase g = rcac::cli::golden_case_from_texts("fuzz", manifest, [&](const std::string& name) {
+    const rcac::engine::GoldenCase g = rcac::engine::golden_case_from_texts("fuzz", manifest, [&](const std::string& name) {
       const auto it = files.find(name);
       return it == files.end() ? std::string() : it->second;
     });
-    (void)rcac::cli::check_golden_case(g);
+    (void)rcac::engine::check_golden_case(g);
   });
   return 0;
 }

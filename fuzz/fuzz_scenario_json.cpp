@@ -1,5 +1,5 @@
 // Scenario JSON with --set overrides, read as `rcac run FILE --set K=V ...` reads them
-// (load_scenario → scenario_from_json_text, then apply_overrides; cli/src/support.cpp
+// (load_scenario → scenario_from_json_text, then apply_overrides; engine/src/scenario_input.cpp
 // load_scenario_with_overrides). Input: the JSON text, then optionally a line "--set" followed by
 // one KEY=VALUE per line:
 //   {"base": "nominal", "duration_s": 10}

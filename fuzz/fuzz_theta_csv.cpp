@@ -1,4 +1,4 @@
-// Theta.csv of a golden case. Its only reader is `rcac golden verify` (cli/src/golden.cpp; the whole
+// Theta.csv of a golden case. Its only reader is `rcac golden verify` (engine/src/golden.cpp; the whole
 // manifest path is fuzz_golden_manifest), which reads it with parse_csv, checks that
 // the first column is k and that every row's k is a stored step, and compares the stored rows
 // k <= K with re-simulated ones by compare_tables. This target does the same with the code of

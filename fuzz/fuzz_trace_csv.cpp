@@ -1,5 +1,5 @@
 // Trace CSV, read and compared as `rcac compare REFERENCE.csv CANDIDATE.csv [--plot]` does
-// (cli/src/compare.cpp): parse_csv of both, compare_tables with keep_rows, the digits of each
+// (engine/src/compare.cpp): parse_csv of both, compare_tables with keep_rows, the digits of each
 // channel family against time, and both reports. Input: the reference CSV, optionally a line
 // "===" and the candidate CSV (without it, the table is compared with itself).
 #include "fuzz_common.hpp"

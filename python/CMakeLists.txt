@@ -27,8 +27,7 @@ message(STATUS "rcac: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION
 # The package in the build tree: build/python/rcac/, importable with PYTHONPATH=build/python.
 set(RCAC_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(rcac_python_core MODULE src/rcac_module.cpp)
-target_link_libraries(rcac_python_core PRIVATE rcac_cli_lib)
-target_include_directories(rcac_python_core PRIVATE ${CMAKE_SOURCE_DIR}/cli/src)
+target_link_libraries(rcac_python_core PRIVATE rcac_engine)
 set_target_properties(rcac_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${RCAC_PYTHON_BUILD_DIR}/rcac)
 

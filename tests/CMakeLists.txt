@@ -16,7 +16,7 @@ include(GoogleTest)
 function(rcac_unit_test name src)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/testing/include)
-  target_link_libraries(${name} PRIVATE rcac_reference rcac_fast rcac_cli_lib GTest::gtest_main rapidcheck)
+  target_link_libraries(${name} PRIVATE rcac_reference rcac_fast rcac_engine GTest::gtest_main rapidcheck)
   target_compile_definitions(${name} PRIVATE RCAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ${ARGN})
   get_property(owner GLOBAL PROPERTY RCAC_TEST_PCH_OWNER)
   if(NOT owner)  # the first test precompiles the headers, the others reuse them

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "golden_limits.hpp"
-#include "rcac/cli/engine.hpp"
+#include "rcac/engine/engine.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 #include "rcac/common/trace.hpp"
 
@@ -85,14 +85,14 @@ TEST(GoldenComparison, BothPathsAgreeWithEveryGoldenTraceToTheStatedDigits) {
     const nlohmann::json manifest = nlohmann::json::parse(in);
     const Scenario sc = scenario_from_json(manifest.at("scenario"));
     const Table golden = read_csv((dir / "trace.csv").string());
-    cli::RunRequest req;
+    engine::RunRequest req;
     req.max_intervals = static_cast<int>(golden.rows.size()) - 1;
     ASSERT_TRUE(testing::golden_limits().count(name)) << "no limit stated for golden/" << name;
     const testing::GoldenLimit limit = testing::golden_limits().at(name);
-    const cli::RunOutcome fast = cli::run_engine("fast", "double", sc, req);
+    const engine::RunOutcome fast = engine::run_engine("fast", "double", sc, req);
     const Agreement af = compare_and_report(name + " | fast double", golden, fast.trace);
     EXPECT_GE(af.min_digits, limit.fast_double_digits) << name << " fast: " << af.worst_channel;
-    const cli::RunOutcome ld = cli::run_engine("reference", "long-double", sc, req);
+    const engine::RunOutcome ld = engine::run_engine("reference", "long-double", sc, req);
     const Agreement al = compare_and_report(name + " | reference long double", golden, ld.trace);
     EXPECT_GE(al.min_digits, limit.reference_long_double_digits) << name << " long double: " << al.worst_channel;
   }

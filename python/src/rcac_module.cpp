@@ -1,11 +1,12 @@
 // rcac._core: the Python face of the rcac command line (python/rcac/__init__.py wraps it).
 //
-// Every function calls the function the command calls (cli/src/cli_internal.hpp): eval_request_text
+// Every function calls the function the command calls (rcac/engine/commands.hpp): eval_request_text
 // (`rcac eval`), run_command (`rcac run`), read_golden_case (`rcac golden verify`, before its checks)
 // and compare_command (`rcac compare`). JSON crosses the boundary as the text the command prints,
 // so a response is the same dictionary as the command's JSON; trace values cross as the decimal
 // strings of trace.csv, with a float64 view parsed from them (correctly rounded, as Python's float()).
-#include "cli_internal.hpp"
+#include "rcac/engine/commands.hpp"
+#include "rcac/engine/output.hpp"
 
 #include "rcac/common/csv.hpp"
 #include "rcac/scenario/scenario_json.hpp"
@@ -80,18 +81,17 @@ PYBIND11_MODULE(_core, m) {
   const py::module_ errors = py::module_::import("rcac._errors");
   input_error_type = py::object(errors.attr("InputError")).release();
   verify_error_type = py::object(errors.attr("VerifyError")).release();
-  // The command line's exit-status mapping (cli/src/app.cpp), as exceptions.
+  // The command line's exit-status mapping (engine::current_failure), as exceptions: bad input
+  // (status 2) as InputError, a failed golden verification (4) as VerifyError; any other exception
+  // goes on to pybind11's own translators (MemoryError, RuntimeError).
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const cli::VerifyError& e) {
-      raise_input_error(verify_error_type, e.field(), e.reason());
-    } catch (const InputError& e) {
-      raise_input_error(input_error_type, e.field(), e.reason());
-    } catch (const nlohmann::json::exception& e) {  // a JSON value of the wrong type that slipped past a check
-      raise_input_error(input_error_type, "input", e.what());
-    } catch (const std::invalid_argument& e) {
-      raise_input_error(input_error_type, "input", e.what());
+    } catch (...) {
+      const engine::Failure f = engine::current_failure();
+      if (f.status == engine::kExitGoldenFailed) raise_input_error(verify_error_type, f.field, f.reason);
+      else if (f.status == engine::kExitBadInput) raise_input_error(input_error_type, f.field, f.reason);
+      else throw;
     }
   });
 
@@ -99,7 +99,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "eval_json",
       [](const std::string& request, const std::string& path, const std::string& precision) {
-        return cli::eval_request_text(request, path, precision).dump();
+        return engine::eval_request_text(request, path, precision).dump();
       },
       py::arg("request"), py::arg("path"), py::arg("precision"),
       "The line `rcac eval --path PATH --precision P` prints for the request text (\"\" = default precision).");
@@ -109,12 +109,12 @@ PYBIND11_MODULE(_core, m) {
       "eval_lines_json",
       [](const std::vector<std::string>& requests, const std::string& path, const std::string& precision) {
         std::string p = path, q = precision;
-        cli::resolve_path_precision(p, q, true);
+        engine::resolve_path_precision(p, q, true);
         std::vector<std::pair<std::string, bool>> out;
         out.reserve(requests.size());
         for (std::size_t i = 0; i < requests.size(); ++i) {
           bool failed = false;
-          out.emplace_back(cli::eval_line(requests[i], static_cast<long>(i) + 1, p, q, failed).dump(), failed);
+          out.emplace_back(engine::eval_line(requests[i], static_cast<long>(i) + 1, p, q, failed).dump(), failed);
         }
         return out;
       },
@@ -127,7 +127,7 @@ PYBIND11_MODULE(_core, m) {
          const std::vector<std::string>& sets, const std::string& tolerance, const std::string& orbits,
          const std::string& out, const std::vector<int>& Theta_steps, bool text,
          const std::vector<std::string>& command_line) {
-        cli::RunArgs a;
+        engine::RunArgs a;
         a.scenario = scenario;
         a.path = path;
         a.precision = precision;
@@ -135,22 +135,22 @@ PYBIND11_MODULE(_core, m) {
         a.tolerance = tolerance;
         a.orbits = orbits;
         a.out = out;
-        if (!out.empty()) cli::set_command_line(command_line);  // the manifest's record of the call
-        cli::RunCommandOptions opt;
+        if (!out.empty()) engine::set_command_line(command_line);  // the manifest's record of the call
+        engine::RunCommandOptions opt;
         opt.trace_rows = true;
         opt.Theta_steps = Theta_steps;
         opt.progress = [](int, int) {
           py::gil_scoped_acquire gil;
           if (PyErr_CheckSignals() != 0) throw Interrupted{};
         };
-        std::optional<cli::RunResult> r;
+        std::optional<engine::RunResult> r;
         try {
           py::gil_scoped_release nogil;
-          r = cli::run_command(a, opt);
+          r = engine::run_command(a, opt);
         } catch (const Interrupted&) {
           throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals set
         }
-        const cli::RunOutcome& o = r->outcome;
+        const engine::RunOutcome& o = r->outcome;
         py::dict d;
         d["summary"] = r->summary.dump();
         d["trace"] = table_to_python(o.trace, text);
@@ -166,12 +166,12 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("scenario"), py::arg("path"), py::arg("precision"), py::arg("sets"), py::arg("tolerance"),
       py::arg("orbits"), py::arg("out"), py::arg("Theta_steps"), py::arg("text"), py::arg("command_line"),
-      "`rcac run` (cli::run_command): summary (JSON text), trace table, Theta snapshots.");
+      "`rcac run` (engine::run_command): summary (JSON text), trace table, Theta snapshots.");
 
   m.def(
       "read_golden",
       [](const std::string& dir, bool text) {
-        const cli::GoldenCase g = cli::read_golden_case(dir);
+        const engine::GoldenCase g = engine::read_golden_case(dir);
         py::dict tables;
         for (const auto& [name, t] : g.tables) tables[py::str(name)] = table_to_python(t, text);
         py::dict d;
@@ -187,14 +187,14 @@ PYBIND11_MODULE(_core, m) {
       "compare",
       [](const std::string& reference, const std::string& candidate, const std::string& columns, double rtol,
          double atol, const std::string& plot) {
-        cli::CompareArgs a;
+        engine::CompareArgs a;
         a.reference = reference;
         a.candidate = candidate;
         a.columns = columns;
         a.rtol = rtol;
         a.atol = atol;
         a.plot = plot;
-        return compare_report_json(cli::compare_command(a)).dump();
+        return compare_report_json(engine::compare_command(a)).dump();
       },
       py::arg("reference"), py::arg("candidate"), py::arg("columns"), py::arg("rtol"), py::arg("atol"),
       py::arg("plot"), "`rcac compare --json`: the report (JSON text).");
@@ -202,7 +202,7 @@ PYBIND11_MODULE(_core, m) {
   m.def(
       "scenario_json",
       [](const std::string& name, const std::vector<std::string>& sets) {
-        return scenario_to_json(cli::load_scenario_with_overrides(name, sets)).dump();
+        return scenario_to_json(engine::load_scenario_with_overrides(name, sets)).dump();
       },
       py::arg("name"), py::arg("sets"), "`rcac scenario show NAME --set ...` (JSON text).");
 
@@ -212,7 +212,7 @@ PYBIND11_MODULE(_core, m) {
       "precisions",
       [] {
         py::list l;
-        for (const cli::Precision& p : cli::precisions()) {
+        for (const engine::Precision& p : engine::precisions()) {
           py::dict d;
           d["path"] = p.path;
           d["precision"] = p.name;
@@ -223,5 +223,5 @@ PYBIND11_MODULE(_core, m) {
         }
         return l;
       },
-      "The paths and precisions (cli::precisions()).");
+      "The paths and precisions (engine::precisions()).");
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # docs/CLI.md and the --help texts agree: the exit statuses (both come from the ExitStatus table of
-# cli/src/app.cpp), and every option of every command is documented in docs/CLI.md and exists.
+# cli/src/app.cpp), and every option of every command (cli/src/commands/) is documented in docs/CLI.md
+# and exists.
 source "$(dirname "$0")/common.sh"
 DOC="$SRC/docs/CLI.md"
 

@@ -1,20 +1,14 @@
 // Entry point of the `rcac` command line (docs/CLI.md).
 #pragma once
 
+#include "rcac/engine/status.hpp"
+
 #include <string>
 #include <vector>
 
 namespace rcac::cli {
 
-/// Exit statuses of every rcac command (also in `rcac --help` and docs/CLI.md).
-enum ExitStatus : int {
-  kExitOk = 0,             ///< success; `compare`: within tolerance; `golden verify`: verified
-  kExitBeyondTolerance = 1,///< `compare`: some value beyond tolerance, a missing column or row count mismatch
-  kExitBadInput = 2,       ///< bad usage or input (one line `rcac: error: <field>: <reason>` on stderr)
-  kExitDiverged = 3,       ///< `run` / `golden generate`: the closed loop diverged (trace kept)
-  kExitGoldenFailed = 4,   ///< `golden verify`: checksum, completeness, format or re-simulation failed
-  kExitInternal = 5,       ///< an unexpected internal error (a bug: please report it)
-};
+using engine::ExitStatus;
 
 /// Parses argv, runs the command, catches every exception. Returns the exit status.
 int main(int argc, char** argv);

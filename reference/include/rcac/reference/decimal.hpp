@@ -1,5 +1,5 @@
 // Decimal text converted directly into the working precision: constants, table entries, and the
-// decimal strings of `rcac eval` requests (cli/src/numeric_io.hpp checks the grammar first).
+// decimal strings of `rcac eval` requests (engine/src/numeric_io.hpp checks the grammar first).
 // A literal like 3.986004418e14 written as a double is rounded to 53 bits before T ever sees it;
 // parsing its text keeps the published decimal value to T's precision (correctly rounded for the
 // built-in types by strtod/strtold, by Boost's string constructor for multiprecision types).

@@ -1,0 +1,75 @@
+// `rcac sweep NAME`: a sweep of section VI, one closed loop per grid point (docs/SWEEPS.md).
+#include "commands.hpp"
+
+#include "rcac/engine/commands.hpp"
+#include "rcac/engine/output.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace rcac::cli {
+
+namespace {
+
+int print_sweep(const engine::SweepArgs& a) {
+  const engine::SweepReport r = engine::sweep_command(a);
+  if (r.worker_rank) return engine::kExitOk;  // rank 0 reports
+  std::cout << "rcac sweep " << r.name << ": " << r.points << " points (" << r.resumed << " resumed, " << r.computed
+            << " computed), " << r.path << " path, " << r.precision << ", --jobs " << r.jobs
+            << (r.mpi_processes > 1 ? ", " + std::to_string(r.mpi_processes) + " MPI processes" : std::string()) << "\n"
+            << "  settled             " << r.settled << " of " << r.points << "\n"
+            << "  diverged            " << r.diverged << "\n";
+  if (r.smallest_sv_point >= 0)
+    std::cout << "  smallest min sv     " << r.smallest_sv << " N m s/rad at point " << r.smallest_sv_point << "\n";
+  if (r.below_01 >= 0) std::cout << "  min sv below 0.1    " << r.below_01 << " runs\n";
+  std::cout << "  wall time           " << engine::format_g(r.wall_time_s, 4) << " s";
+  if (r.computed > 0) std::cout << " (" << engine::format_g(r.computed / r.wall_time_s, 4) << " points/s)";
+  std::cout << "\n  wrote               " << r.dir << "/{table.csv, timing.csv, manifest.json}\n";
+  return engine::kExitOk;
+}
+
+}  // namespace
+
+std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
+  const auto args = std::make_shared<engine::SweepArgs>();
+  engine::SweepArgs& sa = *args;
+  CLI::App* sweep = app.add_subcommand("sweep", "a sweep of section VI (System A): one closed loop per grid point, table + manifest");
+  if (c.define) {
+    sweep->add_option("NAME", sa.name, "angle-sweep, inertia-grid, rotated-inertia, passthrough or misalignment")
+        ->required()
+        ->type_name("NAME");
+    sweep->add_option("--path", sa.path, "fast (default: double, Dormand-Prince 5(4)) or reference")->type_name("fast|reference");
+    sweep->add_option("--precision", sa.precision, kPrecisionHelp)->type_name("P");
+    sweep->add_option("--tolerance", sa.tolerance, "integrator tolerance, as for rcac run")->type_name("TOL");
+    sweep->add_option("--step", sa.step,
+                      "grid step (A-12; docs/SWEEPS.md): angle-sweep and misalignment 1 deg, rotated-inertia 5 deg, "
+                      "inertia-grid and passthrough 1 kg m^2 (defaults)")
+        ->type_name("STEP");
+    sweep->add_option("--set", sa.sets, "override a scenario key at every point, as for rcac run (the swept keys are set last)")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false);
+    sweep->add_option("--jobs,-j", sa.jobs, "closed loops run at once, one thread each (default 1)")->type_name("N");
+    sweep->add_option("--out", sa.out,
+                      "DIR (default sweep-NAME): table.csv, timing.csv, manifest.json, and points/ (one file per "
+                      "finished point). Run the same command again to resume: finished points are skipped")
+        ->type_name("DIR");
+    sweep->footer(
+        "Grids (SPEC section 7; docs/SWEEPS.md): angle-sweep phi_C = -180..180 deg about [1 1 1], e1, e2, e3 (1444 points); "
+        "misalignment -40..25 deg about the same four axes (264); rotated-inertia -180..180 deg about [1 1 1], 300 s each "
+        "(73); inertia-grid lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, "
+        "lambda2 + lambda3 >= lambda1 (434); passthrough the inertia grid without noise, reporting every run with min "
+        "sv(B_CMG) < 0.1 and the smallest.\n"
+        "table.csv is the same bit for bit whatever --jobs and number of MPI processes; the wall times are in timing.csv.\n"
+        "MPI (docs/SWEEPS.md): mpirun -n N rcac sweep ... runs the sweep on N processes (one machine or many); rank 0 "
+        "writes DIR and hands out the points one at a time; --jobs is per process. As root add --allow-run-as-root.\n"
+        "Examples:\n"
+        "  rcac sweep angle-sweep --jobs 2\n"
+        "  rcac sweep inertia-grid --step 2 --out out/inertia\n"
+        "  rcac sweep misalignment --path reference --precision double --jobs 2\n"
+        "  mpirun --allow-run-as-root -n 3 rcac sweep angle-sweep\n\n" +
+        c.status_help);
+  }
+  return {{sweep, [args] { return print_sweep(*args); }}};
+}
+
+}  // namespace rcac::cli

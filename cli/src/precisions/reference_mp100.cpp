@@ -1,9 +1,0 @@
-// The reference closed loop in mp100 (100 digits), used by `rcac golden generate
-// --certify-precision mp100` to certify the digits of an mp50 golden trace and by `rcac run
-// --precision mp100`. The closed loops themselves are instantiated in reference/src (extern template).
-#include "../systems/registry.hpp"
-#include "precision_units.hpp"
-
-namespace rcac::cli::precision_units {
-RunOutcome run_reference_mp100(const Scenario& s, const RunRequest& r) { return run_reference<mp100>(s, r); }
-}  // namespace rcac::cli::precision_units

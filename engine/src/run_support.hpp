@@ -1,0 +1,116 @@
+// What every engine does around a run, whatever the system and the precision: the tolerance
+// checks, the precision fields of the outcome, the trace rows and the Θ snapshots as decimal strings.
+#pragma once
+
+#include "numeric_io.hpp"
+#include "rcac/engine/engine.hpp"
+#include "rcac/reference/scalar.hpp"
+#include "rcac/reference/trace_column.hpp"
+
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace rcac::engine {
+
+/// The integrator tolerance asked for by --tolerance (0 if none), checked: in (0, 1), and not below
+/// the working precision's resolution, which the integrator could not meet (it would grind through
+/// its step budget and report a false divergence). `remedy` says what to do instead.
+template <class T> T requested_tolerance(const RunRequest& rq, const Scenario& sc, const std::string& remedy) {
+  T tol = T(0);
+  if (!rq.tolerance.empty()) {
+    tol = parse_decimal<T>(rq.tolerance, "tolerance");
+    if (!(tol > T(0)) || !(tol < T(1))) throw InputError("tolerance", "must be > 0 and < 1, got " + rq.tolerance);
+  }
+  const T eps = std::numeric_limits<T>::epsilon();
+  char eps_text[32];
+  std::snprintf(eps_text, sizeof eps_text, "%.3g", static_cast<double>(eps));
+  const std::string why = " is below the resolution of " + precision_name<T>() + " (epsilon " + eps_text + "); " + remedy;
+  if (tol > T(0) && tol < eps) throw InputError("tolerance", rq.tolerance + why);
+  if (!(tol > T(0)) && sc.integrator_tolerance > 0 && T(sc.integrator_tolerance) < eps)
+    throw InputError("integrator_tolerance", "is" + why);
+  return tol;
+}
+
+/// path, precision and digit counts of T.
+template <class T> void set_precision(RunOutcome& o, const std::string& path) {
+  o.path = path;
+  o.precision = precision_name<T>();
+  o.digits = std::numeric_limits<T>::max_digits10;
+  o.digits10 = std::numeric_limits<T>::digits10;
+}
+
+/// The manifest's integrator block of a reference run (the extrapolation integrator).
+template <class Stats>
+nlohmann::json reference_integrator_json(const std::string& method, const std::string& tolerance_text, int max_rows,
+                                         const Stats& stats) {
+  return {{"method", method},
+          {"tolerance", tolerance_text},
+          {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
+          {"max_rows", max_rows},
+          {"stats",
+           {{"rhs_evaluations", stats.rhs_evaluations},
+            {"accepted_steps", stats.accepted_steps},
+            {"rejected_steps", stats.rejected_steps},
+            {"max_rows_used", stats.max_rows_used}}}};
+}
+
+/// The manifest's integrator block of a fast run (Dormand–Prince).
+template <class Stats>
+nlohmann::json fast_integrator_json(const std::string& method, double rtol, double atol, long max_steps, const Stats& stats) {
+  return {{"method", method},
+          {"rtol", to_decimal(rtol)},
+          {"atol", to_decimal(atol)},
+          {"tolerance", to_decimal(rtol)},
+          {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
+          {"max_steps_per_interval", max_steps},
+          {"stats",
+           {{"rhs_evaluations", stats.rhs_evaluations},
+            {"accepted_steps", stats.accepted_steps},
+            {"rejected_steps", stats.rejected_steps}}}};
+}
+
+/// σ_min(B_CMG) of a sample, for the metric series; NaN for a system without CMGs.
+template <class Sample, class = void> struct HasMinSingularValue : std::false_type {};
+template <class Sample>
+struct HasMinSingularValue<Sample, std::void_t<decltype(std::declval<Sample>().min_singular_value)>> : std::true_type {};
+template <class Sample> double min_singular_value_of(const Sample& s) {
+  if constexpr (HasMinSingularValue<Sample>::value) return static_cast<double>(s.min_singular_value);
+  else return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The metric series of every sample and, if `rows` (RunRequest::trace), one trace row per sample
+/// (the system's trace_channels give the columns and values). Formatting every value is most of
+/// a short fast run's time, so a run that writes no trace does not do it.
+template <class Sample, class Channels> void add_trace_row(RunOutcome& o, const Sample& s, Channels&& channels, bool rows) {
+  if (rows) {
+    std::vector<std::string> row;
+    row.reserve(o.trace.columns.size());
+    channels(s, [&](const reference::TraceColumn& c, const auto& value) {
+      row.push_back(c.is_step ? std::to_string(s.k) : to_decimal(value));
+    });
+    o.trace.rows.push_back(std::move(row));
+  }
+  o.t_s.push_back(static_cast<double>(s.t_s));
+  o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
+  o.min_sv.push_back(min_singular_value_of(s));
+}
+template <class Sample, class Channels>
+void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&& channels, bool rows) {
+  if (rows) o.trace.rows.reserve(samples.size());
+  for (const Sample& s : samples) add_trace_row(o, s, channels, rows);
+}
+
+/// k → Θ_{k+1} as decimal strings.
+template <class Vector> void add_Theta_snapshots(RunOutcome& o, const std::map<int, Vector>& snapshots) {
+  for (const auto& [k, Theta] : snapshots) {
+    std::vector<std::string> v;
+    for (Eigen::Index i = 0; i < Theta.size(); ++i) v.push_back(to_decimal(Theta(i)));
+    o.Theta_snapshots[k] = std::move(v);
+  }
+}
+
+}  // namespace rcac::engine

@@ -1,0 +1,45 @@
+// A scenario as the commands take it: a name or file, then --set overrides, then --orbits.
+#include "rcac/engine/commands.hpp"
+
+#include "rcac/common/bytes_text.hpp"
+#include "rcac/common/metrics.hpp"
+#include "rcac/common/noise.hpp"
+#include "rcac/scenario/scenario_json.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <dirent.h>
+#include <fcntl.h>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+
+namespace rcac::engine {
+
+Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets,
+                                      const std::string& orbits) {
+  Scenario s = load_scenario(name_or_path);
+  if (!sets.empty()) apply_overrides(s, sets);
+  if (orbits.empty()) return s;
+  if (!std::holds_alternative<magnetic::Parameters>(s.system))
+    throw InputError("orbits", "only a scenario of System B (magnetic) has an orbit; give duration_s instead");
+  char* end = nullptr;
+  const double n = std::strtod(orbits.c_str(), &end);
+  if (end == orbits.c_str() || *end != '\0' || !std::isfinite(n) || n <= 0 || n > 1000)
+    throw InputError("orbits", "expected a number of orbits in (0, 1000], got \"" + orbits + "\"");
+  // N orbits rounded up to whole samples (1 orbit of 5615 s at 10 s: 562 samples, 5620 s).
+  const double h = s.sample_time_s, samples = std::ceil(n * s.magnetic().orbit_period_s / h * (1 - 1e-12));
+  s.duration_s = samples * h;
+  return s;
+}
+
+}  // namespace rcac::engine

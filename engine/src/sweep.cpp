@@ -1,0 +1,525 @@
+// `rcac sweep NAME`: the System A study of section VI (SPEC §7, docs/SWEEPS.md) as one closed loop
+// per grid point, on every core, resumable.
+//
+// Layout of --out DIR:
+//   sweep.json         what the sweep is (name, grid, path, precision, --set): a resumed command must match it
+//   points/NNNNNN.json one finished point (its parameters and metrics), written atomically
+//   table.csv          every point's metrics, in grid order: bit for bit the same whatever --jobs
+//   timing.csv         every point's wall time (kept out of table.csv, which must not vary between runs)
+//   manifest.json      provenance (scenario, errata, integrator, seed, version) and the checksums
+// A point is computed, then its file renamed into place, so an interrupted sweep leaves whole point
+// files only; the same command then skips them. table.csv, timing.csv and manifest.json are written
+// at the end, atomically. A lock file keeps a second process out of the same DIR.
+#include "rcac/engine/commands.hpp"
+#include "rcac/engine/output.hpp"
+#include "mpi_world.hpp"
+#include "numeric_io.hpp"
+#include "shortest_decimal.hpp"
+
+#include "rcac/common/csv.hpp"
+#include "rcac/common/decimal.hpp"
+#include "rcac/common/io.hpp"
+#include "rcac/common/json.hpp"
+#include "rcac/common/sha256.hpp"
+#include "rcac/scenario/scenario_json.hpp"
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fcntl.h>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <sys/file.h>
+#include <thread>
+#include <unistd.h>
+
+namespace rcac::engine {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// One grid point: the values that define it (table columns) and the --set overrides that make it.
+struct GridPoint {
+  std::vector<std::pair<std::string, std::string>> params;  ///< column name → value text
+  std::vector<std::string> sets;
+};
+
+struct SweepDefinition {
+  std::string name, base_scenario, step_meaning;
+  double step = 0;
+  std::vector<std::string> param_columns;
+  std::vector<GridPoint> points;
+};
+
+struct Axis {
+  const char* label;
+  const char* json;
+};
+const Axis kAxes[] = {{"111", "[1,1,1]"}, {"e1", "[1,0,0]"}, {"e2", "[0,1,0]"}, {"e3", "[0,0,1]"}};
+
+/// lo, lo + step, …, hi (as multiples of step, so no rounding accumulates); hi is included when the
+/// range is a whole number of steps.
+std::vector<double> range(double lo, double hi, double step) {
+  const long n = static_cast<long>(std::floor((hi - lo) / step * (1 + 1e-12))) + 1;
+  std::vector<double> v;
+  for (long i = 0; i < n; ++i) v.push_back(lo + static_cast<double>(i) * step);
+  return v;
+}
+
+/// The default step of each sweep and what it means (docs/SWEEPS.md; A-12: the paper publishes none).
+double default_step(const std::string& name) {
+  if (name == "angle-sweep" || name == "misalignment") return 1.0;
+  if (name == "rotated-inertia") return 5.0;
+  return 1.0;  // inertia-grid, passthrough: kg m^2
+}
+
+constexpr long kMaxPoints = 1000000;
+
+SweepDefinition define_sweep(const std::string& name, double step) {
+  SweepDefinition d;
+  d.name = name;
+  d.step = step;
+  if (!(std::isfinite(step) && step > 0)) throw InputError("step", "must be a finite number > 0, got " + shortest_decimal(step));
+  auto check_count = [&](double span) {
+    if (span / step + 1 > static_cast<double>(kMaxPoints) / 4)
+      throw InputError("step", shortest_decimal(step) + " gives more than " + std::to_string(kMaxPoints) +
+                                   " points; a sweep that large needs its own grid file");
+  };
+  if (name == "angle-sweep" || name == "misalignment") {
+    const bool angle = name == "angle-sweep";
+    const double lo = angle ? -180 : -40, hi = angle ? 180 : 25;
+    check_count(hi - lo);
+    d.base_scenario = name;
+    d.step_meaning = angle ? "command angle phi_C step, deg" : "misalignment angle step, deg";
+    const std::string key = angle ? "command_attitude" : "misalignment";
+    d.param_columns = {"axis", angle ? "command_angle_deg" : "misalignment_angle_deg"};
+    for (const Axis& ax : kAxes)
+      for (double a : range(lo, hi, step))
+        d.points.push_back({{{"axis", ax.label}, {d.param_columns[1], shortest_decimal(a)}},
+                            {key + ".axis=" + ax.json, key + ".angle_deg=" + shortest_decimal(a)}});
+    return d;
+  }
+  if (name == "rotated-inertia") {
+    check_count(360);
+    d.base_scenario = name;
+    d.step_meaning = "inertia rotation angle step about [1 1 1], deg";
+    d.param_columns = {"inertia_rotation_deg"};
+    for (double a : range(-180, 180, step)) d.points.push_back({{{"inertia_rotation_deg", shortest_decimal(a)}}, {"inertia_rotation.angle_deg=" + shortest_decimal(a)}});
+    return d;
+  }
+  if (name == "inertia-grid" || name == "passthrough") {
+    check_count(30.0 * 30.0 / step);
+    d.base_scenario = name;
+    d.step_meaning = "principal-moment grid spacing, kg m^2 (lambda2 from lambda1/2 up, lambda3 from lambda2 down)";
+    d.param_columns = {"lambda1_kgm2", "lambda2_kgm2", "lambda3_kgm2"};
+    const double tiny = 1e-9 * step;
+    for (double l1 : {8.0, 10.0, 20.0, 30.0})
+      for (double l2 : range(l1 / 2, l1, step))
+        for (long i = 0;; ++i) {
+          const double l3 = l2 - static_cast<double>(i) * step;
+          if (l3 <= tiny || l2 + l3 < l1 - tiny) break;  // λ₃ > 0, λ₂ + λ₃ ≥ λ₁
+          const std::string J = "[[" + shortest_decimal(l1) + ",0,0],[0," + shortest_decimal(l2) + ",0],[0,0," + shortest_decimal(l3) + "]]";
+          d.points.push_back({{{"lambda1_kgm2", shortest_decimal(l1)}, {"lambda2_kgm2", shortest_decimal(l2)}, {"lambda3_kgm2", shortest_decimal(l3)}},
+                              {"J_B_kgm2=" + J}});
+        }
+    return d;
+  }
+  throw InputError("sweep", "unknown sweep \"" + name + "\"; one of angle-sweep, inertia-grid, rotated-inertia, passthrough, misalignment");
+}
+
+const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error_deg", "min_singular_value",
+                                                 "min_singular_value_time_s", "diverged", "divergence_reason"};
+
+/// A point's metrics from the run summary, as text ("nan": never settled / no B_CMG; reason "none"
+/// if the run did not diverge, so that every field is non-empty, as the CSV codec requires).
+std::vector<std::string> metrics_of(const nlohmann::json& summary) {
+  auto num = [&](const char* key) {
+    const nlohmann::json& v = summary[key];
+    if (v.is_null()) return std::string("nan");
+    if (v.is_string()) return v.get<std::string>();  // "nan" / "inf" of a non-finite value
+    return shortest_decimal(v.get<double>());
+  };
+  std::string reason = summary["divergence_reason"].is_null() ? "none" : summary["divergence_reason"].get<std::string>();
+  for (char& c : reason)
+    if (c == ',' || c == '"' || c == '\n' || c == '\r') c = ';';  // the CSV codec has no quoting
+  return {num("settling_time_s"), num("final_error_deg"), num("min_singular_value"), num("min_singular_value_time_s"),
+          summary["diverged"].get<bool>() ? "1" : "0", reason};
+}
+
+std::string point_file(const std::string& dir, size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.json", i);
+  return dir + "/points/" + name;
+}
+
+/// The finished point i, if its file exists and is this point's.
+bool read_point(const std::string& dir, size_t i, const GridPoint& p, nlohmann::json& out) {
+  std::error_code ec;
+  if (!fs::exists(point_file(dir, i), ec)) return false;
+  try {
+    nlohmann::json j = nlohmann::json::parse(read_text_file(point_file(dir, i), "point"));
+    if (j.value("point", -1L) != static_cast<long>(i)) return false;
+    for (const auto& [k, v] : p.params)
+      if (j["params"].value(k, std::string()) != v) return false;
+    if (j["metrics"].size() != kMetricColumns.size()) return false;
+    out = std::move(j);
+    return true;
+  } catch (const std::exception&) {
+    return false;  // not a point file of this sweep: computed again
+  }
+}
+
+/// An exclusive lock on DIR/.lock for the life of the sweep; a second process is refused.
+class DirLock {
+ public:
+  explicit DirLock(const std::string& dir) {
+    const std::string path = dir + "/.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw InputError("out", "cannot create " + path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("out", dir + " is in use by another rcac sweep (" + path + " is locked); wait for it or use another --out");
+    }
+  }
+  ~DirLock() { ::close(fd_); }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// What every rank knows of the sweep before any work: its grid, every point's scenario (validated)
+/// and the run settings. Built the same on every rank from the same arguments.
+struct SweepSetup {
+  std::string path, precision;
+  SweepDefinition d;
+  Scenario base;
+  std::vector<Scenario> scenarios;
+  RunRequest rq;
+};
+
+SweepSetup setup_sweep(const SweepArgs& a) {
+  SweepSetup s;
+  s.path = a.path;
+  s.precision = a.precision;
+  resolve_path_precision(s.path, s.precision, false);
+  const double step = a.step.empty() ? default_step(a.name) : parse_decimal<double>(a.step, "step");
+  s.d = define_sweep(a.name, step);
+  if (a.jobs < 1 || a.jobs > 1024) throw InputError("jobs", "must be in 1..1024, got " + std::to_string(a.jobs));
+  // Every point's scenario built and validated before any work: a bad --set is refused up front.
+  s.base = load_scenario_with_overrides(s.d.base_scenario, a.sets);
+  s.scenarios.reserve(s.d.points.size());
+  for (const GridPoint& p : s.d.points) {
+    std::vector<std::string> sets = a.sets;
+    sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    s.scenarios.push_back(load_scenario_with_overrides(s.d.base_scenario, sets));
+  }
+  s.rq.tolerance = a.tolerance;
+  s.rq.trace = false;
+  return s;
+}
+
+/// Point i's closed loop and its file content: parameters, metrics, wall time.
+nlohmann::json compute_point(const SweepSetup& s, size_t i, std::optional<RunOutcome>* outcome) {
+  const auto start = std::chrono::steady_clock::now();
+  RunOutcome o = run_engine(s.path, s.precision, s.scenarios[i], s.rq);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json summary = run_summary(s.scenarios[i], o, wall);
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& [k, v] : s.d.points[i].params) params[k] = v;
+  if (outcome != nullptr) *outcome = std::move(o);
+  return {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest_decimal(wall)}};
+}
+
+// The MPI protocol (docs/SWEEPS.md, "MPI"). Rank 0 owns the output directory and hands out points one
+// at a time; the threads of the other ranks each ask it for a point, sending the previous point's
+// result with the request, until told to stop. Every other rank ends with kDone, even when it failed.
+constexpr int kTagRequest = 1;  // rank > 0 → 0: the previous point's JSON (empty at first); wants a point
+constexpr int kTagError = 2;    // rank > 0 → 0: a point failed (the message); wants the stop
+constexpr int kTagDone = 3;     // rank > 0 → 0: all this rank's threads have stopped
+constexpr int kTagReply = 4;    // 0 → rank: a point index, or "stop"
+
+/// A rank other than 0: --jobs threads ask rank 0 for points and compute them. Prints nothing.
+void sweep_worker_rank(MpiWorld& world, const SweepArgs& a) {
+  std::optional<SweepSetup> s;
+  try {
+    s = setup_sweep(a);
+  } catch (...) {
+    world.send(0, kTagDone, "");  // rank 0 fails the same way and says why
+    throw;
+  }
+  auto thread_body = [&] {
+    std::string result;
+    int tag = kTagRequest;
+    for (;;) {
+      const MpiWorld::Message reply = world.exchange(0, tag, result);
+      if (reply.data == "stop") return;
+      try {
+        const size_t i = std::stoul(reply.data);
+        if (i >= s->d.points.size()) throw std::runtime_error("rank 0 sent point " + reply.data + " of " + std::to_string(s->d.points.size()));
+        result = compute_point(*s, i, nullptr).dump();
+        tag = kTagRequest;
+      } catch (const std::exception& e) {
+        result = "rank " + std::to_string(world.rank()) + ", point " + reply.data + ": " + e.what();
+        tag = kTagError;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < a.jobs; ++t) threads.emplace_back(thread_body);
+  for (std::thread& t : threads) t.join();
+  world.send(0, kTagDone, "");
+}
+
+}  // namespace
+
+SweepReport sweep_command(const SweepArgs& a) {
+  MpiWorld world;  // a world of one unless started by mpirun
+  if (world.rank() > 0) {
+    sweep_worker_rank(world, a);
+    SweepReport worker;
+    worker.worker_rank = true;
+    return worker;
+  }
+
+  // Rank 0. Until the other ranks have all said kDone, every exit path must keep answering them.
+  std::vector<size_t> todo;
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex mutex;  // results, failure, first_outcome, progress output
+  std::function<void(nlohmann::json, int)> accept;  // a finished point and its rank: its file, its result, progress
+  std::vector<size_t> computed_by_rank(static_cast<size_t>(world.size()), 0);
+  auto serve_other_ranks = [&] {
+    for (int finished = 0; finished < world.size() - 1;) {
+      const MpiWorld::Message m = world.receive(-1);
+      if (m.tag == kTagDone) {
+        ++finished;
+        continue;
+      }
+      if (m.tag == kTagError) {
+        std::lock_guard<std::mutex> g(mutex);
+        if (!failure) failure = std::make_exception_ptr(std::runtime_error(m.data));
+        failed = true;
+      } else if (!m.data.empty()) {
+        try {
+          accept(nlohmann::json::parse(m.data), m.source);
+        } catch (...) {
+          std::lock_guard<std::mutex> g(mutex);
+          if (!failure) failure = std::current_exception();
+          failed = true;
+        }
+      }
+      const size_t j = failed ? todo.size() : next++;
+      world.send(m.source, kTagReply, j < todo.size() ? std::to_string(todo[j]) : "stop");
+    }
+  };
+  std::optional<SweepSetup> setup;
+  std::optional<OutDir> out;
+  std::optional<DirLock> lock;
+  std::vector<nlohmann::json> results;
+  nlohmann::json definition;
+  try {
+    setup = setup_sweep(a);
+  } catch (...) {
+    failed = true;
+    serve_other_ranks();
+    throw;
+  }
+  const SweepSetup& s = *setup;
+  const SweepDefinition& d = s.d;
+  const std::string& path = s.path;
+  const std::string& precision = s.precision;
+  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
+  const size_t n = d.points.size();
+  try {
+    out = prepare_out_dir(dir, 600.0 * static_cast<double>(n) + 16384);  // a point file and a table row each
+    fs::create_directories(dir + "/points");
+    lock.emplace(dir);
+    // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
+    for (const auto& e : fs::directory_iterator(dir + "/points"))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+    for (const auto& e : fs::directory_iterator(dir))  // and of sweep.json (table.csv's etc.: write_outputs)
+      if (e.path().filename().string().rfind("sweep.json.tmp.", 0) == 0) fs::remove(e.path());
+
+    definition = {{"format", "rcac-sweep-definition/1"},
+                  {"sweep", d.name},
+                  {"base_scenario", d.base_scenario},
+                  {"step", shortest_decimal(d.step)},
+                  {"step_meaning", d.step_meaning},
+                  {"points", d.points.size()},
+                  {"path", path},
+                  {"precision", precision},
+                  {"tolerance", a.tolerance},
+                  {"sets", a.sets}};
+    const std::string definition_file = dir + "/sweep.json";
+    std::error_code ec;
+    if (fs::exists(definition_file, ec)) {
+      nlohmann::json old;
+      try {
+        old = nlohmann::json::parse(read_text_file(definition_file, "out"));
+      } catch (const nlohmann::json::exception&) {
+        throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
+      }
+      if (old != definition)
+        throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
+                                    ", see its sweep.json); use another --out or remove it");
+    } else {
+      write_file_atomically(definition_file, definition.dump(2) + "\n");
+    }
+    // Finished points are kept; the rest are handed out in grid order to this rank's threads and the other ranks.
+    results.resize(n);
+    for (size_t i = 0; i < n; ++i)
+      if (!read_point(dir, i, d.points[i], results[i])) todo.push_back(i);
+  } catch (...) {
+    failed = true;
+    serve_other_ranks();
+    throw;
+  }
+  const size_t resumed = n - todo.size();
+
+  std::optional<RunOutcome> first_outcome;
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool tty = ::isatty(STDERR_FILENO);
+  auto last_report = t0;
+  auto report = [&](bool final) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const size_t k = done.load();
+    const double rate = elapsed > 0 ? k / elapsed : 0;
+    const double left = rate > 0 ? (todo.size() - k) / rate : 0;
+    std::fprintf(stderr, "%srcac sweep %s: %zu/%zu points (%zu resumed), %.1f points/s, about %.0f s left%s",
+                 tty ? "\r" : "", d.name.c_str(), resumed + k, n, resumed, rate, left, (final || !tty) ? "\n" : "");
+    std::fflush(stderr);
+  };
+  accept = [&](nlohmann::json pj, int rank) {
+    const long i = pj.value("point", -1L);
+    if (i < 0 || static_cast<size_t>(i) >= n) throw std::runtime_error("a result for no point of this sweep: " + pj.dump());
+    write_file_atomically(point_file(dir, static_cast<size_t>(i)), pj.dump() + "\n");
+    std::lock_guard<std::mutex> g(mutex);
+    results[static_cast<size_t>(i)] = std::move(pj);
+    ++computed_by_rank[static_cast<size_t>(rank)];
+    ++done;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report > std::chrono::milliseconds(tty ? 200 : 10000)) {
+      last_report = now;
+      report(false);
+    }
+  };
+  auto worker = [&] {
+    for (;;) {
+      const size_t j = next++;
+      if (j >= todo.size() || failed) return;
+      try {
+        std::optional<RunOutcome> o;
+        nlohmann::json pj = compute_point(s, todo[j], &o);
+        {
+          std::lock_guard<std::mutex> g(mutex);
+          if (!first_outcome) first_outcome = std::move(o);
+        }
+        accept(std::move(pj), 0);
+      } catch (...) {
+        std::lock_guard<std::mutex> g(mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo.size(), 1)));
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
+  serve_other_ranks();  // this thread answers the other ranks while the threads compute
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  report(true);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
+  Table rows, timing_rows;
+  rows.columns = {"point"};
+  rows.columns.insert(rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
+  rows.columns.insert(rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  timing_rows.columns = {"point", "wall_time_s"};
+  size_t settled = 0, diverged = 0;
+  double smallest_sv = std::numeric_limits<double>::infinity();
+  long smallest_sv_point = -1;
+  nlohmann::json below_01 = nlohmann::json::array();
+  for (size_t i = 0; i < n; ++i) {
+    const nlohmann::json& r = results[i];
+    std::vector<std::string> row = {std::to_string(i)};
+    for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
+    const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
+    row.insert(row.end(), m.begin(), m.end());
+    rows.rows.push_back(std::move(row));
+    timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
+    if (m[0] != "nan") ++settled;
+    if (m[4] == "1") ++diverged;
+    const double sv = std::strtod(m[2].c_str(), nullptr);
+    if (std::isfinite(sv)) {
+      if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
+      if (sv < 0.1) below_01.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+    }
+  }
+  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
+                            precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
+                            "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
+  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
+                             table_to_csv(timing_rows);
+  nlohmann::json summary = {{"points", n},
+                            {"resumed", resumed},
+                            {"computed", todo.size()},
+                            {"settled", settled},
+                            {"diverged", diverged},
+                            {"jobs", a.jobs},
+                            {"mpi_processes", world.size()},
+                            {"computed_by_mpi_rank", computed_by_rank},
+                            {"wall_time_s", wall},
+                            {"points_per_s", todo.empty() || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(todo.size() / wall)}};
+  if (smallest_sv_point >= 0)
+    summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
+                                              {"params", results[static_cast<size_t>(smallest_sv_point)]["params"]},
+                                              {"min_singular_value", shortest_decimal(smallest_sv)}};
+  if (d.name == "passthrough") summary["min_singular_value_below_0.1"] = below_01;
+
+  // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
+  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
+    RunRequest r = s.rq;
+    r.max_intervals = 0;  // only the outcome's provenance fields are needed
+    return r;
+  }());
+  nlohmann::json m = make_manifest("sweep", s.base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
+  m["format"] = "rcac-sweep/1";
+  m.erase("trace_columns");
+  m.erase("rows");
+  m["sweep"] = definition;
+  m["table_columns"] = rows.columns;
+  write_outputs(*out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
+
+  SweepReport result;
+  result.name = d.name;
+  result.path = path;
+  result.precision = precision;
+  result.dir = dir;
+  result.points = n;
+  result.resumed = resumed;
+  result.computed = todo.size();
+  result.settled = settled;
+  result.diverged = diverged;
+  result.jobs = a.jobs;
+  result.mpi_processes = world.size();
+  result.smallest_sv_point = smallest_sv_point;
+  result.smallest_sv = shortest_decimal(smallest_sv);
+  result.below_01 = d.name == "passthrough" ? static_cast<long>(below_01.size()) : -1;
+  result.wall_time_s = wall;
+  return result;
+}
+
+}  // namespace rcac::engine

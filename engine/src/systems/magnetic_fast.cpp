@@ -1,0 +1,33 @@
+// System B in the fast path (double, rcac_fast) behind the CLI engines.
+#include "magnetic.hpp"
+
+#include "rcac/fast/systems/magnetic/system.hpp"
+
+namespace rcac::engine::magnetic {
+
+RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
+  validate(sc);
+  fast::magnetic::FastSettings st;
+  st.rtol = st.atol = requested_tolerance<double>(rq, sc, "use --path reference");  // one number: rtol = atol
+  st.run.max_intervals = rq.max_intervals;
+  st.run.progress = rq.progress;
+  st.run.Theta_snapshot_steps = rq.Theta_steps;
+  const fast::magnetic::FastRunResult r = fast::magnetic::simulate(sc, st);
+
+  RunOutcome o;
+  set_precision<double>(o, "fast");
+  add_run(o, sc, r.result, rq);
+  o.tolerance = r.rtol;
+  o.tolerance_text = to_decimal(r.rtol);
+  o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  o.integrator["environment"] = fast::magnetic::Environment::method();
+  o.rcac_update = controller_text(sc.magnetic());
+  return o;
+}
+
+nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
+  validate(sc);
+  return eval<double>(rq, sc, [&] { return fast::magnetic::Environment(sc.magnetic()); });
+}
+
+}  // namespace rcac::engine::magnetic

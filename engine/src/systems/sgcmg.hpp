@@ -1,0 +1,156 @@
+// System A behind the engines of the CLI: its runs (reference path in any precision T, fast path)
+// and its `rcac eval` components (plant, performance, rcac_step; docs/CLI.md). Included by the one
+// translation unit per precision (engine/src/precisions/*.cpp).
+#pragma once
+
+#include "../run_support.hpp"
+#include "magnetic_field.hpp"
+#include "rcac/reference/systems/sgcmg/system.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace rcac::engine::sgcmg {
+
+/// What row k of a System A Theta.csv holds.
+inline constexpr const char* kThetaLayout = "Theta_{k+1}, the RCAC parameters after the update at step k (A-5 order)";
+
+namespace ref = rcac::reference::sgcmg;
+using rcac::sgcmg::Variant;
+
+/// The trace layout and metric series of a run of System A, from either path's samples.
+template <class T>
+void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples, const RunRequest& rq) {
+  o.trace.columns = ref::trace_column_names(sc.sgcmg());
+  add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
+}
+/// The same for one sample as it is taken (o.trace.columns set first).
+template <class T> void add_sample(RunOutcome& o, const ref::Sample<T>& s, const RunRequest& rq) {
+  add_trace_row(o, s, [](const ref::Sample<T>& x, auto&& emit) { ref::trace_channels(x, emit); }, rq.trace);
+}
+
+template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
+  validate(sc);
+  ref::RunSettings<T> st;
+  st.integrator_tolerance = requested_tolerance<T>(rq, sc, "use a larger one or a higher precision");
+  st.max_intervals = rq.max_intervals;
+  st.Theta_snapshot_steps = rq.Theta_steps;
+  st.progress = rq.progress;
+  const ref::RunResult<T> r = ref::simulate<T>(sc, st);
+
+  RunOutcome o;
+  set_precision<T>(o, "reference");
+  add_samples(o, sc, r.samples, rq);
+  o.diverged = r.diverged;
+  o.divergence_reason = r.divergence_reason;
+  o.tolerance = static_cast<double>(r.integrator_tolerance);
+  o.tolerance_text = to_decimal(r.integrator_tolerance);
+  o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
+                                           r.integrator_max_rows, r.integrator);
+  o.Theta_dim = ref::make_rcac_config<T>(sc).Theta_dim();
+  o.Theta_layout = kThetaLayout;
+  const auto& options = sc.sgcmg().options;
+  o.rcac_update = "dense/" + to_string(options.covariance_update) + "/" + to_string(options.control_term);
+  add_Theta_snapshots(o, r.Theta_snapshots);
+  return o;
+}
+
+/// The plant component's state keys for this variant.
+inline void check_plant_state(const nlohmann::json& state, bool cmg) {
+  const char* expected = cmg ? "R, omega, gimbal_angle" : "R, omega";
+  if (!state.is_object()) throw InputError("state", std::string("expected a JSON object with ") + expected);
+  for (auto it = state.begin(); it != state.end(); ++it)
+    if (it.key() != "R" && it.key() != "omega" && !(cmg && it.key() == "gimbal_angle"))
+      throw InputError("state." + it.key(), cmg ? "unknown key (expected R, omega, gimbal_angle)"
+                                                : "unknown key (expected R, omega; the thruster plant has no gimbals)");
+}
+
+/// What the plant component is given: the state (R_B, ω, θ) and the held control u.
+template <class T> struct PlantRequest {
+  Mat3<T> R;
+  Vec3<T> omega;
+  VecX<T> gimbal_angle;  ///< θ, rad (empty for thrusters)
+  VecX<T> u;
+};
+
+/// `rcac eval` for System A. plant(request, out) evaluates the plant component in the caller's
+/// path (the fast path's rearranged plant, or the reference one); performance and rcac_step are
+/// the reference templates at T in both paths (the fast path reuses them at double).
+template <class T, class PlantEval> nlohmann::json eval(const nlohmann::json& rq, const Scenario& sc, PlantEval&& plant) {
+  using nlohmann::json;
+  const std::string component = rq.at("component").get<std::string>();
+  const rcac::sgcmg::Parameters& p = sc.sgcmg();
+  const bool cmg = p.variant == Variant::Cmg;
+  json out;
+  if (component == "plant") {
+    check_request_keys(rq, {"state", "u"}, component);
+    const json& state = require_key(rq, "state", component);
+    check_plant_state(state, cmg);
+    const int n = control_dim(p);
+    PlantRequest<T> pr;
+    pr.R = parse_matrix<T>(require_key(state, "R", "plant state", "state."), "state.R", 3, 3);
+    pr.omega = parse_vector<T>(require_key(state, "omega", "plant state", "state."), "state.omega", 3);
+    if (cmg)
+      pr.gimbal_angle = parse_vector<T>(require_key(state, "gimbal_angle", "plant state", "state."), "state.gimbal_angle", n);
+    pr.u = parse_vector<T>(require_key(rq, "u", component), "u", n);
+    plant(pr, out);
+  } else if (component == "performance") {
+    check_request_keys(rq, {"R_B", "omega", "R_C", "omega_C"}, component);
+    const Mat3<T> R_B = parse_matrix<T>(require_key(rq, "R_B", component), "R_B", 3, 3);
+    const Vec3<T> omega = parse_vector<T>(require_key(rq, "omega", component), "omega", 3);
+    const Mat3<T> R_C = parse_matrix<T>(require_key(rq, "R_C", component), "R_C", 3, 3);
+    const Vec3<T> omega_C = parse_vector<T>(require_key(rq, "omega_C", component), "omega_C", 3);
+    const reference::Performance<T> perf = reference::performance(R_B, omega, R_C, omega_C, exact_cast<T>(sc.a));
+    out["z"] = vector_json(ref::z_of(perf));
+    out["R_tilde"] = matrix_json(perf.R_tilde);
+    out["omega_tilde"] = vector_json(perf.omega_tilde);
+    out["S"] = vector_json(perf.S);
+    out["s"] = number_json(perf.s);
+    out["eigenangle_deg"] = number_json(rad_to_deg(reference::eigenangle_rad(perf.R_tilde)));
+  } else if (component == "rcac_step") {
+    check_request_keys(rq, {"k", "Theta", "P", "phi_prev", "u_prev", "z", "phi"}, component);
+    const ref::RcacConfig<T> c = ref::make_rcac_config<T>(sc);
+    const int k = parse_step_index(require_key(rq, "k", component), "k");
+    const int nt = c.Theta_dim(), np = c.phi_dim();
+    const VecX<T> Theta = parse_vector<T>(require_key(rq, "Theta", component), "Theta", nt);
+    const MatX<T> P = parse_matrix<T>(require_key(rq, "P", component), "P", nt, nt);
+    const VecX<T> phi_prev = parse_vector<T>(require_key(rq, "phi_prev", component), "phi_prev", np);
+    const VecX<T> u_prev = parse_vector<T>(require_key(rq, "u_prev", component), "u_prev", c.l_u);
+    const VecX<T> z = parse_vector<T>(require_key(rq, "z", component), "z", c.l_z);
+    const VecX<T> phi = parse_vector<T>(require_key(rq, "phi", component), "phi", np);
+    // The general dense update (any P; the fast path's structured one needs P of its own form).
+    const ref::RcacStepResult<T> r = ref::rcac_step(c, k, Theta, P, phi_prev, u_prev, z, phi);
+    out["Theta_next"] = vector_json(r.Theta_next);
+    out["P_next"] = matrix_json(r.P_next);
+    out["u"] = vector_json(r.u);
+  } else {
+    throw InputError("component", "unknown component \"" + component + "\" (known: plant, performance, rcac_step, " +
+                                      magnetic_field::component_names() + "; magnetic_plant with a System B scenario)");
+  }
+  return out;
+}
+
+/// The plant component in the reference path: the closed loop's own right-hand side, so that eval
+/// and run agree bit for bit.
+template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const Scenario& sc) {
+  return eval<T>(rq, sc, [&](const PlantRequest<T>& pr, nlohmann::json& out) {
+    const ref::Plant<T> plant = ref::make_plant<T>(sc.sgcmg());
+    const VecX<T> xdot = plant.rhs(ref::pack_state<T>(pr.R, pr.omega, pr.gimbal_angle), pr.u);
+    out["R_dot"] = matrix_json(ref::state_R(xdot));
+    out["omega_dot"] = vector_json(ref::state_omega(xdot));
+    if (plant.variant == Variant::Cmg) {
+      out["gimbal_angle_dot"] = vector_json(ref::state_gimbal_angle(xdot));
+      const ref::CmgMatrices<T> m = ref::cmg_matrices(plant.cmg, pr.gimbal_angle, pr.omega);
+      out["J"] = matrix_json(m.J);
+      out["B1"] = matrix_json(m.B1);
+      out["B2"] = matrix_json(m.B2);
+      out["B_cmg"] = matrix_json(m.B_cmg);
+    } else {
+      out["J"] = matrix_json(plant.thrusters.J_B);
+    }
+  });
+}
+
+RunOutcome run_fast(const Scenario& sc, const RunRequest& rq);
+nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc);
+
+}  // namespace rcac::engine::sgcmg

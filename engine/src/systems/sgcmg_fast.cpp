@@ -1,0 +1,73 @@
+// System A in the fast path (double, rcac_fast) behind the CLI engines.
+#include "sgcmg.hpp"
+
+#include "rcac/fast/systems/sgcmg/plant.hpp"
+#include "rcac/fast/systems/sgcmg/system.hpp"
+
+namespace rcac::engine::sgcmg {
+
+RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
+  validate(sc);
+  fast::sgcmg::FastSettings st;
+  // One number, as the scenario's integrator_tolerance: rtol = atol.
+  st.rtol = st.atol = requested_tolerance<double>(rq, sc, "use --path reference");
+  st.max_intervals = rq.max_intervals;
+  st.Theta_snapshot_steps = rq.Theta_steps;
+  st.progress = rq.progress;
+  RunOutcome o;
+  set_precision<double>(o, "fast");
+  o.trace.columns = ref::trace_column_names(sc.sgcmg());
+  st.keep_samples = false;  // streamed into o (the trace rows only if asked)
+  st.keep_P_final = false;
+  st.on_sample = [&](const fast::sgcmg::Record& s) { add_sample(o, s, rq); };
+  const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
+
+  o.diverged = r.diverged;
+  o.divergence_reason = r.divergence_reason;
+  o.tolerance = r.rtol;
+  o.tolerance_text = to_decimal(r.rtol);
+  o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  o.rcac_update = r.rcac_update;
+  o.Theta_dim = ref::make_rcac_config<double>(sc).Theta_dim();
+  o.Theta_layout = kThetaLayout;
+  add_Theta_snapshots(o, r.Theta_snapshots);
+  return o;
+}
+
+nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
+  return eval<double>(rq, sc, [&](const PlantRequest<double>& pr, nlohmann::json& out) {
+    // The fast loop's own right-hand side.
+    namespace f = fast::sgcmg;
+    const rcac::sgcmg::Parameters& p = sc.sgcmg();
+    if (p.variant == Variant::Cmg) {
+      const f::CmgPlant plant = f::make_cmg_plant(p);
+      const f::Vec4 gimbal_angle = pr.gimbal_angle, u = pr.u;
+      f::CmgState x, xdot;
+      Eigen::Map<f::Mat3>(x.data()) = pr.R;
+      x.segment<3>(9) = pr.omega;
+      x.tail<4>() = gimbal_angle;
+      f::cmg_rhs(plant, x, u, xdot);
+      f::CmgMatrices m;
+      f::cmg_matrices(plant, gimbal_angle, pr.omega, m);
+      out["R_dot"] = matrix_json(f::state_R(xdot));
+      out["omega_dot"] = vector_json(f::state_omega(xdot));
+      out["gimbal_angle_dot"] = vector_json(f::state_gimbal_angle(xdot));
+      out["J"] = matrix_json(m.J);
+      out["B1"] = matrix_json(m.B1);
+      out["B2"] = matrix_json(m.B2);
+      out["B_cmg"] = matrix_json(m.B_cmg);
+    } else {
+      const f::ThrusterPlant plant = f::make_thruster_plant(p);
+      const f::Vec3 u = pr.u;
+      f::ThrusterState x, xdot;
+      Eigen::Map<f::Mat3>(x.data()) = pr.R;
+      x.segment<3>(9) = pr.omega;
+      f::thruster_rhs(plant, x, u, xdot);
+      out["R_dot"] = matrix_json(f::state_R(xdot));
+      out["omega_dot"] = vector_json(f::state_omega(xdot));
+      out["J"] = matrix_json(plant.J_B);
+    }
+  });
+}
+
+}  // namespace rcac::engine::sgcmg
