@@ -65,7 +65,7 @@ int run_app(int argc, char** argv) {
       "  run        one closed-loop run of a scenario: summary (settling time, final error, min singular value of "
       "B_CMG), optional trace and manifest\n"
       "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
-      "  eval       evaluate one component (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant, magnetic_retrospective_control, magnetic_rls_step) for a JSON request on stdin\n"
+      "  eval       evaluate one component (" + engine::eval_component_names() + ") for a JSON request on stdin\n"
       "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
       "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n"
       "  sweep      a sweep of section VI (angle, inertia, rotated inertia, passthrough, misalignment) on every core\n\n"

@@ -57,6 +57,6 @@ template long double column_max_abs<long double>(const Table&, size_t);
 template std::map<std::string, double> family_scales<double>(const Table&);
 template std::map<std::string, long double> family_scales<long double>(const Table&);
 
-bool counts_toward_min_digits(const std::string& column) { return column.rfind("omega_meas", 0) != 0; }
+bool counts_toward_min_digits(const std::string& column) { return column.find("_meas_") == std::string::npos; }
 
 }  // namespace rcac

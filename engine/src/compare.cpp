@@ -17,14 +17,9 @@ CompareResult compare_command(const CompareArgs& a) {
   if (!std::isfinite(a.rtol) || a.rtol < 0) throw InputError("rtol", "must be a finite number >= 0");
   if (!std::isfinite(a.atol) || a.atol < 0) throw InputError("atol", "must be a finite number >= 0");
   std::vector<std::string> columns;
-  size_t start = 0;
-  while (!a.columns.empty()) {
-    const size_t comma = a.columns.find(',', start);
-    const std::string c = trim(a.columns.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (c.empty()) throw InputError("columns", "empty column name in \"" + a.columns + "\"");
-    columns.push_back(c);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
+  for (const std::string& item : split_list(a.columns)) {
+    columns.push_back(trim(item));
+    if (columns.back().empty()) throw InputError("columns", "empty column name in \"" + a.columns + "\"");
   }
   if (!a.plot.empty()) check_plot_path(a.plot);
   const Table ref = read_csv(a.reference);

@@ -1,5 +1,6 @@
 // `rcac eval`: one JSON request on standard input → one JSON response on standard output.
 #include "rcac/engine/commands.hpp"
+#include "systems/system_unit.hpp"
 #include "rcac/engine/status.hpp"
 
 #include "rcac/common/json.hpp"
@@ -41,12 +42,10 @@ nlohmann::json eval_request_text(const std::string& text, std::string path, std:
   // Strict: a duplicate key or an overflowing number is an error naming its path, e.g. "u[1]".
   const nlohmann::json rq = parse_json_strict(text, "request");
   if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
-  const auto c = rq.find("component");
-  if (c == rq.end()) throw InputError("component", "missing (one of plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant)");
-  if (!c->is_string()) throw InputError("component", "expected a string (plant, performance, rcac_step, igrf, orbit, dipole_allocation, magnetic_plant)");
+  const std::string component = component_name_of(rq);  // checked before the scenario is read
   const Scenario s = request_scenario(rq);
   nlohmann::json out = eval_engine(path, precision, rq, s);
-  out["component"] = *c;
+  out["component"] = component;
   out["path"] = path;
   out["precision"] = precision;
   if (rq.contains("id")) out["id"] = rq["id"];

@@ -15,20 +15,9 @@
 namespace rcac::engine {
 namespace {
 
-int precision_rank(const std::string& p) {
-  if (p == "double") return 0;
-  if (p == "long-double") return 1;
-  if (p == "mp50") return 2;
-  if (p == "mp100") return 3;
-  return -1;
-}
-
 std::vector<int> parse_steps(const std::string& text, int N) {
   std::vector<int> steps;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+  for (const std::string& item : split_list(text)) {
     char* end = nullptr;
     errno = 0;
     const long v = std::strtol(item.c_str(), &end, 10);
@@ -37,8 +26,6 @@ std::vector<int> parse_steps(const std::string& text, int N) {
     if (v < 0 || v > N)
       throw InputError("Theta-steps", "step " + item + " is outside 0.." + std::to_string(N) + " (the run's samples)");
     steps.push_back(static_cast<int>(v));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
   std::sort(steps.begin(), steps.end());
   steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
@@ -160,11 +147,15 @@ GoldenGenerated golden_generate(const GoldenGenerateArgs& a) {
   if (a.scenario.empty()) throw InputError("scenario", "required (a built-in name or a scenario file)");
   if (a.out.empty()) throw InputError("out", "required (the golden directory to write)");
   std::string path = "reference", precision = a.precision;
-  resolve_path_precision(path, precision, false);
+  const Precision& golden = resolve_path_precision(path, precision, false);
   if (a.certify_precision != "none") {
-    if (precision_rank(a.certify_precision) < 0 || a.certify_precision == "double")
+    // A reference precision above double, and above the golden one (the precisions' one order: digits10).
+    const Precision* certify = nullptr;
+    for (const Precision& p : precisions())
+      if (p.path == "reference" && p.name == a.certify_precision && p.name != "double") certify = &p;
+    if (certify == nullptr)
       throw InputError("certify-precision", "must be none, long-double, mp50 or mp100, got \"" + a.certify_precision + "\"");
-    if (precision_rank(a.certify_precision) <= precision_rank(precision))
+    if (certify->digits10 <= golden.digits10)
       throw InputError("certify-precision", "must be more precise than --precision " + precision);
   }
   // Checked now, not after the (long) golden run.

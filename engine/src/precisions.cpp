@@ -1,7 +1,6 @@
 // The registry of precisions: the one list of (path, precision, digits, how to run, how to evaluate).
 #include "precisions/precision_units.hpp"
 #include "rcac/reference/scalar.hpp"
-#include "systems/registry.hpp"
 
 #include <limits>
 
@@ -62,7 +61,5 @@ std::string precisions_built() {
   for (const Precision& p : precisions()) out += (out.empty() ? "" : ", ") + p.path + " " + p.name;
   return out;
 }
-
-std::vector<std::string> trace_columns(const Scenario& s) { return system_trace_columns(s); }
 
 }  // namespace rcac::engine

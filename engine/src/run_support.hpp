@@ -73,15 +73,6 @@ nlohmann::json fast_integrator_json(const std::string& method, double rtol, doub
             {"rejected_steps", stats.rejected_steps}}}};
 }
 
-/// σ_min(B_CMG) of a sample, for the metric series; NaN for a system without CMGs.
-template <class Sample, class = void> struct HasMinSingularValue : std::false_type {};
-template <class Sample>
-struct HasMinSingularValue<Sample, std::void_t<decltype(std::declval<Sample>().min_singular_value)>> : std::true_type {};
-template <class Sample> double min_singular_value_of(const Sample& s) {
-  if constexpr (HasMinSingularValue<Sample>::value) return static_cast<double>(s.min_singular_value);
-  else return std::numeric_limits<double>::quiet_NaN();
-}
-
 /// The metric series of every sample and, if `rows` (RunRequest::trace), one trace row per sample
 /// (the system's trace_channels give the columns and values). Formatting every value is most of
 /// a short fast run's time, so a run that writes no trace does not do it.
@@ -96,7 +87,6 @@ template <class Sample, class Channels> void add_trace_row(RunOutcome& o, const 
   }
   o.t_s.push_back(static_cast<double>(s.t_s));
   o.phi_eig_deg.push_back(static_cast<double>(s.phi_eig_deg));
-  o.min_sv.push_back(min_singular_value_of(s));
 }
 template <class Sample, class Channels>
 void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&& channels, bool rows) {

@@ -12,6 +12,7 @@
 // at the end, atomically. A lock file keeps a second process out of the same DIR.
 #include "rcac/engine/commands.hpp"
 #include "rcac/engine/output.hpp"
+#include "systems/system_unit.hpp"
 #include "mpi_world.hpp"
 #include "numeric_io.hpp"
 #include "shortest_decimal.hpp"
@@ -45,95 +46,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// One grid point: the values that define it (table columns) and the --set overrides that make it.
-struct GridPoint {
-  std::vector<std::pair<std::string, std::string>> params;  ///< column name → value text
-  std::vector<std::string> sets;
-};
-
-struct SweepDefinition {
-  std::string name, base_scenario, step_meaning;
-  double step = 0;
-  std::vector<std::string> param_columns;
-  std::vector<GridPoint> points;
-};
-
-struct Axis {
-  const char* label;
-  const char* json;
-};
-const Axis kAxes[] = {{"111", "[1,1,1]"}, {"e1", "[1,0,0]"}, {"e2", "[0,1,0]"}, {"e3", "[0,0,1]"}};
-
-/// lo, lo + step, …, hi (as multiples of step, so no rounding accumulates); hi is included when the
-/// range is a whole number of steps.
-std::vector<double> range(double lo, double hi, double step) {
-  const long n = static_cast<long>(std::floor((hi - lo) / step * (1 + 1e-12))) + 1;
-  std::vector<double> v;
-  for (long i = 0; i < n; ++i) v.push_back(lo + static_cast<double>(i) * step);
-  return v;
-}
-
-/// The default step of each sweep and what it means (docs/SWEEPS.md; A-12: the paper publishes none).
-double default_step(const std::string& name) {
-  if (name == "angle-sweep" || name == "misalignment") return 1.0;
-  if (name == "rotated-inertia") return 5.0;
-  return 1.0;  // inertia-grid, passthrough: kg m^2
-}
-
-constexpr long kMaxPoints = 1000000;
-
-SweepDefinition define_sweep(const std::string& name, double step) {
-  SweepDefinition d;
-  d.name = name;
-  d.step = step;
-  if (!(std::isfinite(step) && step > 0)) throw InputError("step", "must be a finite number > 0, got " + shortest_decimal(step));
-  auto check_count = [&](double span) {
-    if (span / step + 1 > static_cast<double>(kMaxPoints) / 4)
-      throw InputError("step", shortest_decimal(step) + " gives more than " + std::to_string(kMaxPoints) +
-                                   " points; a sweep that large needs its own grid file");
-  };
-  if (name == "angle-sweep" || name == "misalignment") {
-    const bool angle = name == "angle-sweep";
-    const double lo = angle ? -180 : -40, hi = angle ? 180 : 25;
-    check_count(hi - lo);
-    d.base_scenario = name;
-    d.step_meaning = angle ? "command angle phi_C step, deg" : "misalignment angle step, deg";
-    const std::string key = angle ? "command_attitude" : "misalignment";
-    d.param_columns = {"axis", angle ? "command_angle_deg" : "misalignment_angle_deg"};
-    for (const Axis& ax : kAxes)
-      for (double a : range(lo, hi, step))
-        d.points.push_back({{{"axis", ax.label}, {d.param_columns[1], shortest_decimal(a)}},
-                            {key + ".axis=" + ax.json, key + ".angle_deg=" + shortest_decimal(a)}});
-    return d;
-  }
-  if (name == "rotated-inertia") {
-    check_count(360);
-    d.base_scenario = name;
-    d.step_meaning = "inertia rotation angle step about [1 1 1], deg";
-    d.param_columns = {"inertia_rotation_deg"};
-    for (double a : range(-180, 180, step)) d.points.push_back({{{"inertia_rotation_deg", shortest_decimal(a)}}, {"inertia_rotation.angle_deg=" + shortest_decimal(a)}});
-    return d;
-  }
-  if (name == "inertia-grid" || name == "passthrough") {
-    check_count(30.0 * 30.0 / step);
-    d.base_scenario = name;
-    d.step_meaning = "principal-moment grid spacing, kg m^2 (lambda2 from lambda1/2 up, lambda3 from lambda2 down)";
-    d.param_columns = {"lambda1_kgm2", "lambda2_kgm2", "lambda3_kgm2"};
-    const double tiny = 1e-9 * step;
-    for (double l1 : {8.0, 10.0, 20.0, 30.0})
-      for (double l2 : range(l1 / 2, l1, step))
-        for (long i = 0;; ++i) {
-          const double l3 = l2 - static_cast<double>(i) * step;
-          if (l3 <= tiny || l2 + l3 < l1 - tiny) break;  // λ₃ > 0, λ₂ + λ₃ ≥ λ₁
-          const std::string J = "[[" + shortest_decimal(l1) + ",0,0],[0," + shortest_decimal(l2) + ",0],[0,0," + shortest_decimal(l3) + "]]";
-          d.points.push_back({{{"lambda1_kgm2", shortest_decimal(l1)}, {"lambda2_kgm2", shortest_decimal(l2)}, {"lambda3_kgm2", shortest_decimal(l3)}},
-                              {"J_B_kgm2=" + J}});
-        }
-    return d;
-  }
-  throw InputError("sweep", "unknown sweep \"" + name + "\"; one of angle-sweep, inertia-grid, rotated-inertia, passthrough, misalignment");
-}
-
 const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error_deg", "min_singular_value",
                                                  "min_singular_value_time_s", "diverged", "divergence_reason"};
 
@@ -141,8 +53,8 @@ const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error
 /// if the run did not diverge, so that every field is non-empty, as the CSV codec requires).
 std::vector<std::string> metrics_of(const nlohmann::json& summary) {
   auto num = [&](const char* key) {
+    if (!summary.contains(key) || summary[key].is_null()) return std::string("nan");  // absent (a system's own key)
     const nlohmann::json& v = summary[key];
-    if (v.is_null()) return std::string("nan");
     if (v.is_string()) return v.get<std::string>();  // "nan" / "inf" of a non-finite value
     return shortest_decimal(v.get<double>());
   };
@@ -211,8 +123,8 @@ SweepSetup setup_sweep(const SweepArgs& a) {
   s.path = a.path;
   s.precision = a.precision;
   resolve_path_precision(s.path, s.precision, false);
-  const double step = a.step.empty() ? default_step(a.name) : parse_decimal<double>(a.step, "step");
-  s.d = define_sweep(a.name, step);
+  const Sweep& sweep = find_sweep(a.name);
+  s.d = sweep.define(a.step.empty() ? sweep.default_step : parse_decimal<double>(a.step, "step"));
   if (a.jobs < 1 || a.jobs > 1024) throw InputError("jobs", "must be in 1..1024, got " + std::to_string(a.jobs));
   // Every point's scenario built and validated before any work: a bad --set is refused up front.
   s.base = load_scenario_with_overrides(s.d.base_scenario, a.sets);
@@ -451,7 +363,7 @@ SweepReport sweep_command(const SweepArgs& a) {
   size_t settled = 0, diverged = 0;
   double smallest_sv = std::numeric_limits<double>::infinity();
   long smallest_sv_point = -1;
-  nlohmann::json below_01 = nlohmann::json::array();
+  nlohmann::json below = nlohmann::json::array();  // d.report_min_sv_below
   for (size_t i = 0; i < n; ++i) {
     const nlohmann::json& r = results[i];
     std::vector<std::string> row = {std::to_string(i)};
@@ -465,7 +377,7 @@ SweepReport sweep_command(const SweepArgs& a) {
     const double sv = std::strtod(m[2].c_str(), nullptr);
     if (std::isfinite(sv)) {
       if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
-      if (sv < 0.1) below_01.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+      if (sv < d.report_min_sv_below) below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
     }
   }
   const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
@@ -487,7 +399,7 @@ SweepReport sweep_command(const SweepArgs& a) {
     summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
                                               {"params", results[static_cast<size_t>(smallest_sv_point)]["params"]},
                                               {"min_singular_value", shortest_decimal(smallest_sv)}};
-  if (d.name == "passthrough") summary["min_singular_value_below_0.1"] = below_01;
+  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = below;
 
   // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
   RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
@@ -517,7 +429,8 @@ SweepReport sweep_command(const SweepArgs& a) {
   result.mpi_processes = world.size();
   result.smallest_sv_point = smallest_sv_point;
   result.smallest_sv = shortest_decimal(smallest_sv);
-  result.below_01 = d.name == "passthrough" ? static_cast<long>(below_01.size()) : -1;
+  result.below_threshold = d.report_min_sv_below;
+  result.below = d.report_min_sv_below > 0 ? static_cast<long>(below.size()) : -1;
   result.wall_time_s = wall;
   return result;
 }

@@ -91,7 +91,8 @@ ev_bad t_s '{"component":"magnetic_plant","scenario":"orbit-uncontrolled","state
 ev_bad extra "{\"component\":\"magnetic_plant\",$P,\"dipole_Am2\":[0,0,0],\"extra\":1}"
 ev_bad scenario '{"component":"magnetic_plant","t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
 ev_bad scenario.J_kgm2 '{"component":"magnetic_plant","scenario":{"base":"orbit-uncontrolled","J_kgm2":[[1,0.5,0],[0,1,0],[0,0,1]]},"t_s":0,"state":{"R":[[1,0,0],[0,1,0],[0,0,1]],"omega":[0,0,0]},"dipole_Am2":[0,0,0]}'
-ev_bad component '{"component":"plant","scenario":"orbit-uncontrolled"}'
+# A component of System A asked of a System B scenario: the scenario is what is wrong.
+ev_bad scenario '{"component":"plant","scenario":"orbit-uncontrolled"}'
 
 # Runs: both paths, the System B trace columns, the manifest's system and errata block.
 for path in fast reference; do

@@ -21,7 +21,7 @@ int print_sweep(const engine::SweepArgs& a) {
             << "  diverged            " << r.diverged << "\n";
   if (r.smallest_sv_point >= 0)
     std::cout << "  smallest min sv     " << r.smallest_sv << " N m s/rad at point " << r.smallest_sv_point << "\n";
-  if (r.below_01 >= 0) std::cout << "  min sv below 0.1    " << r.below_01 << " runs\n";
+  if (r.below >= 0) std::cout << "  min sv below " << engine::format_g(r.below_threshold) << "    " << r.below << " runs\n";
   std::cout << "  wall time           " << engine::format_g(r.wall_time_s, 4) << " s";
   if (r.computed > 0) std::cout << " (" << engine::format_g(r.computed / r.wall_time_s, 4) << " points/s)";
   std::cout << "\n  wrote               " << r.dir << "/{table.csv, timing.csv, manifest.json}\n";
@@ -35,7 +35,7 @@ std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
   engine::SweepArgs& sa = *args;
   CLI::App* sweep = app.add_subcommand("sweep", "a sweep of section VI (System A): one closed loop per grid point, table + manifest");
   if (c.define) {
-    sweep->add_option("NAME", sa.name, "angle-sweep, inertia-grid, rotated-inertia, passthrough or misalignment")
+    sweep->add_option("NAME", sa.name, "one of " + engine::sweep_names())
         ->required()
         ->type_name("NAME");
     sweep->add_option("--path", sa.path, "fast (default: double, Dormand-Prince 5(4)) or reference")->type_name("fast|reference");

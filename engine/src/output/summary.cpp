@@ -1,6 +1,7 @@
 // The summary of a run (docs/MODEL.md §6 metrics, provenance) as JSON and as text; trace.csv's text.
 #include "rcac/engine/output.hpp"
 #include "../numeric_io.hpp"
+#include "system_units.hpp"
 
 #include "rcac/common/bytes_text.hpp"
 #include "rcac/common/metrics.hpp"
@@ -35,21 +36,13 @@ std::string format_g(double x, int digits) {
 nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_time_s) {
   // A diverged run never settles, whatever its last samples were.
   const std::optional<double> settling = o.diverged ? std::nullopt : settling_time_s(o.t_s, o.phi_eig_deg);
-  double min_sv = std::numeric_limits<double>::quiet_NaN(), min_sv_t = min_sv;
-  for (size_t i = 0; i < o.min_sv.size(); ++i)
-    if (std::isfinite(o.min_sv[i]) && !(o.min_sv[i] >= min_sv)) {
-      min_sv = o.min_sv[i];
-      min_sv_t = o.t_s[i];
-    }
-  // null = absent (docs/CLI.md, "JSON output"): no settling, no sample, no B_CMG (thruster plant:
-  // min_sv_B_cmg is nan at every sample). A value that exists is json_number, "nan" if it is one.
+  // null = absent (docs/CLI.md, "JSON output"): no settling, no sample. A value that exists is
+  // json_number, "nan" if it is one.
   const nlohmann::json absent = nullptr;
   nlohmann::json j;
   j["scenario"] = s.name;
   j["settling_time_s"] = settling ? json_number(*settling) : absent;
   j["final_error_deg"] = o.t_s.empty() ? absent : json_number(final_error_deg(o.t_s, o.phi_eig_deg));
-  j["min_singular_value"] = std::isnan(min_sv) ? absent : json_number(min_sv);
-  j["min_singular_value_time_s"] = std::isnan(min_sv) ? absent : json_number(min_sv_t);
   j["steps"] = o.t_s.size();  // one per sample, whether or not the trace rows were built
   j["t_end_s"] = o.t_s.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.t_s.back());
   j["duration_s"] = s.duration_s;
@@ -67,11 +60,15 @@ nlohmann::json run_summary(const Scenario& s, const RunOutcome& o, double wall_t
   return j;
 }
 
+std::string summary_line(const std::string& label, const std::string& text) {
+  return "  " + label + std::string(label.size() < 20 ? 20 - label.size() : 1, ' ') + text + "\n";
+}
+
 std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann::json& j, const std::string& command) {
   std::string t;
-  auto line = [&](const std::string& k, const std::string& v) {
-    t += "  " + k + std::string(k.size() < 20 ? 20 - k.size() : 1, ' ') + v + "\n";
-  };
+  auto line = [&](const std::string& k, const std::string& v) { t += summary_line(k, v); };
+  // The scenario's system's unit (engine/src/systems/<system>/unit.cpp) adds its own lines.
+  auto unit = [&](auto&& f) { return std::visit([&](const auto& part) { return f(Unit<std::decay_t<decltype(part)>>{}); }, s.system); };
   t += command + ": scenario " + s.name + ", " + o.path + " path, " + o.precision + "\n";
   if (!j["settling_time_s"].is_null())
     line("settling time", format_g(j["settling_time_s"].get<double>(), 10) + " s (phi_eig <= 3 deg at every sample from then on)");
@@ -84,14 +81,7 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
   line("final error", j["final_error_deg"].is_null() ? "n/a"
                                                       : value(j["final_error_deg"], 6) +
                                                             " deg (mean phi_eig over the last 1 s)");
-  if (std::holds_alternative<sgcmg::Parameters>(s.system)) {  // System B has no CMGs: no line
-    if (j["min_singular_value"].is_null())
-      line("min sv of B_CMG", std::string("n/a (") +
-                                  (s.sgcmg().variant == sgcmg::Variant::Thrusters ? "thruster plant" : "no sample") + ")");
-    else
-      line("min sv of B_CMG", format_g(j["min_singular_value"].get<double>(), 6) + " N m s/rad at t = " +
-                                  format_g(j["min_singular_value_time_s"].get<double>(), 10) + " s");
-  }
+  t += unit([&](auto u) { return u.summary_lines(s, j); });
   const size_t rows = o.t_s.size();
   line("steps", std::to_string(rows) + " samples (k = 0.." + std::to_string(rows ? rows - 1 : 0) +
                     ", T_s = " + format_g(s.sample_time_s, 10) + " s, t_end = " +
@@ -100,27 +90,7 @@ std::string summary_text(const Scenario& s, const RunOutcome& o, const nlohmann:
   line("rcac update", o.rcac_update);
   line("wall time", format_g(j["wall_time_s"].get<double>(), 4) + " s");
   line("diverged", o.diverged ? "yes: " + o.divergence_reason : "no");
-  if (j.contains("per_orbit") && j["per_orbit"].is_array()) {
-    t += "  per orbit           end t (s)   phi_eig at end (deg)   max phi_eig (deg)   max |omega~| (rad/s)   max |d_i| (A m^2)\n";
-    // A number, or the "nan" / "inf" of a value that is not finite (JSON output policy).
-    const auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
-    for (const auto& r : j["per_orbit"]) {
-      char row[200];
-      std::snprintf(row, sizeof row, "    orbit %-3d       %10.1f   %20.6g   %17.6g   %20.6g   %17.6g\n", r["orbit"].get<int>(),
-                    num(r["t_end_s"]), num(r["phi_eig_deg_at_end"]), num(r["max_phi_eig_deg"]),
-                    num(r["max_omega_tilde_rad_s"]), num(r["max_dipole_Am2"]));
-      t += row;
-    }
-  }
-  if (j.contains("settling") && j["settling"].is_object()) {
-    const nlohmann::json& st = j["settling"];
-    const std::string bound = format_g(st["bound_deg"].get<double>(), 6) + " deg";
-    line("settling (orbits)", st["time_s"].is_null()
-                                  ? "never within " + bound + " (settling_bound_deg)"
-                                  : format_g(st["orbits"].get<double>(), 4) + " orbits = " +
-                                        format_g(st["time_s"].get<double>(), 10) + " s (phi_eig <= " + bound +
-                                        " from then on; settling_bound_deg)");
-  }
+  t += unit([&](auto u) { return u.summary_report(j); });
   return t;
 }
 

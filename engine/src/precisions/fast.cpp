@@ -1,5 +1,5 @@
 // The fast path (double) behind the engines.
-#include "../systems/registry.hpp"
+#include "../systems/dispatch.hpp"
 #include "precision_units.hpp"
 
 namespace rcac::engine::precision_units {

@@ -1,7 +1,7 @@
 // Every double template of the reference path the CLI needs, in one translation unit. Double is
 // useful to reproduce the A-1 finding (literal covariance update in double) with the reference code
 // itself; the closed loops themselves are instantiated in reference/src (extern template).
-#include "../systems/registry.hpp"
+#include "../systems/dispatch.hpp"
 #include "precision_units.hpp"
 
 namespace rcac::engine::precision_units {

@@ -1,6 +1,6 @@
 // Every long double template the CLI needs, in one translation unit. simulate<long double> itself is
 // instantiated once in reference/src (extern template).
-#include "../systems/registry.hpp"
+#include "../systems/dispatch.hpp"
 #include "precision_units.hpp"
 
 namespace rcac::engine::precision_units {

@@ -1,7 +1,7 @@
 // The reference closed loop in mp100 (100 digits), used by `rcac golden generate
 // --certify-precision mp100` to certify the digits of an mp50 golden trace and by `rcac run
 // --precision mp100`. The closed loops themselves are instantiated in reference/src (extern template).
-#include "../systems/registry.hpp"
+#include "../systems/dispatch.hpp"
 #include "precision_units.hpp"
 
 namespace rcac::engine::precision_units {

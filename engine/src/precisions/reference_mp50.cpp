@@ -1,6 +1,6 @@
 // Every mp50 template the CLI needs, in one translation unit: multiprecision Eigen code takes minutes
 // to compile. simulate<mp50> itself is instantiated once in reference/src (extern template).
-#include "../systems/registry.hpp"
+#include "../systems/dispatch.hpp"
 #include "precision_units.hpp"
 
 namespace rcac::engine::precision_units {

@@ -46,9 +46,10 @@ template <class R> R column_max_abs(const Table& t, size_t column);
 /// least its family_scale_floor.
 template <class R> std::map<std::string, R> family_scales(const Table& t);
 
-/// False for the omega_meas_i channels: they are omega_i plus noise drawn identically in every
-/// precision, so they add nothing to what omega_i shows and do not count toward the smallest
-/// digits of a trace.
+/// False for the measured channels, named X_meas_i… (docs/TRACE_FORMAT.md; System A's omega_meas_i,
+/// System B's b_meas_i_nT): each is a computed channel plus noise drawn identically in every
+/// precision, so it adds nothing to what the channel it measures shows and does not count toward
+/// the smallest digits of a trace.
 bool counts_toward_min_digits(const std::string& column);
 
 /// The largest error of a channel and the first row attaining it (−1 while no error exceeds 0; a

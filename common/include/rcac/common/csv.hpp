@@ -19,6 +19,10 @@ struct Table {
 /// column name, a scenario key or a number, so the one set serves CSV fields and command-line lists.
 std::string trim(const std::string& s);
 
+/// The items of a comma-separated list as given (not trimmed); none for the empty text. The lists of
+/// the command line (--columns, --Theta-steps).
+std::vector<std::string> split_list(const std::string& text);
+
 /// Header line and rows, ',' separated, each line ended by '\n'. Throws InputError("trace", ...) if a
 /// name or value could not be read back (empty or duplicate column name, a ',', '"', '#' at the
 /// start of a line, a line break, or a row of the wrong length).

@@ -163,7 +163,8 @@ struct SweepReport {
   int jobs = 1, mpi_processes = 1;
   long smallest_sv_point = -1;        ///< −1: no finite min singular value
   std::string smallest_sv;            ///< its value, N m s/rad, shortest round-trip decimal
-  long below_01 = -1;                 ///< passthrough: runs with min sv(B_CMG) < 0.1; −1 for the other sweeps
+  double below_threshold = 0;         ///< passthrough: 0.1 (N m s/rad); 0 for the other sweeps
+  long below = -1;                    ///< runs with min sv(B_CMG) < below_threshold; −1 if none is set
   double wall_time_s = 0;
 };
 SweepReport sweep_command(const SweepArgs& a);

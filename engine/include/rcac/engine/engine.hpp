@@ -32,7 +32,7 @@ struct RunOutcome {
   int digits = 17;        ///< significant decimal digits written per value (max_digits10)
   int digits10 = 15;      ///< decimal digits the precision carries (numeric_limits::digits10)
   Table trace;            ///< columns of docs/TRACE_FORMAT.md, values as decimal strings; no rows unless RunRequest::trace
-  std::vector<double> t_s, phi_eig_deg, min_sv;  ///< for the metrics, converted from the samples
+  std::vector<double> t_s, phi_eig_deg;  ///< the metrics' series (docs/MODEL.md §6), one value per sample
   bool diverged = false;
   std::string divergence_reason;
   nlohmann::json integrator;  ///< method, tolerance(s), statistics
@@ -42,12 +42,21 @@ struct RunOutcome {
   int Theta_dim = 0;          ///< l_Θ
   std::string Theta_layout;   ///< what row k of Theta.csv holds, for its header line
   std::string rcac_update;    ///< which RCAC update ran
-  /// Results of the system's own, merged into the run summary (System B: "per_orbit"); null if none.
+  /// The system's own results, merged into the run summary (System A: min_singular_value; System
+  /// B: per_orbit, settling); null if none.
   nlohmann::json system_report;
 };
 
 /// The trace columns of docs/TRACE_FORMAT.md for this scenario's system.
 std::vector<std::string> trace_columns(const Scenario& s);
+
+/// The `rcac eval` components of every system, in registration order: "plant, performance, …".
+std::string eval_component_names();
+/// Their lines of `rcac eval --help`: each request and its response, under a heading per system
+/// that says which scenario the request needs.
+std::string eval_components_help();
+/// The `rcac sweep` names of every system: "angle-sweep, inertia-grid, …".
+std::string sweep_names();
 
 /// One precision of one path: what it is called, how many digits it carries, and how to run and
 /// evaluate in it. The one list is precisions() (engine/src/precisions.cpp).

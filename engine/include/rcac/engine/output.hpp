@@ -60,6 +60,9 @@ nlohmann::json make_manifest(const std::string& kind, const Scenario& s, const R
 /// Keys every manifest has (checked by `rcac golden verify`).
 const std::vector<std::string>& manifest_required_keys();
 
+/// One line of a run summary's text: "  label", padded to 22 columns, then the text.
+std::string summary_line(const std::string& label, const std::string& text);
+
 /// %.*g
 std::string format_g(double x, int digits = 6);
 

@@ -2,7 +2,7 @@
 // path's Cunningham recursion (rcac::fast::magnetic::IgrfField), the Earth rotation angle by ERFA
 // (eraEra00), the orbit by rcac::fast::magnetic::CircularOrbit. The requests are read as in the
 // reference path.
-#include "magnetic_field.hpp"
+#include "field_components.hpp"
 
 #include "rcac/fast/systems/magnetic/field.hpp"
 #include "rcac/fast/systems/magnetic/orbit.hpp"

@@ -1,13 +1,18 @@
-// System A behind the engines of the CLI: its runs (reference path in any precision T, fast path)
-// and its `rcac eval` components (plant, performance, rcac_step; docs/CLI.md). Included by the one
-// translation unit per precision (engine/src/precisions/*.cpp).
+// System A's unit, the templates: its runs in the reference path at any precision T and its `rcac
+// eval` components (plant, performance, rcac_step; docs/CLI.md), shared with the fast path
+// (fast.cpp). Included by the one translation unit per precision (engine/src/precisions/*.cpp).
 #pragma once
 
-#include "../run_support.hpp"
-#include "magnetic_field.hpp"
+#include "../../run_support.hpp"
+#include "unit.hpp"
+#include "rcac/common/json.hpp"
 #include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace rcac::engine::sgcmg {
 
@@ -17,11 +22,37 @@ inline constexpr const char* kThetaLayout = "Theta_{k+1}, the RCAC parameters af
 namespace ref = rcac::reference::sgcmg;
 using rcac::sgcmg::Variant;
 
-/// The trace layout and metric series of a run of System A, from either path's samples.
+/// The smallest σ_min(B_CMG) over the finite samples and its first time, for the run summary's
+/// min_singular_value and min_singular_value_time_s: null, null without one (the thruster plant's
+/// σ_min is NaN at every sample).
+class MinSingularValue {
+ public:
+  template <class T> void add(const ref::Sample<T>& s) {
+    const double sv = static_cast<double>(s.min_singular_value);
+    if (std::isfinite(sv) && !(sv >= value_)) {
+      value_ = sv;
+      t_s_ = static_cast<double>(s.t_s);
+    }
+  }
+  nlohmann::json report() const {
+    const bool none = std::isnan(value_);
+    return {{"min_singular_value", none ? nlohmann::json(nullptr) : json_number(value_)},
+            {"min_singular_value_time_s", none ? nlohmann::json(nullptr) : json_number(t_s_)}};
+  }
+
+ private:
+  double value_ = std::numeric_limits<double>::quiet_NaN(), t_s_ = value_;
+};
+
+/// The trace layout, the metric series and the summary's σ_min of a run of System A, from either
+/// path's samples.
 template <class T>
 void add_samples(RunOutcome& o, const Scenario& sc, const std::vector<ref::Sample<T>>& samples, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.sgcmg());
   add_trace_rows(o, samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
+  MinSingularValue min_sv;
+  for (const ref::Sample<T>& s : samples) min_sv.add(s);
+  o.system_report = min_sv.report();
 }
 /// The same for one sample as it is taken (o.trace.columns set first).
 template <class T> void add_sample(RunOutcome& o, const ref::Sample<T>& s, const RunRequest& rq) {
@@ -122,9 +153,8 @@ template <class T, class PlantEval> nlohmann::json eval(const nlohmann::json& rq
     out["Theta_next"] = vector_json(r.Theta_next);
     out["P_next"] = matrix_json(r.P_next);
     out["u"] = vector_json(r.u);
-  } else {
-    throw InputError("component", "unknown component \"" + component + "\" (known: plant, performance, rcac_step, " +
-                                      magnetic_field::component_names() + "; magnetic_plant with a System B scenario)");
+  } else {  // the dispatch (../dispatch.hpp) sends only the unit's own components
+    throw std::logic_error("System A has no eval component \"" + component + "\"");
   }
   return out;
 }
@@ -154,3 +184,14 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq);
 nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc);
 
 }  // namespace rcac::engine::sgcmg
+
+namespace rcac::engine {
+template <class T>
+RunOutcome Unit<rcac::sgcmg::Parameters>::run_reference(const Scenario& sc, const RunRequest& rq) {
+  return sgcmg::run_reference<T>(sc, rq);
+}
+template <class T>
+nlohmann::json Unit<rcac::sgcmg::Parameters>::eval_reference(const std::string&, const nlohmann::json& rq, const Scenario& sc) {
+  return sgcmg::eval_reference<T>(rq, sc);
+}
+}  // namespace rcac::engine

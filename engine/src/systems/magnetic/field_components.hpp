@@ -1,8 +1,7 @@
-// System B behind `rcac eval`, the components that need no scenario: `igrf` (the IGRF-14 field at a
-// point), `orbit` (the Table 1 orbit and the Earth rotation at a time), `dipole_allocation`, and
-// the two halves of its RCAC step, `magnetic_retrospective_control` (B.21–B.26) and
-// `magnetic_rls_step` (B.32–B.33), docs/CLI.md. engine/src/systems/registry.hpp dispatches to them
-// before the scenario's system.
+// System B's `rcac eval` components that need no scenario: `igrf` (the IGRF-14 field at a point),
+// `orbit` (the Table 1 orbit and the Earth rotation at a time), `dipole_allocation`, and the two
+// halves of its RCAC step, `magnetic_retrospective_control` (B.21–B.26) and `magnetic_rls_step`
+// (B.32–B.33), docs/CLI.md.
 //
 // The request is read here once, in T, for both paths; the evaluation is the path's own code: the
 // reference templates (reference/.../systems/magnetic/{igrf,orbit,earth_rotation}.hpp) at T in
@@ -10,7 +9,8 @@
 // (magnetic_field_fast.cpp).
 #pragma once
 
-#include "../run_support.hpp"
+#include "../../run_support.hpp"
+#include "unit.hpp"
 #include "rcac/reference/systems/magnetic/allocation.hpp"
 #include "rcac/reference/systems/magnetic/earth_rotation.hpp"
 #include "rcac/reference/systems/magnetic/igrf.hpp"
@@ -27,21 +27,11 @@ namespace rcac::engine::magnetic_field {
 
 namespace refm = rcac::reference::magnetic;
 
-/// The components served here, as listed in the "unknown component" error.
-inline const std::vector<std::string>& components() {
-  static const std::vector<std::string> names = {"igrf", "orbit", "dipole_allocation", "magnetic_retrospective_control",
-                                                 "magnetic_rls_step"};
-  return names;
-}
-inline std::string component_names() {
-  std::string list;
-  for (const std::string& c : components()) list += (list.empty() ? "" : ", ") + c;
-  return list;
-}
-inline bool is_component(const nlohmann::json& rq) {
-  const auto c = rq.find("component");
-  return c != rq.end() && c->is_string() &&
-         std::find(components().begin(), components().end(), c->get<std::string>()) != components().end();
+/// The components served here: the unit's components that need no scenario (unit.cpp).
+inline bool is_component(const std::string& name) {
+  for (const Component& c : Unit<rcac::magnetic::Parameters>::components())
+    if (c.name == name) return !c.needs_scenario;
+  return false;
 }
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).

@@ -1,5 +1,5 @@
-// System B in the fast path (double, rcac_fast) behind the CLI engines.
-#include "magnetic.hpp"
+// System B's unit in the fast path (double, rcac_fast): its runs and its eval component magnetic_plant.
+#include "unit_impl.hpp"
 
 #include "rcac/fast/systems/magnetic/system.hpp"
 
@@ -31,3 +31,12 @@ nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
 }
 
 }  // namespace rcac::engine::magnetic
+
+namespace rcac::engine {
+RunOutcome Unit<rcac::magnetic::Parameters>::run_fast(const Scenario& sc, const RunRequest& rq) { return magnetic::run_fast(sc, rq); }
+nlohmann::json Unit<rcac::magnetic::Parameters>::eval_fast(const std::string& component, const nlohmann::json& rq,
+                                                           const Scenario& sc) {
+  if (magnetic_field::is_component(component)) return magnetic_field::eval_fast(rq);
+  return magnetic::eval_fast(rq, sc);
+}
+}  // namespace rcac::engine

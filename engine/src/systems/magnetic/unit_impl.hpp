@@ -1,10 +1,11 @@
-// System B behind the engines of the CLI: its runs (reference path in any precision T, fast path)
-// and its scenario's `rcac eval` component magnetic_plant (docs/CLI.md). The scenario-free
-// components (igrf, orbit, dipole_allocation) are magnetic_field.hpp's.
+// System B's unit, the templates: its runs in the reference path at any precision T, and its `rcac
+// eval` components (docs/CLI.md): magnetic_plant here, the ones that need no scenario in
+// field_components.hpp. Included by the one translation unit per precision (engine/src/precisions/*.cpp).
 #pragma once
 
-#include "../run_support.hpp"
-#include "magnetic_field.hpp"
+#include "../../run_support.hpp"
+#include "field_components.hpp"
+#include "unit.hpp"
 #include "rcac/common/json.hpp"
 #include "rcac/common/metrics.hpp"
 #include "rcac/reference/systems/magnetic/system.hpp"
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 namespace rcac::engine::magnetic {
 
@@ -145,8 +147,7 @@ template <class T, class MakeEnv> nlohmann::json eval(const nlohmann::json& rq, 
     const ref::Plant<T, decltype(make_environment())> plant(exact_cast<T>(sc.magnetic().J_kgm2), make_environment());
     return plant_response<T>(plant, pr);
   }
-  throw InputError("component", "unknown component \"" + component + "\" for a scenario of System B (known: magnetic_plant, " +
-                                    magnetic_field::component_names() + ")");
+  throw std::logic_error("System B has no eval component \"" + component + "\" that needs a scenario");  // see ../dispatch.hpp
 }
 
 template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const Scenario& sc) {
@@ -158,3 +159,16 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq);
 nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc);
 
 }  // namespace rcac::engine::magnetic
+
+namespace rcac::engine {
+template <class T>
+RunOutcome Unit<rcac::magnetic::Parameters>::run_reference(const Scenario& sc, const RunRequest& rq) {
+  return magnetic::run_reference<T>(sc, rq);
+}
+template <class T>
+nlohmann::json Unit<rcac::magnetic::Parameters>::eval_reference(const std::string& component, const nlohmann::json& rq,
+                                                                const Scenario& sc) {
+  if (magnetic_field::is_component(component)) return magnetic_field::eval_reference<T>(rq);
+  return magnetic::eval_reference<T>(rq, sc);
+}
+}  // namespace rcac::engine

@@ -1,5 +1,5 @@
-// System A in the fast path (double, rcac_fast) behind the CLI engines.
-#include "sgcmg.hpp"
+// System A's unit in the fast path (double, rcac_fast): its runs and its eval components.
+#include "unit_impl.hpp"
 
 #include "rcac/fast/systems/sgcmg/plant.hpp"
 #include "rcac/fast/systems/sgcmg/system.hpp"
@@ -19,8 +19,13 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.sgcmg());
   st.keep_samples = false;  // streamed into o (the trace rows only if asked)
   st.keep_P_final = false;
-  st.on_sample = [&](const fast::sgcmg::Record& s) { add_sample(o, s, rq); };
+  MinSingularValue min_sv;
+  st.on_sample = [&](const fast::sgcmg::Record& s) {
+    add_sample(o, s, rq);
+    min_sv.add(s);
+  };
   const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
+  o.system_report = min_sv.report();
 
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
@@ -71,3 +76,10 @@ nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
 }
 
 }  // namespace rcac::engine::sgcmg
+
+namespace rcac::engine {
+RunOutcome Unit<rcac::sgcmg::Parameters>::run_fast(const Scenario& sc, const RunRequest& rq) { return sgcmg::run_fast(sc, rq); }
+nlohmann::json Unit<rcac::sgcmg::Parameters>::eval_fast(const std::string&, const nlohmann::json& rq, const Scenario& sc) {
+  return sgcmg::eval_fast(rq, sc);
+}
+}  // namespace rcac::engine
