@@ -99,24 +99,21 @@ if(RCAC_MULTIPRECISION)
 else()
   list(FILTER RCAC_REFERENCE_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
 endif()
+# Each system's build fragment (reference/src/systems/<system>/build.cmake): its data and any
+# library of its own, whose sources it lists in RCAC_REFERENCE_OWN_LIBRARY_SOURCES (kept out of
+# rcac_reference).
+set(RCAC_REFERENCE_OWN_LIBRARY_SOURCES)
+file(GLOB RCAC_REFERENCE_SYSTEM_FRAGMENTS CONFIGURE_DEPENDS reference/src/systems/*/build.cmake)
+foreach(fragment ${RCAC_REFERENCE_SYSTEM_FRAGMENTS})
+  include(${fragment})
+endforeach()
+list(REMOVE_ITEM RCAC_REFERENCE_SOURCES ${RCAC_REFERENCE_OWN_LIBRARY_SOURCES})
 add_library(rcac_reference STATIC ${RCAC_REFERENCE_SOURCES})
 target_link_libraries(rcac_reference PUBLIC rcac_reference_headers)
 # What links the library uses its once-per-precision instantiations (rcac/reference/instantiation.hpp).
 target_compile_definitions(rcac_reference PUBLIC RCAC_REFERENCE_EXTERN_TEMPLATES=1)
 rcac_precompile_headers(rcac_reference)
 
-# ---- System B field data: data/igrf/igrf14coeffs.txt embedded at build time (so binaries stand
-# alone) with its table parser; the reference headers and the fast field both read it. ----
-set(RCAC_IGRF14_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/igrf/igrf14coeffs.txt)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RCAC_IGRF14_FILE})
-file(READ ${RCAC_IGRF14_FILE} RCAC_IGRF14_TEXT)
-file(MD5 ${RCAC_IGRF14_FILE} RCAC_IGRF14_MD5)
-configure_file(common/src/magnetic/igrf14_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp @ONLY)
-add_library(rcac_igrf_table STATIC common/src/magnetic/igrf_table.cpp
-            ${CMAKE_CURRENT_BINARY_DIR}/generated/igrf14_text.cpp)
-target_include_directories(rcac_igrf_table PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/common/include>
-                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(rcac_reference_headers INTERFACE rcac_igrf_table)
 
 # ---- fast path (double) ----
 add_subdirectory(fast)

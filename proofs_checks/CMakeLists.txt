@@ -1,13 +1,17 @@
-# Proof checks: executables that verify the paper's claims in high precision and print the digits
-# each certifies. ctest label "proof"; run them alone with `ctest --test-dir build -L proof -V`.
+# Proof checks (proofs_checks/<system>/proof_*.cpp): executables that verify the papers' claims in
+# high precision and print the digits each certifies. ctest label "proof"; run them alone with `ctest --test-dir build -L proof -V`.
 # All but proof_structured_rls (long double) compute in mp50, so -DRCAC_MULTIPRECISION=OFF builds that one only.
-set(RCAC_PROOF_CHECKS proof_structured_rls)
-if(RCAC_MULTIPRECISION)
-  list(APPEND RCAC_PROOF_CHECKS proof_math proof_dynamics proof_gimbal_servo proof_literal_covariance proof_magnetic
-       proof_magnetic_markov proof_gimbal_lock)
-endif()
-foreach(check ${RCAC_PROOF_CHECKS})
-  add_executable(${check} ${check}.cpp)
+# One executable per <system>/proof_*.cpp, named after its file.
+file(GLOB RCAC_PROOF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/proof_*.cpp)
+set(RCAC_PROOF_CHECKS)
+foreach(src ${RCAC_PROOF_SOURCES})
+  get_filename_component(check ${src} NAME_WE)
+  if(NOT RCAC_MULTIPRECISION AND NOT check STREQUAL "proof_structured_rls")
+    continue()
+  endif()
+  list(APPEND RCAC_PROOF_CHECKS ${check})
+  add_executable(${check} ${src})
+  target_include_directories(${check} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # proof_report.hpp
   target_link_libraries(${check} PRIVATE rcac_reference rcac_fast)
   add_test(NAME ${check} COMMAND ${check})
   set_tests_properties(${check} PROPERTIES LABELS "proof" TIMEOUT 900)

@@ -1,9 +1,10 @@
-# Every tests/test_*.cpp is one GoogleTest executable; RapidCheck properties run inside GoogleTest.
+# Every tests/test_*.cpp and tests/<system>/test_*.cpp is one GoogleTest executable (named after its
+# file); RapidCheck properties run inside GoogleTest.
 # Labels: "unit" for all of them; "quick" (the edit-compile-test tier, README) for those in double and
 # long double, but for the few slow ones named in RCAC_NOT_QUICK.
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
-file(GLOB RCAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB RCAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 if(NOT RCAC_MULTIPRECISION)
   list(FILTER RCAC_TEST_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
 endif()
@@ -15,7 +16,7 @@ set(RCAC_NOT_QUICK_test_reference_closed_loop "ReferenceClosedLoop.TheUnfiltered
 include(GoogleTest)
 function(rcac_unit_test name src)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/testing/include)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/testing/include ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE rcac_reference rcac_fast rcac_engine GTest::gtest_main rapidcheck)
   target_compile_definitions(${name} PRIVATE RCAC_SOURCE_DIR="${CMAKE_SOURCE_DIR}" ${ARGN})
   get_property(owner GLOBAL PROPERTY RCAC_TEST_PCH_OWNER)

@@ -1,9 +1,16 @@
 // Both paths against the golden traces of golden/ (50-digit reference path, see golden/README.md):
 // per channel the normwise digits of agreement, how they evolve per 10 s window, and the first
-// sample where agreement drops below 6 digits. Limits: tests/golden_limits.hpp.
+// sample where agreement drops below 6 digits. Limits: golden/<case>/limits.json.
+//
+// Metric: per channel, normwise digits d = −log10(max_k |x_k − g_k| / scale) over the trace, with
+// scale the largest |g| of the channel's family (R_B, omega, gimbal_angle, z, u, …), at least its
+// floor (rcac/common/accuracy.hpp: digits_of_agreement, family_scales); a path passes when the
+// smallest d over the compared channels is at least its case's limit. Each limit is the measured
+// value (printed here; also in the case's limits.json) rounded down, less one digit: a one-ulp
+// change in a libm result grows through the closed loop as the path's own rounding does, so a
+// factor of 10 covers another platform; more would hide a real change of method.
 #include <gtest/gtest.h>
 
-#include "golden_limits.hpp"
 #include "rcac/engine/engine.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 #include "rcac/common/trace.hpp"
@@ -87,14 +94,16 @@ TEST(GoldenComparison, BothPathsAgreeWithEveryGoldenTraceToTheStatedDigits) {
     const Table golden = read_csv((dir / "trace.csv").string());
     engine::RunRequest req;
     req.max_intervals = static_cast<int>(golden.rows.size()) - 1;
-    ASSERT_TRUE(testing::golden_limits().count(name)) << "no limit stated for golden/" << name;
-    const testing::GoldenLimit limit = testing::golden_limits().at(name);
+    ASSERT_TRUE(fs::exists(dir / "limits.json")) << "no limits stated for golden/" << name << " (limits.json)";
+    std::ifstream limits_in(dir / "limits.json");
+    const nlohmann::json limits = nlohmann::json::parse(limits_in);
     const engine::RunOutcome fast = engine::run_engine("fast", "double", sc, req);
     const Agreement af = compare_and_report(name + " | fast double", golden, fast.trace);
-    EXPECT_GE(af.min_digits, limit.fast_double_digits) << name << " fast: " << af.worst_channel;
+    EXPECT_GE(af.min_digits, limits.at("fast_double_digits").get<double>()) << name << " fast: " << af.worst_channel;
     const engine::RunOutcome ld = engine::run_engine("reference", "long-double", sc, req);
     const Agreement al = compare_and_report(name + " | reference long double", golden, ld.trace);
-    EXPECT_GE(al.min_digits, limit.reference_long_double_digits) << name << " long double: " << al.worst_channel;
+    EXPECT_GE(al.min_digits, limits.at("reference_long_double_digits").get<double>())
+        << name << " long double: " << al.worst_channel;
   }
 }
 

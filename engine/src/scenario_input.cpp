@@ -30,14 +30,16 @@ Scenario load_scenario_with_overrides(const std::string& name_or_path, const std
   Scenario s = load_scenario(name_or_path);
   if (!sets.empty()) apply_overrides(s, sets);
   if (orbits.empty()) return s;
-  if (!std::holds_alternative<magnetic::Parameters>(s.system))
-    throw InputError("orbits", "only a scenario of System B (magnetic) has an orbit; give duration_s instead");
+  const std::optional<double> period_s = orbit_period_s(s.system);
+  if (!period_s)
+    throw InputError("orbits", "scenario \"" + s.name + "\" is of system \"" + system_name(s.system) +
+                                   "\", which has no orbit; give duration_s instead");
   char* end = nullptr;
   const double n = std::strtod(orbits.c_str(), &end);
   if (end == orbits.c_str() || *end != '\0' || !std::isfinite(n) || n <= 0 || n > 1000)
     throw InputError("orbits", "expected a number of orbits in (0, 1000], got \"" + orbits + "\"");
   // N orbits rounded up to whole samples (1 orbit of 5615 s at 10 s: 562 samples, 5620 s).
-  const double h = s.sample_time_s, samples = std::ceil(n * s.magnetic().orbit_period_s / h * (1 - 1e-12));
+  const double h = s.sample_time_s, samples = std::ceil(n * *period_s / h * (1 - 1e-12));
   s.duration_s = samples * h;
   return s;
 }

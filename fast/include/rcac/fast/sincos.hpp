@@ -14,7 +14,7 @@
 //  2. sin and cos of y₀ + y₁ by the degree-13 and degree-14 minimax polynomials of msun, whose
 //     approximation error is below 2⁻⁵⁸ relative; the tail y₁ enters to first order.
 //  3. The quadrant n mod 4 picks ±sin or ±cos.
-// Error: below 1 ulp (msun's bound); tests/test_fast_path.cpp (FastSincos.*) measures it against
+// Error: below 1 ulp (msun's bound); tests/sgcmg/test_fast_path.cpp (FastSincos.*) measures it against
 // long double over 2·10⁶ arguments. |x| ≥ 2²⁰ π/2 (1.6·10⁶ rad) and non-finite x go to std::sin and
 // std::cos, whose reduction handles any size.
 #pragma once

@@ -1,6 +1,6 @@
 #include "rcac/fast/systems/magnetic/field.hpp"
 
-#include "rcac/common/magnetic/igrf_table.hpp"
+#include "rcac/reference/systems/magnetic/igrf_table.hpp"
 #include "rcac/common/errors.hpp"  // rcac::InputError
 
 #include <GeographicLib/Geocentric.hpp>

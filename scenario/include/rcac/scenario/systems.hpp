@@ -5,7 +5,9 @@
 #include "rcac/scenario/systems/magnetic.hpp"
 #include "rcac/scenario/systems/sgcmg.hpp"
 
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -25,6 +27,21 @@ template <class F, std::size_t... I> void for_each_system_impl(F& f, std::index_
 }
 template <class F> void for_each_system(F&& f) {
   for_each_system_impl(f, std::make_index_sequence<std::variant_size_v<SystemParameters>>{});
+}
+
+/// A system whose scenario part P declares orbit_period_of(const P&) flies an orbit (System B).
+template <class P, class = void> struct HasOrbit : std::false_type {};
+template <class P>
+struct HasOrbit<P, std::void_t<decltype(orbit_period_of(std::declval<const P&>()))>> : std::true_type {};
+
+/// The period of the scenario's orbit, s, if its system has one (`--orbits N`).
+inline std::optional<double> orbit_period_s(const SystemParameters& p) {
+  return std::visit(
+      [](const auto& part) -> std::optional<double> {
+        if constexpr (HasOrbit<std::decay_t<decltype(part)>>::value) return orbit_period_of(part);
+        else return std::nullopt;
+      },
+      p);
 }
 
 template <class P> const P& part_of(const SystemParameters& s, const std::string& scenario_name) {

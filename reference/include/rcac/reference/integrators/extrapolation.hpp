@@ -6,7 +6,7 @@
 // Method (Hairer, Nørsett, Wanner, Solving ODEs I, II.9): the modified midpoint rule with n_j = 2j
 // substeps (the Deuflhard sequence), Aitken–Neville extrapolation in (H/n_j)² towards H/n → 0,
 // error estimate |T_jj − T_j,j−1| per component, scaled by tol (1 + |x_i|). Convergence against the
-// tolerance is shown by the proof check integrator_convergence (proofs_checks/proof_dynamics.cpp).
+// tolerance is shown by the proof check integrator_convergence (proofs_checks/sgcmg/proof_dynamics.cpp).
 #pragma once
 
 #include "rcac/reference/scalar.hpp"

@@ -146,5 +146,7 @@ inline bool is_rcac(Controller c) { return c == Controller::RcacAveraged || c ==
 
 /// The name of System B in scenario files and manifests.
 constexpr const char* system_name_of(const Parameters&) { return "magnetic"; }
+/// The period of the orbit, s (the scenario's orbit_period_s; `--orbits`, rcac/scenario/systems.hpp).
+inline double orbit_period_of(const Parameters& p) { return p.orbit_period_s; }
 
 }  // namespace rcac::magnetic

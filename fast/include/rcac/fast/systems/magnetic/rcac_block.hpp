@@ -8,7 +8,7 @@
 //  - The past z, u and φ live in ring buffers allocated once; the step allocates nothing (the
 //    retrospective-control QR is on fixed-capacity matrices).
 // The arithmetic of each entry is the reference's, except the order of the sums in Pφ, so the
-// two agree to rounding (tests/test_fast_path.cpp, FastMagneticRcacBlock*).
+// two agree to rounding (tests/magnetic/test_fast_rcac_block.cpp).
 // B-3 "refit_all" is the reference's batch fit (reference batch_fit at double): it is an option
 // for studying the reading, not a speed path.
 #pragma once

@@ -5,7 +5,7 @@
 // (reference/systems/sgcmg/rcac.hpp). What is the fast path's own is the structured update
 // (structured_rls.hpp), used for the filtered cost (A-2 default) with a stable covariance form (A-1
 // not literal); the benchmark that keeps it here is BM_FastRcacStepStructured against
-// BM_ReferenceRcacUpdateDoubleSymmetric (bench/bench_main.cpp).
+// BM_ReferenceRcacUpdateDoubleSymmetric (bench/sgcmg.cpp).
 #pragma once
 
 #include "rcac/fast/systems/sgcmg/structured_rls.hpp"

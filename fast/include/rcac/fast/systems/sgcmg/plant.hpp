@@ -1,7 +1,7 @@
 // System A plant (docs/MODEL.md §2), fast path: the same mathematics as
 // reference/systems/sgcmg/plant.hpp (A.9–A.15),
 // rearranged so that one right-hand side costs a few hundred flops and no allocation.
-// Benchmark that keeps it in fast/: BM_FastCmgRhs against BM_ReferenceCmgRhsDouble (bench/bench_main.cpp).
+// Benchmark that keeps it in fast/: BM_FastCmgRhs against BM_ReferenceCmgRhsDouble (bench/sgcmg.cpp).
 //
 // Rearrangements (exact identities, not approximations):
 //  * O_i = C_i R(θ_i, e₂), so O_i e₁ = cos θ_i C_i e₁ − sin θ_i C_i e₃, O_i e₂ = C_i e₂,
@@ -76,7 +76,7 @@ void thruster_rhs(const ThrusterPlant& p, const ThrusterState& x, const Vec3& u,
 /// λ_min ≥ 1e-4 λ_max (relative error ≲ 1e-12), else min_singular_value_svd.
 double min_singular_value(const Mat34& B);
 /// σ_min(B_CMG) by Eigen's JacobiSVD of the fixed 3 × 4 matrix: the fallback of min_singular_value
-/// near singularity, and its check (tests/test_fast_path.cpp).
+/// near singularity, and its check (tests/sgcmg/test_fast_path.cpp).
 double min_singular_value_svd(const Mat34& B);
 
 // ---- state packing (column-major vec R_B) ----

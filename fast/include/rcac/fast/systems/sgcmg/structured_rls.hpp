@@ -2,9 +2,9 @@
 // weights, separated by the SVD of H into independent scalar-measurement RLS problems.
 //
 // Benchmark that keeps it in fast/: BM_FastRcacStepStructured against BM_ReferenceRcacUpdateDoubleSymmetric
-// (the reference update at double), bench/bench_main.cpp.
+// (the reference update at double), bench/sgcmg.cpp.
 //
-// Derivation (checked numerically by proofs_checks/proof_structured_rls.cpp):
+// Derivation (checked numerically by proofs_checks/sgcmg/proof_structured_rls.cpp):
 //  Θ = vec M, M = [P_1 … Q_{n_c}] (l_u × p, p = dim φ = n_c (l_u + l_z), A-5), so Φ_{k−1} Θ = M φ_{k−1}
 //  and Φ_{f,k} Θ = H M φ_{k−1}. With c_k = z_k − H u_{k−1} the k-th cost term (A.29, filtered) is
 //     η_z |c_k + H M φ|² + η_u |H M φ|² = (η_z + η_u) |H M φ − y_k|² + const,  y_k = −η_z/(η_z+η_u) c_k.
@@ -97,7 +97,7 @@ inline bool cpu_has_avx2() {
 #endif
 
 /// downdate_times_body, on AVX2 where the CPU has it (double only); use_avx2 = false forces the
-/// baseline code (tests/test_fast_path.cpp compares the two bit for bit).
+/// baseline code (tests/sgcmg/test_fast_path.cpp compares the two bit for bit).
 template <class T> inline void downdate_times(T* P, const T* v, const T* f, T* y, int p, bool use_avx2 = true) {
 #if defined(__x86_64__) && defined(__GNUC__)
   if constexpr (std::is_same_v<T, double>) {

@@ -12,7 +12,7 @@
 // last model (to 2030.0). Other dates are refused.
 #pragma once
 
-#include "rcac/common/magnetic/igrf_table.hpp"
+#include "rcac/reference/systems/magnetic/igrf_table.hpp"
 #include "rcac/common/errors.hpp"  // rcac::InputError
 #include "rcac/reference/scalar.hpp"
 #include "rcac/reference/decimal.hpp"

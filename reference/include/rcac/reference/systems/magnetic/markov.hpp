@@ -1,6 +1,6 @@
 // System B's linearization and Markov parameters (Cruz & Bernstein, section IV.B and V; docs/MODEL.md
 // §8.5–§8.7), reference path, generic in the scalar T. The RCAC controllers (system.hpp) use
-// them; the proof checks (proofs_checks/proof_magnetic_markov.cpp) verify each against an
+// them; the proof checks (proofs_checks/magnetic/proof_magnetic_markov.cpp) verify each against an
 // independent computation.
 //
 // Notation: r̃ ∈ R⁹ stacks the rows of R̃ (B.34–B.35); M_a = [e₁^× e₂^× e₃^×] ∈ R^{3×9} (B.37);

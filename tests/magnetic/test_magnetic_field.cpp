@@ -3,7 +3,7 @@
 // The 50-digit instantiation is checked in test_magnetic_field_mp50.cpp (compiled separately).
 #include <gtest/gtest.h>
 
-#include "rcac/common/magnetic/igrf_table.hpp"
+#include "rcac/reference/systems/magnetic/igrf_table.hpp"
 #include "rcac/common/noise.hpp"
 #include "rcac/fast/systems/magnetic/field.hpp"
 #include "rcac/fast/systems/magnetic/orbit.hpp"

@@ -1,4 +1,4 @@
-#include "rcac/common/magnetic/igrf_table.hpp"
+#include "rcac/reference/systems/magnetic/igrf_table.hpp"
 
 #include <cstdlib>
 #include <set>

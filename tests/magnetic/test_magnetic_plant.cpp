@@ -1,4 +1,4 @@
-// System B's plant and loop: the plant's properties in long double (tests/magnetic_plant_properties.hpp),
+// System B's plant and loop: the plant's properties in long double (tests/magnetic/magnetic_plant_properties.hpp),
 // the two paths' environments and closed loops against each other, the held dipole, the field
 // noise, the coils' saturation, divergence, and the scenario checks that name the bad field.
 #include "input_error_support.hpp"

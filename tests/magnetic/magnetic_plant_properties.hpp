@@ -1,5 +1,5 @@
 // Properties of System B's plant (B.1–B.2) in the field along the orbit, for any scalar T: random
-// inertias, states, dipoles, dates and times (tests/test_magnetic_plant*.cpp run them in long
+// inertias, states, dipoles, dates and times (tests/magnetic/test_magnetic_plant*.cpp run them in long
 // double and in 50 digits).
 #pragma once
 

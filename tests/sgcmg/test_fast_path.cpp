@@ -1,5 +1,5 @@
-// Fast path (fast/) against the reference path: plant, performance variable, command frame, RCAC
-// updates (dense and structured), integrator, closed loop.
+// System A's fast path (fast/) against the reference path: plant, performance variable, command
+// frame, RCAC updates (dense and structured), integrator, closed loop; and sin and cos.
 //
 // Tolerances, and why:
 //  * single evaluations (plant, z): 1e-13 relative to the magnitude of the terms — a few hundred
@@ -8,7 +8,7 @@
 //    whenever the structured update does not apply) vs (A.30–A.31) evaluated here from the cost:
 //    the same operations in the same order, so agreement to the last bits (16 ε relative, for
 //    kernel-level differences in summation order);
-//  * structured vs dense RLS: 1000 ε κ(P), the bound of proofs_checks/proof_structured_rls;
+//  * structured vs dense RLS: 1000 ε κ(P), the bound of proofs_checks/sgcmg/proof_structured_rls;
 //  * closed loop vs reference<long double>: the fast integrator's local error is ≤ rtol per
 //    interval and the settling loop does not amplify it exponentially, so after N intervals the
 //    trajectories agree to N · rtol (rad, rad/s, rotation-matrix entries).
@@ -22,7 +22,6 @@
 #include "rcac/fast/systems/sgcmg/plant.hpp"
 #include "rcac/fast/systems/sgcmg/structured_rls.hpp"
 #include "rcac/fast/systems/sgcmg/system.hpp"
-#include "rcac/fast/systems/magnetic/rcac_block.hpp"
 #include "rcac/reference/performance.hpp"
 #include "rcac/reference/systems/sgcmg/plant.hpp"
 #include "rcac/reference/systems/sgcmg/rcac.hpp"
@@ -34,27 +33,7 @@
 #include <optional>
 #include <vector>
 
-// AddressSanitizer replaces malloc itself: g++ says so by __SANITIZE_ADDRESS__, clang++ by
-// __has_feature(address_sanitizer). Interposing malloc under it breaks the sanitizer's start-up.
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define RCAC_UNDER_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-#define RCAC_UNDER_ASAN 1
-#endif
-#if defined(__GLIBC__) && !defined(RCAC_UNDER_ASAN)
-// Count calls to malloc (operator new and Eigen's allocator both go through it) to check that the
-// closed loop allocates nothing per sample. glibc only: the interposed malloc forwards to glibc's.
-extern "C" void* __libc_malloc(size_t);
-static long g_malloc_calls = 0;
-extern "C" void* malloc(size_t n) {
-  ++g_malloc_calls;
-  return __libc_malloc(n);
-}
-#define RCAC_COUNT_MALLOC 1
-#endif
+#include "malloc_counter.hpp"
 
 namespace {
 
@@ -555,7 +534,7 @@ TEST(FastRcac, ControllerFollowsReferenceSemanticsForA3AndA4) {
       }
       ASSERT_GT(max_u, 0.01);
       // The dense controller repeats the reference arithmetic; the structured one agrees to its
-      // rounding bound 1000 ε κ(P) (proofs_checks/proof_structured_rls).
+      // rounding bound 1000 ε κ(P) (proofs_checks/sgcmg/proof_structured_rls).
       Eigen::SelfAdjointEigenSolver<MatrixXd> es(dense.P(), Eigen::EigenvaluesOnly);
       const double kappa = es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
       EXPECT_LE(max_du_dense, 1e-12 * max_u) << to_string(tfc) << " adapt " << adapt;
@@ -660,7 +639,7 @@ TEST(FastRcac, DowndateTimesIsTheSameBitsWithAndWithoutAvx2) {
 //    agreement of the shared update with the dense one is FastRcac.StructuredEqualsDense... above.
 //    Here: the groups are found, and σ's that differ (by 1e-3 relative) are not grouped.
 //  * Fused P φ: only the summation order of P φ changes, so Θ and P agree with the plain update to
-//    the bound of the structured-vs-dense check above (1000 ε κ(P), proofs_checks/proof_structured_rls);
+//    the bound of the structured-vs-dense check above (1000 ε κ(P), proofs_checks/sgcmg/proof_structured_rls);
 //    a phi_next that is not the next φ_{k−1} is not used (the results are then bit for bit the plain update's).
 TEST(FastRcac, StructuredSharesEqualSigmaBlocksAndReusesTheFusedProduct) {
   for (auto form : {CovarianceUpdate::Symmetric, CovarianceUpdate::Joseph})
@@ -1114,32 +1093,6 @@ TEST(FastClosedLoop, PerSampleLoopDoesNotAllocate) {
       EXPECT_EQ(counts[1] - counts[0], steps_alone) << name << (structured ? " structured" : " dense");
       EXPECT_GT(counts[0], 0);  // the counter works
     }
-}
-
-// System B's fast RCAC block (fast/.../magnetic/rcac_block.hpp): after construction, a step with
-// the default B-3 reading allocates nothing, averaged (90 × 90) and decentralized (30 × 30) alike.
-TEST(FastMagneticRcac, BlockStepDoesNotAllocate) {
-  Rng rng;
-  for (const bool averaged : {true, false}) {
-    const int l_u = averaged ? 3 : 1, l_z = averaged ? 6 : 2;
-    rcac::magnetic::Parameters p;  // n_c = 10, q_g = 1, newest
-    fast::magnetic::RcacBlock block(l_u, l_z, p, 561);
-    const Eigen::VectorXd R_Z = Eigen::VectorXd::Constant(l_z, 1e-5), R_U = Eigen::VectorXd::Constant(l_u, 1e-4);
-    Eigen::VectorXd z(l_z);
-    Eigen::MatrixXd H(l_z, l_u);
-    long allocations = 0;
-    for (int k = 0; k < 50; ++k) {
-      for (int i = 0; i < l_z; ++i) z(i) = rng.normal();
-      for (int i = 0; i < l_z; ++i)
-        for (int j = 0; j < l_u; ++j) H(i, j) = rng.normal();
-      const long before = g_malloc_calls;
-      const fast::magnetic::Input u = block.step(z, H, R_Z, R_U);
-      allocations += g_malloc_calls - before;
-      ASSERT_TRUE(u.allFinite());
-    }
-    EXPECT_EQ(allocations, 0) << (averaged ? "averaged" : "decentralized");
-    EXPECT_GT(block.Theta().cwiseAbs().maxCoeff(), 0.0);  // the steps updated Θ
-  }
 }
 #endif
 

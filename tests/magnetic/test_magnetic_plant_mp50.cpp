@@ -1,4 +1,4 @@
-// System B's plant properties (tests/magnetic_plant_properties.hpp) in 50 digits. (Separate from
+// System B's plant properties (tests/magnetic/magnetic_plant_properties.hpp) in 50 digits. (Separate from
 // test_magnetic_plant.cpp so that the multiprecision instantiation compiles alone.)
 #include "magnetic_plant_properties.hpp"
 

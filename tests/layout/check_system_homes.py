@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Code names a system only in that system's own folders and in the one registration.
+
+docs/ARCHITECTURE.md ("Adding a system") lists what a new system adds; this check keeps the list
+true: every file of code (C++, CMake, Python, shell) outside a system's homes that names a system
+(its name as a word in code, comments left out) is reported, and the check fails.
+
+A system's homes are the paths with a component equal to its name or starting with "name."
+(scenario/include/rcac/scenario/systems/sgcmg.hpp, reference/.../systems/sgcmg/, tests/sgcmg/,
+bench/sgcmg.cpp, oracles/sgcmg/, ...). The systems are the scenario parts of
+scenario/include/rcac/scenario/systems/; the registration is scenario/include/rcac/scenario/systems.hpp.
+EXCEPTIONS below are the places that name systems on purpose, each with its reason.
+
+Usage: check_system_homes.py SOURCE_DIR
+"""
+import os
+import re
+import subprocess
+import sys
+
+# path -> why it may name a system
+EXCEPTIONS = {
+    "scenario/include/rcac/scenario/systems.hpp": "the registration",
+    "scenario/include/rcac/scenario/scenario.hpp": "the typed accessors sc.sgcmg(), sc.magnetic(); optional for a new system (part<P>() serves it)",
+    "tests/test_scenario_json.cpp": "the scenario format's tests, which read and write every system's part",
+    "tests/test_trace_compare.cpp": "checks that docs/TRACE_FORMAT.md's column list is the one System A's code writes",
+    "cmake/rcac_attitudeConfig.cmake.in": "the installed package recreates System B's libraries (GeographicLib, ERFA) for its users",
+    "tests/layout/check_system_homes.py": "this check",
+}
+CODE = re.compile(r"(\.(cpp|hpp|h|in|py|sh|cmake)|CMakeLists\.txt)$")
+SKIP_DIRS = ("docs/", "golden/", "data/", "examples/", "fuzz/corpus/")
+
+
+def strip_comments(text, path):
+    if path.endswith((".py", ".sh", ".cmake", "CMakeLists.txt")) or (path.endswith(".in") and "cmake" in path):
+        return "\n".join(line.split("#", 1)[0] if not line.lstrip().startswith("#!") else "" for line in text.splitlines())
+    text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
+    return "\n".join(line.split("//", 1)[0] for line in text.splitlines())
+
+
+def main():
+    src = sys.argv[1] if len(sys.argv) > 1 else "."
+    systems_dir = os.path.join(src, "scenario/include/rcac/scenario/systems")
+    systems = sorted(f[:-4] for f in os.listdir(systems_dir) if f.endswith(".hpp"))
+    if not systems:
+        print("no systems found in " + systems_dir)
+        return 1
+    files = subprocess.run(["git", "-C", src, "ls-files"], capture_output=True, text=True, check=True).stdout.split()
+    word = re.compile(r"\b(" + "|".join(map(re.escape, systems)) + r")\b")
+    bad = []
+    for path in files:
+        if not CODE.search(path) or path.startswith(SKIP_DIRS) or path in EXCEPTIONS:
+            continue
+        if any(re.search(r"(^|/)" + re.escape(s) + r"(/|\.)", path) for s in systems):
+            continue  # a system's home
+        full = os.path.join(src, path)
+        if not os.path.isfile(full):
+            continue
+        code = strip_comments(open(full, encoding="utf-8", errors="replace").read(), path)
+        names = sorted(set(word.findall(code)))
+        if names:
+            line = next(i for i, l in enumerate(code.splitlines(), 1) if word.search(l))
+            bad.append(f"{path}:{line}: names {', '.join(names)}")
+    for b in bad:
+        print(b)
+    print(f"check_system_homes: {len(files)} files, systems {', '.join(systems)}: "
+          + ("every system is named only in its homes and the registration" if not bad else f"{len(bad)} files name a system outside its homes"))
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
