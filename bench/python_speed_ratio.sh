@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Speed baseline and settling-time cross-check, nominal scenario (docs/MODEL.md §7), in one run:
-#   - the independent Python/NumPy/SciPy closed loop (bench/python/rcac_closed_loop.py),
+#   - the independent Python/NumPy/SciPy closed loop (oracles/sgcmg/rcac_closed_loop.py),
 #     PY_REPS runs (default 3), best wall time (time.perf_counter around the closed loop);
 #   - the C++ fast path, `./build/cli/rcac run --path fast --json`, CPP_REPS runs (default 20),
 #     best wall_time_s; and, if it is built, `./build/bench/rcac_bench --benchmark_filter=Nominal`;
@@ -42,7 +42,7 @@ trap 'rm -rf "$tmp"' EXIT
 
 echo "Python closed loop, nominal, $PY_REPS runs ..." >&2
 for _ in $(seq "$PY_REPS"); do
-  "$PY" bench/python/rcac_closed_loop.py --scenario nominal --json | tail -n 1 >> "$tmp/py.jsonl"
+  "$PY" oracles/sgcmg/rcac_closed_loop.py --scenario nominal --json | tail -n 1 >> "$tmp/py.jsonl"
 done
 
 echo "C++ fast path (rcac run --path fast), nominal, $CPP_REPS runs ..." >&2

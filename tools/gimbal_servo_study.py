@@ -22,7 +22,7 @@ servo's lag alone), each `rcac run --scenario S --set options.gimbal_servo_time_
   max_dphi_fast_vs_reference_deg     the same between the two paths at this point (fast rows)
 
 Writes OUT.csv, OUT.md (tables) and OUT.png, OUT.svg. h_I is evaluated with the plant of
-bench/python/rcac_closed_loop.py (J, B₁, Σ α ν O e₁ of (A.9–A.13)) from the trace's R_B, ω, θ.
+oracles/sgcmg/rcac_closed_loop.py (J, B₁, Σ α ν O e₁ of (A.9–A.13)) from the trace's R_B, ω, θ.
 """
 import argparse
 import csv
@@ -35,7 +35,7 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bench", "python"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracles", "sgcmg"))
 import rcac_closed_loop as py  # noqa: E402  (the independent plant, for h_I)
 
 SCENARIOS = {"nominal": None, "slew": None, "passthrough": np.diag([30.0, 22.0, 15.0])}

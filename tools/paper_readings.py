@@ -13,7 +13,7 @@ Readings of the controller and of the loop (one run each):
   * A-1 x A-2 x A-3 x A-4: the options of `rcac run` (3 x 2 x 2 x 2 = 24), fast path (double,
     Dormand-Prince 5(4), ode45's method), at the path's tolerance and at ode45's default RelTol 1e-3.
   * readings the C++ has no option for, run in an independent NumPy/SciPy loop (the plant of
-    bench/python/rcac_closed_loop.py, the controller below written from docs/MODEL.md §4):
+    oracles/sgcmg/rcac_closed_loop.py, the controller below written from docs/MODEL.md §4):
       - hold: u_k applied on [t_k, t_k+1) (the default), or one sample late, on [t_k+1, t_k+2)
         (a computational delay: the measurement at t_k, the control after the step);
       - k_w: u_k = 0 for k < k_w (default) or for k <= k_w;
@@ -50,7 +50,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-spec = importlib.util.spec_from_file_location("independent", os.path.join(HERE, "..", "bench", "python",
+spec = importlib.util.spec_from_file_location("independent", os.path.join(HERE, "..", "oracles", "sgcmg",
                                                                            "rcac_closed_loop.py"))
 ind = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(ind)

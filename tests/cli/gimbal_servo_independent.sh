@@ -1,5 +1,5 @@
 # The gimbal-rate servo of ERRATA A-14 (the B₁u̇ term of (A.12) kept, ẇ = (u_k − w)/τ_g) against
-# the independent Python implementation (bench/python/rcac_closed_loop.py --gimbal-servo-tau: w as
+# the independent Python implementation (oracles/sgcmg/rcac_closed_loop.py --gimbal-servo-tau: w as
 # four more ODE states of SciPy's RK45 at rtol 1e-10, not the closed form the C++ paths use), on the
 # nominal scenario at τ_g = 50 ms, both paths of rcac: the same settling sample, the final error to
 # 1e-6 relative, the largest gimbal rate max |w(t_k)| to 1e-6 relative, and the inertial momentum of
@@ -10,7 +10,7 @@ set -u
 source "$2/tests/cli/common.sh"
 PY=/usr/bin/python3
 $PY -c 'import numpy, scipy' 2>/dev/null || fail "needs /usr/bin/python3 with numpy and scipy (scripts/setup.sh installs them)"
-INDEPENDENT="$SRC/bench/python/rcac_closed_loop.py"
+INDEPENDENT="$SRC/oracles/sgcmg/rcac_closed_loop.py"
 TAU=0.05
 
 for bad in -1 nan inf; do

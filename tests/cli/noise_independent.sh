@@ -1,5 +1,5 @@
 # The measurement noise (A-10) against the independent Python stream of
-# bench/python/rcac_closed_loop.py (NoiseStream, written from docs/MODEL.md §3 "Measurement": Python
+# oracles/sgcmg/rcac_closed_loop.py (NoiseStream, written from docs/MODEL.md §3 "Measurement": Python
 # ints for xoshiro256** / splitmix64, numpy.longdouble for Box-Muller), bit for bit:
 # 1. the standard normals themselves: with k_w beyond the run the controller never acts, so ω stays
 #    exactly 0 and the trace's omega_meas_i is the noise sample fl(σ g) = g for σ = 1 (3 normals per
@@ -23,7 +23,7 @@ expect_status 0 "$RCAC" run --scenario $QUIET --set noise_seed=7 --path referenc
 expect_status 0 "$RCAC" run --scenario angle-sweep --path fast --out "$TMP/loop_fast"
 expect_status 0 "$RCAC" run --scenario angle-sweep --path reference --precision double --out "$TMP/loop_reference"
 
-$PY - "$TMP" "$SRC/bench/python" <<'EOF' || fail "the noise differs from the independent stream"
+$PY - "$TMP" "$SRC/oracles/sgcmg" <<'EOF' || fail "the noise differs from the independent stream"
 import csv, sys
 import numpy as np
 tmp = sys.argv[1]

@@ -1,4 +1,4 @@
-# Sweep points against the independent Python implementation (bench/python/rcac_closed_loop.py,
+# Sweep points against the independent Python implementation (oracles/sgcmg/rcac_closed_loop.py,
 # written from the equations, not from this code; NumPy + SciPy RK45 at rtol 1e-10): points of the
 # passthrough sweep (no noise), of the angle sweep with its noise turned off, and noisy points: the
 # angle sweep, the misalignment sweep, 3 points of the inertia grid (diag(20, 20, 20), which never
@@ -22,7 +22,7 @@ source "$2/tests/cli/common.sh"
 PY=/usr/bin/python3
 export OPENBLAS_NUM_THREADS=1  # where NumPy loads OpenBLAS: the same sums in every run
 $PY -c 'import numpy, scipy' 2>/dev/null || fail "needs /usr/bin/python3 with numpy and scipy (scripts/setup.sh installs them)"
-INDEPENDENT="$SRC/bench/python/rcac_closed_loop.py"
+INDEPENDENT="$SRC/oracles/sgcmg/rcac_closed_loop.py"
 
 expect_status 0 "$RCAC" sweep passthrough --step 10 --jobs 2 --out "$TMP/pass"
 expect_status 0 "$RCAC" sweep angle-sweep --step 120 --set omega_noise_std_rad_s=0 --jobs 2 --out "$TMP/angle"
@@ -58,7 +58,7 @@ def check(row, res, label):
     # amplified: for diag(20, 20, 20) NumPy's result moves by 4.0e-6 relative between the reference
     # BLAS and OpenBLAS (156.83316263 / 156.83378408 deg; both are what Debian's numpy may load),
     # measured with `[LD_LIBRARY_PATH=/usr/lib/x86_64-linux-gnu/blas:/usr/lib/x86_64-linux-gnu/lapack]
-    # python3 bench/python/rcac_closed_loop.py --json --scenario inertia-grid --inertia 20,20,20`
+    # python3 oracles/sgcmg/rcac_closed_loop.py --json --scenario inertia-grid --inertia 20,20,20`
     # on a machine with both installed (the variable selects the reference BLAS),
     # so such a point is held to 1e-5, the others to 1e-6.
     rel = 1e-5 if math.isnan(ts) and ts_py is None else 1e-6
