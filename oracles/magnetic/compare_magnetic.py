@@ -120,9 +120,15 @@ def main():
     for p, d in paths.items():
         if not (a.reuse and os.path.exists(os.path.join(d, "trace.csv"))):
             run([RCAC_BIN, "run", "--scenario", a.scenario, "--path", p, *sets, "--out", d, "--json"])
+    # The oracle does not run rcac (oracles/README.md): the scenario's JSON is written here, as data.
+    scenario_file = a.scenario
+    if not os.path.isfile(scenario_file):
+        scenario_file = os.path.join(work, "scenario.json")
+        with open(scenario_file, "w") as f:
+            f.write(run([RCAC_BIN, "scenario", "show", a.scenario]).stdout)
     ind = os.path.join(work, f"independent_dt{a.dt}_{a.avg_mode}.csv")
     if not (a.reuse and os.path.exists(ind)):
-        run(["/usr/bin/python3", os.path.join(HERE, "magnetic_rcac.py"), "--scenario", a.scenario, *sets,
+        run(["/usr/bin/python3", os.path.join(HERE, "magnetic_rcac.py"), "--scenario", scenario_file, *sets,
              "--dt", str(a.dt), "--avg-mode", a.avg_mode, "--out", ind])
     tr = {"reference": read_trace(os.path.join(paths["reference"], "trace.csv")),
           "fast": read_trace(os.path.join(paths["fast"], "trace.csv")),
@@ -131,7 +137,7 @@ def main():
     if a.halving:
         ind2 = os.path.join(work, f"independent_dt{a.dt / 2}_{a.avg_mode}.csv")
         if not (a.reuse and os.path.exists(ind2)):
-            run(["/usr/bin/python3", os.path.join(HERE, "magnetic_rcac.py"), "--scenario", a.scenario, *sets,
+            run(["/usr/bin/python3", os.path.join(HERE, "magnetic_rcac.py"), "--scenario", scenario_file, *sets,
                  "--dt", str(a.dt / 2), "--avg-mode", a.avg_mode, "--out", ind2])
         tr["independent_half_dt"] = read_trace(ind2)
         pairs += [("independent", "independent_half_dt"), ("independent_half_dt", "reference")]

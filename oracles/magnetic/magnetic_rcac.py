@@ -8,11 +8,13 @@ Written from the paper, the specification of the project (SPEC sections 8, 9, re
 no C++ source of the project was read. See README.md in this directory.
 
 Usage:
-  /usr/bin/python3 magnetic_rcac.py --scenario M2R-arbitrary-averaged --set R_U=1e-4 \
+  rcac scenario show M2R-arbitrary-averaged > /tmp/ind/scenario.json
+  /usr/bin/python3 magnetic_rcac.py --scenario /tmp/ind/scenario.json --set R_U=1e-4 \
       --set duration_s=11230 --out /tmp/ind/trace.csv [--dt 0.125] [--json]
 
-The scenario is the JSON of `rcac scenario show NAME` (taken from the rcac binary, as data),
-or a JSON file written by that command; `--set KEY=VALUE` overrides are applied here, to that JSON.
+The scenario is a JSON file written by `rcac scenario show NAME` (data; compare_magnetic.py writes
+it); this script does not run rcac (oracles/README.md). `--set KEY=VALUE` overrides are applied
+here, to that JSON.
 
 Integrator: classical fourth-order Runge-Kutta with a fixed substep dt (default 0.125 s; it must
 divide the sample time h), restarted at every sample, the dipole held over the sample interval
@@ -23,7 +25,6 @@ import datetime as _dt
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 
@@ -31,7 +32,6 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 IGRF_FILE = os.path.normpath(os.path.join(HERE, "..", "..", "data", "igrf", "igrf14coeffs.txt"))
-RCAC_BIN = os.environ.get("RCAC_BIN", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "cli", "rcac"))
 
 MU_EARTH = 3.986004418e14      # m^3/s^2 (MODEL.md 8.2)
 A_REF_KM = 6371.2              # IGRF reference radius
@@ -343,12 +343,11 @@ def parse_value(v):
 
 
 def load_scenario(name, overrides):
-    if os.path.isfile(name):
-        with open(name) as f:
-            sc = json.load(f)
-    else:
-        out = subprocess.run([RCAC_BIN, "scenario", "show", name], check=True, capture_output=True, text=True)
-        sc = json.loads(out.stdout)
+    if not os.path.isfile(name):
+        raise SystemExit(f"--scenario {name}: not a file; write it with `rcac scenario show {name} > FILE` "
+                         "(the oracle does not run rcac, oracles/README.md)")
+    with open(name) as f:
+        sc = json.load(f)
     for o in overrides:
         k, _, v = o.partition("=")
         set_path(sc, k, parse_value(v))
