@@ -54,6 +54,9 @@ add_test(NAME docs_equations COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/ch
 set_tests_properties(docs_equations PROPERTIES LABELS "unit")
 add_test(NAME docs_output_keys COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_output_keys.py $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})
 set_tests_properties(docs_output_keys PROPERTIES LABELS "cli")
+# The oracles (oracles/README.md) import nothing of the project and name none of its C++ folders.
+add_test(NAME oracles_independence COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/oracles/check_independence.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(oracles_independence PROPERTIES LABELS "unit;quick")
 # Tests that drive the rcac executable (tests/cli/*.sh).
 file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(script ${RCAC_CLI_TESTS})
