@@ -50,7 +50,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-spec = importlib.util.spec_from_file_location("independent", os.path.join(HERE, "..", "oracles", "sgcmg",
+spec = importlib.util.spec_from_file_location("independent", os.path.join(HERE, "..", "..", "oracles", "sgcmg",
                                                                            "rcac_closed_loop.py"))
 ind = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(ind)

@@ -35,7 +35,7 @@ import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracles", "sgcmg"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "oracles", "sgcmg"))
 import rcac_closed_loop as py  # noqa: E402  (the independent plant, for h_I)
 
 SCENARIOS = {"nominal": None, "slew": None, "passthrough": np.diag([30.0, 22.0, 15.0])}
