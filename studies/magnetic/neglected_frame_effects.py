@@ -6,17 +6,19 @@ The project takes the Earth-fixed frame as the inertial frame rotated about z by
 angle alone (UT1 = UTC). Each neglected effect is, over a run, a small rotation eps of the
 Earth-fixed frame about an axis n: the field model is then evaluated at R(-eps, n) r_EF and its
 vector is rotated by R(eps, n). This script evaluates that change of the field, |dB|, with
-`rcac eval` (the fast path's IGRF-14, GeographicLib) at every 10 s sample of one orbit (the orbit
-of docs/MODEL.md §8, epoch 2010-01-01T00:00 UTC), and prints the largest |dB| in nT for each effect.
+`rcac.eval(..., path="fast")` (the Python module; the fast path's IGRF-14, GeographicLib) at every
+10 s sample of one orbit (the orbit of docs/MODEL.md §8, epoch 2010-01-01T00:00 UTC), and prints
+the largest |dB| in nT for each effect. Prints only; writes no file.
 
-Usage: tools/neglected_frame_effects.py [RCAC_EXECUTABLE]   (default ./build/cli/rcac)
+Usage: PYTHONPATH=build/python python3 studies/magnetic/neglected_frame_effects.py
 """
-import json
 import math
-import subprocess
 import sys
 
-rcac = sys.argv[1] if len(sys.argv) > 1 else "./build/cli/rcac"
+import rcac
+
+if len(sys.argv) > 1:
+    sys.exit(__doc__)
 ARCSEC = math.pi / (180 * 3600)
 EARTH_RATE = 2 * math.pi * 1.00273781191135448 / 86400  # rad/s, d(ERA)/dt
 DECIMAL_YEAR = 2010.0
@@ -35,9 +37,7 @@ EFFECTS = [
 
 
 def evaluate(request):
-    out = subprocess.run([rcac, "eval", "--path", "fast"], input=json.dumps(request), capture_output=True,
-                         text=True, check=True)
-    return json.loads(out.stdout)
+    return rcac.eval(request, path="fast")
 
 
 def rotate(v, axis, angle):
