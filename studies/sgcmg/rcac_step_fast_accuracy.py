@@ -3,9 +3,10 @@
 
 The figures of docs/CLI.md ("Accuracy of rcac_step with --path fast") come from this script.
 
-Usage:  tools/rcac_step_fast_accuracy.py RCAC TRACE
-  RCAC   the rcac executable
+Usage:  PYTHONPATH=build/python python3 studies/sgcmg/rcac_step_fast_accuracy.py TRACE
   TRACE  the trace.csv of `rcac run --out DIR` (nominal, reference path, long double)
+Prints only; writes no file. The steps are evaluated with `rcac.eval` (the Python module), the same
+C++ function `rcac eval` calls.
 
 It chains `rcac_step` from Θ_0 = 0, P_0 = I/η_Θ (1/0.01 to 40 digits, as tests/cli/eval.sh does) over
 the z_k of the trace, in two ways, and compares Θ_{k+1} with the reference chain (long double,
@@ -16,16 +17,17 @@ the z_k of the trace, in two ways, and compares Θ_{k+1} with the reference chai
 The relative error is max_i |Θ_fast,i − Θ_ref,i| / max_i |Θ_ref,i|. About 3 × 501 eval calls.
 """
 import decimal
-import json
-import subprocess
 import sys
 
-rcac, trace = sys.argv[1], sys.argv[2]
+import rcac
+
+if len(sys.argv) != 2:
+    sys.exit(__doc__)
+trace = sys.argv[1]
 
 
-def ev(req, *args):
-    r = subprocess.run([rcac, "eval", *args], input=json.dumps(req), capture_output=True, text=True, check=True)
-    return json.loads(r.stdout)
+def ev(req, path="reference"):
+    return rcac.eval(req, path=path)
 
 
 def rel(a, b):
@@ -66,9 +68,9 @@ for k, row in enumerate(data):
     z = [row[i] for i in zc]
     rq = ref.request(k, z, z_hist)
     r = ev(rq)
-    one.append((rel(ev(rq, "--path", "fast")["Theta_next"], r["Theta_next"]), k))
+    one.append((rel(ev(rq, "fast")["Theta_next"], r["Theta_next"]), k))
     fq = fast.request(k, z, z_hist)
-    f = ev(fq, "--path", "fast")
+    f = ev(fq, "fast")
     chained.append((rel(f["Theta_next"], r["Theta_next"]), k))
     ref.advance(rq, r)
     fast.advance(fq, f)
