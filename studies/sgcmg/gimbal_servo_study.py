@@ -2,13 +2,14 @@
 """The dropped B₁u̇ term of (A.12) (issue 13, ERRATA A-14): the nominal, slew and passthrough
 scenarios with the gimbal-rate servo ẇ = (u_k − w)/τ_g for τ_g = 0.1 ms … 1 s, in both paths.
 
-    /usr/bin/python3 tools/gimbal_servo_study.py --rcac build/cli/rcac --out docs/figures/gimbal_servo_study
+    PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/gimbal_servo_study.py --out DIR
 
 For each scenario and path (fast: double, Dormand–Prince; reference: long double, extrapolation)
 it runs the paper's model (servo off, B₁u̇ dropped) and, at each τ_g, the servo with B₁ẇ kept
 (`options.gimbal_servo_B1_term = kept`, the physical model) and with it dropped (`dropped`: the
-servo's lag alone), each `rcac run --scenario S --set options.gimbal_servo_time_constant_s=τ_g
---set options.gimbal_servo_B1_term=B --out DIR --json`, and from the trace:
+servo's lag alone), each `rcac.run(S, path=P, set=[...])` (the Python module; `rcac run --scenario S
+--set options.gimbal_servo_time_constant_s=τ_g --set options.gimbal_servo_B1_term=B --json`), and
+from the trace:
 
   settling_time_s, final_error_deg   rcac's own summary (docs/MODEL.md §6)
   max_abs_w                          max_k |w(t_k)|_∞, rad/s (the gimbal_rate_i_rad_s columns)
@@ -21,48 +22,41 @@ servo's lag alone), each `rcac run --scenario S --set options.gimbal_servo_time_
                                      paper-model run
   max_dphi_fast_vs_reference_deg     the same between the two paths at this point (fast rows)
 
-Writes OUT.csv, OUT.md (tables) and OUT.png, OUT.svg. h_I is evaluated with the plant of
-oracles/sgcmg/rcac_closed_loop.py (J, B₁, Σ α ν O e₁ of (A.9–A.13)) from the trace's R_B, ω, θ.
+Writes DIR/gimbal_servo_study.csv, .md (tables), .png and .svg (DIR: default the current
+directory; --name changes the file stem). h_I is evaluated with the plant of the oracle
+oracles/sgcmg/rcac_closed_loop.py (J, B₁, Σ α ν O e₁ of (A.9–A.13)) from the trace's R_B, ω, θ; the
+oracle is loaded from its file, by its path relative to this one.
 """
 import argparse
 import csv
-import json
+import importlib.util
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "oracles", "sgcmg"))
-import rcac_closed_loop as py  # noqa: E402  (the independent plant, for h_I)
+import rcac
+
+# The independent plant, for h_I: the oracle, loaded from its file (no sys.path entry).
+_spec = importlib.util.spec_from_file_location(
+    "rcac_closed_loop", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "oracles", "sgcmg",
+                                     "rcac_closed_loop.py"))
+py = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(py)
 
 SCENARIOS = {"nominal": None, "slew": None, "passthrough": np.diag([30.0, 22.0, 15.0])}
 TAUS_MS = [0.1, 0.3, 1, 3, 10, 30, 100, 300, 1000]
 PATHS = [("fast", None), ("reference", "long-double")]
 
 
-def read_trace(path):
-    with open(path) as f:
-        lines = [l for l in f if l.strip() and not l.lstrip().startswith("#")]
-    head = lines[0].strip().split(",")
-    data = np.array([[float(v) for v in l.strip().split(",")] for l in lines[1:]])
-    return {h: data[:, i] for i, h in enumerate(head)}
-
-
-def run(rcac, scenario, path, precision, tau_s, b1_term, tmp):
-    out = os.path.join(tmp, f"{scenario}-{path}-{tau_s!r}-{b1_term}")
-    args = [rcac, "run", "--scenario", scenario, "--path", path, "--json", "--out", out]
-    if precision:
-        args += ["--precision", precision]
+def run(scenario, path, precision, tau_s, b1_term):
+    """rcac's summary and the trace's columns as float64 arrays (bit for bit float() of trace.csv)."""
+    sets = []
     if tau_s:
-        args += ["--set", f"options.gimbal_servo_time_constant_s={tau_s!r}",
-                 "--set", f"options.gimbal_servo_B1_term={b1_term}"]
-    p = subprocess.run(args, check=False, capture_output=True, text=True)
-    if p.returncode not in (0, 3):
-        sys.exit(f"rcac failed ({p.returncode}): {' '.join(args)}\n{p.stderr}")
-    return json.loads(p.stdout.strip().splitlines()[-1]), read_trace(os.path.join(out, "trace.csv"))
+        sets = [f"options.gimbal_servo_time_constant_s={tau_s!r}", f"options.gimbal_servo_B1_term={b1_term}"]
+    r = rcac.run(scenario, path=path, precision=precision, set=sets)
+    return r.summary, {c: r.trace[c] for c in r.trace.columns}
 
 
 def metrics(summary, tr, plant, servo):
@@ -99,37 +93,38 @@ def fmt(v, spec):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--rcac", default="build/cli/rcac")
-    ap.add_argument("--out", default="gimbal_servo_study")
+    ap.add_argument("--out", default=".", help="directory to write into (default: the current directory)")
+    ap.add_argument("--name", default="gimbal_servo_study", help="file stem (default gimbal_servo_study)")
     ap.add_argument("--no-reference", action="store_true", help="fast path only")
     ap.add_argument("--no-dropped", action="store_true", help="skip the lag-only (B1 w_dot dropped) runs")
     ap.add_argument("--replot", action="store_true", help="only redraw OUT.png/.svg from an existing OUT.csv")
     a = ap.parse_args()
+    stem = os.path.join(a.out, a.name)
     if a.replot:
-        plot(read_rows(a.out + ".csv"), a.out)
+        plot(read_rows(stem + ".csv"), stem)
         return
+    os.makedirs(a.out, exist_ok=True)
     paths = PATHS[:1] if a.no_reference else PATHS
     rows = []
     phi = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for scenario, J_B in SCENARIOS.items():
-            plant = py.CmgPlant(J_B)
-            for path, precision in paths:
-                configs = [(0.0, "off")] + [(t / 1000, b) for t in TAUS_MS
-                                            for b in (["kept"] if a.no_dropped else ["kept", "dropped"])]
-                for tau, b1 in configs:
-                    summary, tr = run(a.rcac, scenario, path, precision, tau, b1, tmp)
-                    m = metrics(summary, tr, plant, tau > 0)
-                    phi[(scenario, path, tau, b1)] = tr["phi_eig_deg"]
-                    off = phi[(scenario, path, 0.0, "off")]
-                    nn = min(len(off), len(tr["phi_eig_deg"]))
-                    row = {"scenario": scenario, "path": path, "precision": summary["precision"],
-                           "tau_g_s": tau, "B1_term": b1, **m,
-                           "max_dphi_vs_off_deg": float(np.abs(tr["phi_eig_deg"][:nn] - off[:nn]).max()),
-                           "max_dphi_fast_vs_reference_deg": None}
-                    rows.append(row)
-                    print(f"{scenario:11s} {path:9s} tau {tau:g} s {b1:7s}: settling {m['settling_time_s']} s, "
-                          f"final {m['final_error_deg']:.3g} deg, drift {m['max_momentum_drift']:.2e}", file=sys.stderr)
+    for scenario, J_B in SCENARIOS.items():
+        plant = py.CmgPlant(J_B)
+        for path, precision in paths:
+            configs = [(0.0, "off")] + [(t / 1000, b) for t in TAUS_MS
+                                        for b in (["kept"] if a.no_dropped else ["kept", "dropped"])]
+            for tau, b1 in configs:
+                summary, tr = run(scenario, path, precision, tau, b1)
+                m = metrics(summary, tr, plant, tau > 0)
+                phi[(scenario, path, tau, b1)] = tr["phi_eig_deg"]
+                off = phi[(scenario, path, 0.0, "off")]
+                nn = min(len(off), len(tr["phi_eig_deg"]))
+                row = {"scenario": scenario, "path": path, "precision": summary["precision"],
+                       "tau_g_s": tau, "B1_term": b1, **m,
+                       "max_dphi_vs_off_deg": float(np.abs(tr["phi_eig_deg"][:nn] - off[:nn]).max()),
+                       "max_dphi_fast_vs_reference_deg": None}
+                rows.append(row)
+                print(f"{scenario:11s} {path:9s} tau {tau:g} s {b1:7s}: settling {m['settling_time_s']} s, "
+                      f"final {m['final_error_deg']:.3g} deg, drift {m['max_momentum_drift']:.2e}", file=sys.stderr)
     if not a.no_reference:
         for r in rows:
             if r["path"] == "fast":
@@ -137,13 +132,13 @@ def main():
                 g = phi[(r["scenario"], "reference", r["tau_g_s"], r["B1_term"])]
                 nn = min(len(f), len(g))
                 r["max_dphi_fast_vs_reference_deg"] = float(np.abs(f[:nn] - g[:nn]).max())
-    with open(a.out + ".csv", "w", newline="") as f:
+    with open(stem + ".csv", "w", newline="") as f:
         f.write("# rcac gimbal-rate servo study (ERRATA A-14): " + " ".join(sys.argv[1:]) + "\n")
         wr = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         wr.writeheader()
         wr.writerows(rows)
-    with open(a.out + ".md", "w") as f:
-        f.write("<!-- written by tools/gimbal_servo_study.py; do not edit -->\n")
+    with open(stem + ".md", "w") as f:
+        f.write("<!-- written by studies/sgcmg/gimbal_servo_study.py; do not edit -->\n")
         for scenario in SCENARIOS:
             f.write(f"\n### {scenario}\n\n")
             f.write("| τ_g | B₁ẇ | path | settling (s) | final error (°) | max \\|w\\| (rad/s) | max \\|u_k − w(t_k)\\| (rad/s) "
@@ -160,7 +155,7 @@ def main():
                         f"{fmt(r['final_error_deg'], '.3g')} | {fmt(r['max_abs_w'], '.3g')} | {fmt(r['max_lag'], '.3g')} | "
                         f"{fmt(r['max_momentum_drift'], '.2e')} | {fmt(r['max_dphi_vs_off_deg'], '.3g')} | "
                         f"{fmt(r['max_dphi_fast_vs_reference_deg'], '.2e')} |\n")
-    plot(rows, a.out)
+    plot(rows, stem)
 
 
 def read_rows(path):
