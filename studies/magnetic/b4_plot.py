@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""B-4 figures from the results of tools/b4_scan.py --out DIR (results.json, traces/).
+"""B-4 figures from the results of b4_scan.py --out DIR (results.json, traces/).
 
-Writes PNG and SVG into --figures (default docs/figures):
+Writes PNG and SVG into --out (default: the current directory; --figures is the old name):
   b4_settling_RU       settling time (orbits) to 3 deg and to 1 deg over R_U, rows = the 12 scenarios
   b4_settling_eps      settling time to 3 deg over eps, one panel per R_U of the eps scan
   b4_settling_alpha    settling time to 3 deg over alpha, one panel per R_U of the alpha scan
@@ -12,7 +12,8 @@ Writes PNG and SVG into --figures (default docs/figures):
   b4_dipole_reading_10eps  max_i |d_i| against time for the runs of b4_phi_reading_10eps
 Cells: a number = settling time in orbits; "-" (grey) = not settled within the run; "X" (black) = diverged.
 
-Usage: /usr/bin/python3 tools/b4_plot.py [--results docs/b4] [--figures docs/figures]
+Usage: /usr/bin/python3 studies/magnetic/b4_plot.py --results DIR [--out FIGURES]
+(reads files only: no rcac needed)
 """
 import argparse
 import os
@@ -136,8 +137,9 @@ def phi_figure(runs_by, meta, tdir, R_U, eps, alpha, title, name, figures, dipol
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--results", default="docs/b4")
-    ap.add_argument("--figures", default="docs/figures")
+    ap.add_argument("--results", default=".", help="the directory b4_scan.py --out wrote (default: the current one)")
+    ap.add_argument("--out", "--figures", dest="figures", default=".",
+                    help="where the figures go (default: the current directory)")
     a = ap.parse_args()
     meta, runs, by = load(a.results)
     g = meta["grids"]

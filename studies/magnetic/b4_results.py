@@ -1,5 +1,5 @@
-"""What tools/b4_plot.py and tools/b4_tables.py share: the scenario order, the key of a run, and
-reading DIR/results.json written by tools/b4_scan.py --out DIR."""
+"""What b4_plot.py and b4_tables.py share: the scenario order, the key of a run, and
+reading DIR/results.json written by b4_scan.py --out DIR (all in studies/magnetic/)."""
 import json
 import os
 

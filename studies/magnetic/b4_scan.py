@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """B-4: what the weights R_U, epsilon and alpha do to the paper's 12 System B scenarios.
 
-Runs `rcac run --path fast` for the built-in M2R/M2S scenarios (the published tuning otherwise:
+Runs `rcac.run(..., path="fast")` (the Python module; `rcac run --path fast`) for the built-in M2R/M2S scenarios (the published tuning otherwise:
 epsilon = 1e-5, alpha = 0.1, n_c = 10, P0 = 100), 10 orbits each.
 
 Two modes.
@@ -18,19 +18,20 @@ Two modes.
     alpha      alpha in --grid-alpha  x  R_U in --alpha-RU, eps = 1e-5
     reading    "natural readings" of Table 2's R_U = 10 I: R_U = 10 eps and R_U = 10 eps^2,
                for every eps in --readings-eps (alpha = 0.1)
-  and writes DIR/results.csv and DIR/results.json (a metadata header: binary, its version and
-  sha256, the exact command, the grids, the date), plus DIR/traces/*.csv (phi_eig, |omega_tilde|,
+  and writes DIR/results.csv and DIR/results.json (a metadata header: the module, its version and
+  the sha256 of its extension, the exact command, the grids, the date), plus DIR/traces/*.csv (phi_eig, |omega_tilde|,
   max |d_i|, |u| every --trace-every samples) for the published runs and the readings at
   eps = 1e-5. Per run: settling time to 3 deg (rcac's) and to 1 deg (from the trace; same
   definition: the smallest sample time after which phi_eig stays at or below the threshold), final
   phi_eig, phi_eig at the end of each orbit, max |omega_tilde|, max |d_i| and max ||d||, max ||u||
-  and max |u_i|, diverged (and why). --plot then draws the figures (tools/b4_plot.py).
+  and max |u_i|, diverged (and why). --plot then draws the figures (b4_plot.py) into --figures
+  (default: DIR itself).
 
 Progress, with an estimate of the time left, goes to stderr.
 
 Usage:
-  /usr/bin/python3 tools/b4_scan.py [--rcac build/cli/rcac] [--R_U 10,1e-3,1e-4,1e-5] [--orbits 10] [--json]
-  /usr/bin/python3 tools/b4_scan.py --out docs/b4 --jobs 2 --plot
+  PYTHONPATH=build/python /usr/bin/python3 studies/magnetic/b4_scan.py [--R_U 10,1e-3,1e-4,1e-5] [--orbits 10] [--json]
+  PYTHONPATH=build/python /usr/bin/python3 studies/magnetic/b4_scan.py --out DIR --jobs 2 --plot
 (first pass: about 30 s on one core; the study's default grids: about 430 runs, some minutes.)
 """
 import argparse
@@ -42,13 +43,13 @@ import json
 import os
 import platform
 import shlex
-import shutil
 import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
+
+import rcac
 
 SCENARIOS = [f"{m}-{i}-{c}" for m in ("M2R", "M2S") for i in ("sphere", "cylinder", "arbitrary")
              for c in ("averaged", "decentralized")]
@@ -88,33 +89,20 @@ def settling(t, phi, thr):
     return None if k + 1 >= len(t) else float(t[k + 1])
 
 
-def read_trace(path):
-    with open(path) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    header = lines[0].strip().split(",")
-    idx = [header.index(c) for c in TRACE_COLS]
-    data = np.loadtxt(lines[1:], delimiter=",", usecols=idx, ndmin=2)
-    return {c: data[:, i] for i, c in enumerate(TRACE_COLS)}
-
-
-def run_one(rcac, scenario, R_U, eps, alpha, orbits, extra_sets, trace_path=None, trace_every=10):
+def run_one(scenario, R_U, eps, alpha, orbits, extra_sets, trace_path=None, trace_every=10):
     """One closed loop; returns the metrics (a JSON-able dict)."""
     duration = 10.0 * round(orbits * ORBIT_S / 10.0)
-    with tempfile.TemporaryDirectory(prefix="b4_") as tmp:
-        out = os.path.join(tmp, "run")
-        cmd = [rcac, "run", "--path", "fast", "--scenario", scenario, "--set", f"R_U={fmt(R_U)}",
-               "--set", f"epsilon={fmt(eps)}", "--set", f"alpha={fmt(alpha)}",
-               "--set", f"duration_s={duration:g}"]
-        for kv in extra_sets:
-            cmd += ["--set", kv]
-        cmd += ["--out", out, "--json"]
-        t0 = time.time()
-        p = subprocess.run(cmd, capture_output=True, text=True)
-        wall = time.time() - t0
-        if p.returncode not in (0, 3):  # 3: diverged (the summary and the trace so far are written)
-            raise RuntimeError(f"{scenario} R_U={R_U} eps={eps} alpha={alpha}: exit {p.returncode}: {p.stderr.strip()}")
-        summary = json.loads(p.stdout.splitlines()[-1])
-        tr = read_trace(os.path.join(out, "trace.csv"))
+    sets = [f"R_U={fmt(R_U)}", f"epsilon={fmt(eps)}", f"alpha={fmt(alpha)}", f"duration_s={duration:g}",
+            *extra_sets]  # the --set texts of `rcac run`, parsed by the module as the command does
+    t0 = time.time()
+    try:
+        res = rcac.run(scenario, path="fast", set=sets)  # a diverged run is returned with the trace so far
+    except rcac.InputError as e:
+        raise RuntimeError(f"{scenario} R_U={R_U} eps={eps} alpha={alpha}: {e}") from None
+    wall = time.time() - t0
+    summary = res.summary
+    exit_code = 3 if summary["diverged"] else 0  # rcac run's exit status: 3 = diverged
+    tr = {c: res.trace[c] for c in TRACE_COLS}  # float64, bit for bit float() of trace.csv's text
     t, phi, w = tr["t_s"], tr["phi_eig_deg"], tr["omega_tilde_norm_rad_s"]
     d = np.column_stack([tr["d_1_Am2"], tr["d_2_Am2"], tr["d_3_Am2"]])
     u = np.column_stack([tr["u_1_Nm"], tr["u_2_Nm"], tr["u_3_Nm"]])
@@ -132,7 +120,7 @@ def run_one(rcac, scenario, R_U, eps, alpha, orbits, extra_sets, trace_path=None
     r = {"scenario": scenario, "maneuver": scenario.split("-")[0], "inertia": scenario.split("-")[1],
          "controller": scenario.split("-")[2], "R_U": R_U, "epsilon": eps, "alpha": alpha,
          "diverged": diverged, "divergence_reason": summary.get("divergence_reason"),
-         "exit_code": p.returncode, "t_end_s": float(t[-1]),
+         "exit_code": exit_code, "t_end_s": float(t[-1]),
          "settling_time_s": st3, "settling_time_orbits": None if st3 is None else st3 / ORBIT_S,
          "settling_1deg_s": st1, "settling_1deg_orbits": None if st1 is None else st1 / ORBIT_S,
          "settling_3deg_trace_s": st3_trace,
@@ -182,12 +170,12 @@ def run_pool(jobs, tasks, label):
     return results
 
 
-def rcac_identity(rcac):
-    path = shutil.which(rcac) or rcac
-    try:
-        v = subprocess.run([rcac, "--version"], capture_output=True, text=True).stdout.strip()
-    except OSError as e:
-        v = f"(unavailable: {e})"
+def rcac_identity():
+    """The module that ran the loops: its extension (rcac._core, the C++), its sha256, and the version
+    line `rcac --version` prints, from the module (version and precisions built)."""
+    path = rcac._core.__file__
+    v = (f"rcac {rcac.__version__} (precisions built: "
+         + ", ".join(f"{p['path']} {p['precision']}" for p in rcac.precisions()) + ")")
     h = hashlib.sha256()
     with open(path, "rb") as f:
         for chunk in iter(lambda: f.read(1 << 20), b""):
@@ -231,15 +219,15 @@ def study(a):
         save = ("published" in member[(s, r, e, al)]
                 or (abs(e - P["epsilon"]) < 1e-18 and any(m.startswith("reading") for m in member[(s, r, e, al)])))
         tp = os.path.join(tdir, f"{s}_RU{fmt(r)}_eps{fmt(e)}_alpha{fmt(al)}.csv") if save else None
-        tasks.append((a.rcac, s, r, e, al, a.orbits, extra, tp, a.trace_every))
+        tasks.append((s, r, e, al, a.orbits, extra, tp, a.trace_every))
     print(f"b4_scan: {len(tasks)} runs ({len(scenarios)} scenarios), {a.jobs} job(s)", file=sys.stderr)
     t0 = time.time()
     results = run_pool(a.jobs, tasks, "b4")
     for r, k in zip(results, keys):
         r["sets"] = member[k]
-    meta = {"tool": "tools/b4_scan.py", "command": " ".join(shlex.quote(x) for x in [sys.executable] + sys.argv),
+    meta = {"tool": "studies/magnetic/b4_scan.py", "command": " ".join(shlex.quote(x) for x in [sys.executable] + sys.argv),
             "cwd": os.getcwd(), "date_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-            "rcac": rcac_identity(a.rcac), "path": "fast", "orbits": a.orbits, "orbit_period_s": ORBIT_S,
+            "rcac": rcac_identity(), "path": "fast", "orbits": a.orbits, "orbit_period_s": ORBIT_S,
             "duration_s": 10.0 * round(a.orbits * ORBIT_S / 10.0), "extra_set": extra,
             "published": P, "scenarios": scenarios,
             "grids": {"RU": grid_RU, "eps": grid_eps, "eps_RU": eps_RU, "alpha": grid_alpha, "alpha_RU": alpha_RU,
@@ -278,11 +266,11 @@ def study(a):
     if a.plot:
         here = os.path.dirname(os.path.abspath(__file__))
         subprocess.run([sys.executable, os.path.join(here, "b4_plot.py"), "--results", a.out,
-                        "--figures", a.figures], check=True)
+                        "--out", a.figures or a.out], check=True)
 
 
 def first_pass(a):
-    tasks = [(a.rcac, s, norm(R_U), PUBLISHED["epsilon"], PUBLISHED["alpha"], a.orbits, a.set or [])
+    tasks = [(s, norm(R_U), PUBLISHED["epsilon"], PUBLISHED["alpha"], a.orbits, a.set or [])
              for s in SCENARIOS for R_U in a.R_U.split(",")]
     results = run_pool(a.jobs, tasks, "b4")
     for r, R_U in zip(results, [R_U for s in SCENARIOS for R_U in a.R_U.split(",")]):
@@ -298,7 +286,6 @@ def first_pass(a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--rcac", default="build/cli/rcac", help="the rcac binary (default build/cli/rcac)")
     ap.add_argument("--R_U", default="10,1e-3,1e-4,1e-5", help="first pass (no --out): the R_U grid")
     ap.add_argument("--orbits", type=float, default=10)
     ap.add_argument("--json", action="store_true", help="first pass: JSON on stdout")
@@ -314,8 +301,8 @@ def main():
                     help=f"eps values of the readings R_U = 10 eps and 10 eps^2 (default {DEFAULT_READINGS_EPS})")
     ap.add_argument("--scenarios", help="comma-separated subset of the 12 scenarios (default all)")
     ap.add_argument("--trace-every", type=int, default=10, help="decimation of the saved traces (samples; default 10 = 100 s)")
-    ap.add_argument("--plot", action="store_true", help="after --out: draw the figures (tools/b4_plot.py)")
-    ap.add_argument("--figures", default="docs/figures", help="where --plot writes (default docs/figures)")
+    ap.add_argument("--plot", action="store_true", help="after --out: draw the figures (b4_plot.py)")
+    ap.add_argument("--figures", default=None, help="where --plot writes (default: --out)")
     a = ap.parse_args()
     if a.out:
         study(a)
