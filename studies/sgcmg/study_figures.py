@@ -2,13 +2,16 @@
 """The System A study's figures (the equivalents of the paper's Figs. 6-12) from sweep tables and traces.
 
 Usage (from the repository root, Debian's python3 with python3-matplotlib):
-    /usr/bin/python3 tools/study_figures.py --rcac build/cli/rcac --out docs/figures/study [--jobs 2] [--reuse DIR]
+    PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/study_figures.py --rcac build/cli/rcac --out OUT \
+        [--data DIR] [--jobs 2] [--reuse]
 
 It runs, with the fast path:
-  - the five sweeps (rcac sweep NAME --jobs J --out DIR/sweeps/NAME), unless --reuse points at a
-    directory that already holds them (DIR/sweeps/NAME/table.csv);
-  - the slew, passthrough, gimbal-lock and thrusters scenarios (rcac run --out DIR/traces/NAME);
-then draws, as PNG and SVG into --out:
+  - the five sweeps (rcac sweep NAME --jobs J --out DIR/sweeps/NAME, with the executable --rcac:
+    the Python module has no sweep), unless --reuse is given and DIR already holds them
+    (DIR/sweeps/NAME/table.csv);
+  - the slew, passthrough, gimbal-lock and thrusters scenarios (rcac.run(NAME, path="fast",
+    out=DIR/traces/NAME), the Python module);
+then draws, as PNG and SVG into --out (default: the current directory):
   study_angle_sweep       settling time and final error against the command angle, per axis
   study_inertia_grid      settling time over the principal-moment grid, one panel per lambda1
   study_rotated_inertia   settling time and final error against the inertia rotation angle
@@ -24,12 +27,13 @@ import csv
 import math
 import os
 import subprocess
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+import rcac  # noqa: E402
 
 SWEEPS = ["angle-sweep", "inertia-grid", "rotated-inertia", "passthrough", "misalignment"]
 TRACES = ["slew", "passthrough", "gimbal-lock", "thrusters"]
@@ -167,8 +171,8 @@ def summary(tab):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--rcac", default="build/cli/rcac")
-    ap.add_argument("--out", default="docs/figures/study")
+    ap.add_argument("--rcac", default="build/cli/rcac", help="the rcac executable, for `rcac sweep` only")
+    ap.add_argument("--out", default=".", help="where the figures and summary.txt go (default: the current directory)")
     ap.add_argument("--data", default=None, help="where the sweeps and traces go (default: OUT/data)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--reuse", action="store_true", help="use the tables and traces already in DATA")
@@ -178,13 +182,12 @@ def main():
     for s in SWEEPS:
         d = os.path.join(data, "sweeps", s)
         if not (a.reuse and os.path.exists(os.path.join(d, "table.csv"))):
+            # The Python module has no sweep (rcac sweep: the family's points, its table.csv): the executable.
             subprocess.run([a.rcac, "sweep", s, "--jobs", str(a.jobs), "--out", d], check=True)
     for s in TRACES:
         d = os.path.join(data, "traces", s)
         if not (a.reuse and os.path.exists(os.path.join(d, "trace.csv"))):
-            r = subprocess.run([a.rcac, "run", "--scenario", s, "--path", "fast", "--out", d], stdout=subprocess.DEVNULL)
-            if r.returncode not in (0, 3):
-                sys.exit(f"rcac run --scenario {s} failed with status {r.returncode}")
+            rcac.run(s, path="fast", out=d)  # DIR/trace.csv and manifest.json; a diverged run is returned
     tab = {s: read_csv(os.path.join(data, "sweeps", s, "table.csv")) for s in SWEEPS}
     text = summary(tab)
     with open(os.path.join(a.out, "summary.txt"), "w") as f:
