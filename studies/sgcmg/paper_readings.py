@@ -2,7 +2,7 @@
 """The paper's published numbers against the readings of its text (issue 13, docs/ERRATA.md
 "Reconciliation with the published numbers").
 
-    /usr/bin/python3 tools/paper_readings.py --rcac build/cli/rcac --out docs/figures/paper_readings
+    PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/paper_readings.py --out DIR
 
 The paper reports, for the nominal scenario, T_s = 12.3 s and a final error of 1.1e-7 deg, and for
 gimbal-lock the command reached at 357.8 s with a final error of 3.88e-5 deg.  This tool runs every
@@ -10,7 +10,8 @@ reading below on nominal and on gimbal-lock, and evaluates each run's eigenangle
 metric definition below, so that a reading "explains" a number only if the same run gives it.
 
 Readings of the controller and of the loop (one run each):
-  * A-1 x A-2 x A-3 x A-4: the options of `rcac run` (3 x 2 x 2 x 2 = 24), fast path (double,
+  * A-1 x A-2 x A-3 x A-4: the options of `rcac run` (3 x 2 x 2 x 2 = 24; run with `rcac.run`, the
+    Python module), fast path (double,
     Dormand-Prince 5(4), ode45's method), at the path's tolerance and at ode45's default RelTol 1e-3.
   * readings the C++ has no option for, run in an independent NumPy/SciPy loop (the plant of
     oracles/sgcmg/rcac_closed_loop.py, the controller below written from docs/MODEL.md §4):
@@ -32,8 +33,10 @@ Metric definitions (from the same trace):
   * final error: mean over the samples of the last 1 s (the project's: 11 samples), the last sample,
     the mean over t > t_end - 1 s (10 samples).
 
-Writes OUT.csv (one row per run and metric), OUT.md (the tables of docs/ERRATA.md), and prints the
-readings nearest to each published number.  About 4 minutes.
+Writes DIR/paper_readings.csv (one row per run and metric), DIR/paper_readings.md (the tables of
+docs/ERRATA.md) (DIR: default the current directory; --name changes the file stem), and prints the
+readings nearest to each published number.  About 4 minutes. The independent loop's plant is the
+oracle oracles/sgcmg/rcac_closed_loop.py, loaded from its file by its path relative to this one.
 """
 import argparse
 import csv
@@ -42,12 +45,12 @@ import itertools
 import json
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 from scipy.integrate import solve_ivp
+
+import rcac
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 spec = importlib.util.spec_from_file_location("independent", os.path.join(HERE, "..", "..", "oracles", "sgcmg",
@@ -93,28 +96,27 @@ def metrics(t, phi, phi0=150.0):
     return out
 
 
-# ------------------------------------------------------------------ C++ runs (rcac run --out)
-def rcac_trace(rcac, scenario, opts, tol, workdir):
-    out = os.path.join(workdir, "run")
-    args = [rcac, "run", "--scenario", scenario, "--path", "fast", "--out", out, "--json"]
-    for k, v in opts.items():
-        args += ["--set", f"options.{k}={v}"]
-    if tol:
-        args += ["--tolerance", tol]
-    p = subprocess.run(args, capture_output=True, text=True)
-    if p.returncode not in (0, 3):
-        sys.exit(f"rcac failed: {' '.join(args)}\n{p.stderr}")
-    rows = [r for r in csv.DictReader(l for l in open(os.path.join(out, "trace.csv")) if not l.startswith("#"))]
-    t = [float(r["t_s"]) for r in rows]
-    phi = [float(r["phi_eig_deg"]) for r in rows]
+# ------------------------------------------------------------------ C++ runs (rcac.run, the module)
+def rcac_trace(scenario, opts, tol):
+    sets = [f"options.{k}={v}" for k, v in opts.items()]
+    r = rcac.run(scenario, path="fast", set=sets, tolerance=tol)  # a diverged run is returned, not raised
+    tr = r.trace  # float64, bit for bit float() of trace.csv's text
+    t = tr["t_s"].tolist()
+    phi = tr["phi_eig_deg"].tolist()
     sc = ind.scenario(scenario, None)
     Rc = ind.rodrigues(math.radians(sc["Rc"][0]), sc["Rc"][1])
+    R = {(i, j): tr[f"R_B_{i}{j}"].tolist() for i in (1, 2, 3) for j in (1, 2, 3)}
     phi_acos = []
-    for r in rows:
-        R_B = np.array([[float(r[f"R_B_{i}{j}"]) for j in (1, 2, 3)] for i in (1, 2, 3)])
+    for n in range(len(t)):
+        R_B = np.array([[R[(i, j)][n] for j in (1, 2, 3)] for i in (1, 2, 3)])
         phi_acos.append(eigenangle_acos_deg(Rc.T @ R_B))
-    cmd = " ".join(a for a in args if a not in ("--out", out))
-    return t, phi, phi_acos, cmd, p.returncode == 3
+    # The equivalent command line, as the table records it.
+    args = ["rcac", "run", "--scenario", scenario, "--path", "fast", "--json"]
+    for kv in sets:
+        args += ["--set", kv]
+    if tol:
+        args += ["--tolerance", tol]
+    return t, phi, phi_acos, " ".join(args), r.diverged
 
 
 # ------------------------------------------------------------------ independent loop with the other readings
@@ -216,8 +218,8 @@ def python_trace(scenario, control_term, theta_for_control, adapt_during_wait, h
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--rcac", default="build/cli/rcac")
-    ap.add_argument("--out", default="paper_readings")
+    ap.add_argument("--out", default=".", help="directory to write into (default: the current directory)")
+    ap.add_argument("--name", default="paper_readings", help="file stem (default paper_readings)")
     ap.add_argument("--scenarios", default="nominal,gimbal-lock")
     ap.add_argument("--skip-python", action="store_true", help="only the C++ option grid")
     a = ap.parse_args()
@@ -229,51 +231,52 @@ def main():
             rows.append(dict(scenario=scenario, source=source, reading=reading, eigenangle=form, diverged=diverged,
                              command=command, **m))
 
-    with tempfile.TemporaryDirectory() as work:
-        for scenario in a.scenarios.split(","):
-            for cu, ct, th, aw in itertools.product(["symmetric", "literal", "joseph"], ["filtered", "unfiltered"],
-                                                    ["printed", "updated"], ["true", "false"]):
-                opts = dict(covariance_update=cu, control_term=ct, Theta_for_control=th, adapt_during_wait=aw)
-                for tol in ([None, "1e-3"] if cu == "symmetric" else [None]):
-                    t, phi, phi_acos, cmd, div = rcac_trace(a.rcac, scenario, opts, tol, work)
-                    reading = f"A-1 {cu}, A-2 {ct}, A-3 {th}, A-4 {aw}" + (f", tol {tol}" if tol else "")
-                    record(scenario, "rcac fast", reading, t, phi, phi_acos, div, cmd)
-                    print(f"{scenario}: {reading}: Ts {rows[-2]['Ts_last_3deg']}", file=sys.stderr)
-            if a.skip_python:
-                continue
-            if scenario != "nominal":
-                # 400 s in Python: the default reading under ode45's defaults, and the nominal
-                # scenario's nearest reading (A-2 printed, A-3 updated, u one sample late), whose
-                # gimbal-lock result is the check of it against a second published number.
-                for ct, th, hold, integ in [("filtered", "printed", "same-sample", "ode45"),
-                                            ("unfiltered", "updated", "next-sample", "tight")]:
-                    t, phi, phi_acos, div = python_trace(scenario, ct, th, True, hold, "k<k_w", integ)
-                    record(scenario, "python", f"A-2 {ct}, A-3 {th}, A-4 true, hold {hold}, u=0 for k<k_w, "
-                           f"RK45 {'ode45 defaults' if integ == 'ode45' else integ}, R_B nine-entries", t, phi,
-                           phi_acos, div, f"/usr/bin/python3 tools/paper_readings.py (python_trace {scenario} {ct} "
-                           f"{th} True {hold} k<k_w {integ} nine-entries)")
-                continue
-            for ct, th, aw, hold, kwr, integ in itertools.product(
-                    ["filtered", "unfiltered", "unfiltered-phi-k-1"], ["printed", "updated"], [True, False],
-                    ["same-sample", "next-sample"], ["k<k_w", "k<=k_w"], ["tight"]):
-                t, phi, phi_acos, div = python_trace(scenario, ct, th, aw, hold, kwr, integ)
-                reading = f"A-2 {ct}, A-3 {th}, A-4 {str(aw).lower()}, hold {hold}, u=0 for {kwr}, RK45 {integ}"
-                cmd = ("/usr/bin/python3 tools/paper_readings.py (python_trace " +
-                       f"{scenario} {ct} {th} {aw} {hold} {kwr} {integ})")
-                record(scenario, "python", reading, t, phi, phi_acos, div, cmd)
+    for scenario in a.scenarios.split(","):
+        for cu, ct, th, aw in itertools.product(["symmetric", "literal", "joseph"], ["filtered", "unfiltered"],
+                                                ["printed", "updated"], ["true", "false"]):
+            opts = dict(covariance_update=cu, control_term=ct, Theta_for_control=th, adapt_during_wait=aw)
+            for tol in ([None, "1e-3"] if cu == "symmetric" else [None]):
+                t, phi, phi_acos, cmd, div = rcac_trace(scenario, opts, tol)
+                reading = f"A-1 {cu}, A-2 {ct}, A-3 {th}, A-4 {aw}" + (f", tol {tol}" if tol else "")
+                record(scenario, "rcac fast", reading, t, phi, phi_acos, div, cmd)
                 print(f"{scenario}: {reading}: Ts {rows[-2]['Ts_last_3deg']}", file=sys.stderr)
-            for (ct, th, aw), (integ, att) in itertools.product(
-                    [("filtered", "printed", True), ("unfiltered", "updated", False), ("unfiltered", "updated", True)],
-                    [("ode45", "nine-entries"), ("tight", "projected"), ("ode45", "projected")]):
-                t, phi, phi_acos, div = python_trace(scenario, ct, th, aw, "same-sample", "k<k_w", integ, att)
-                reading = (f"A-2 {ct}, A-3 {th}, A-4 {str(aw).lower()}, hold same-sample, u=0 for k<k_w, "
-                           f"RK45 {'ode45 defaults' if integ == 'ode45' else integ}, R_B {att}")
-                record(scenario, "python", reading, t, phi, phi_acos, div,
-                       f"/usr/bin/python3 tools/paper_readings.py (python_trace {scenario} {ct} {th} {aw} "
-                       f"same-sample k<k_w {integ} {att})")
+        if a.skip_python:
+            continue
+        if scenario != "nominal":
+            # 400 s in Python: the default reading under ode45's defaults, and the nominal
+            # scenario's nearest reading (A-2 printed, A-3 updated, u one sample late), whose
+            # gimbal-lock result is the check of it against a second published number.
+            for ct, th, hold, integ in [("filtered", "printed", "same-sample", "ode45"),
+                                        ("unfiltered", "updated", "next-sample", "tight")]:
+                t, phi, phi_acos, div = python_trace(scenario, ct, th, True, hold, "k<k_w", integ)
+                record(scenario, "python", f"A-2 {ct}, A-3 {th}, A-4 true, hold {hold}, u=0 for k<k_w, "
+                       f"RK45 {'ode45 defaults' if integ == 'ode45' else integ}, R_B nine-entries", t, phi,
+                       phi_acos, div, f"/usr/bin/python3 studies/sgcmg/paper_readings.py (python_trace {scenario} {ct} "
+                       f"{th} True {hold} k<k_w {integ} nine-entries)")
+            continue
+        for ct, th, aw, hold, kwr, integ in itertools.product(
+                ["filtered", "unfiltered", "unfiltered-phi-k-1"], ["printed", "updated"], [True, False],
+                ["same-sample", "next-sample"], ["k<k_w", "k<=k_w"], ["tight"]):
+            t, phi, phi_acos, div = python_trace(scenario, ct, th, aw, hold, kwr, integ)
+            reading = f"A-2 {ct}, A-3 {th}, A-4 {str(aw).lower()}, hold {hold}, u=0 for {kwr}, RK45 {integ}"
+            cmd = ("/usr/bin/python3 studies/sgcmg/paper_readings.py (python_trace " +
+                   f"{scenario} {ct} {th} {aw} {hold} {kwr} {integ})")
+            record(scenario, "python", reading, t, phi, phi_acos, div, cmd)
+            print(f"{scenario}: {reading}: Ts {rows[-2]['Ts_last_3deg']}", file=sys.stderr)
+        for (ct, th, aw), (integ, att) in itertools.product(
+                [("filtered", "printed", True), ("unfiltered", "updated", False), ("unfiltered", "updated", True)],
+                [("ode45", "nine-entries"), ("tight", "projected"), ("ode45", "projected")]):
+            t, phi, phi_acos, div = python_trace(scenario, ct, th, aw, "same-sample", "k<k_w", integ, att)
+            reading = (f"A-2 {ct}, A-3 {th}, A-4 {str(aw).lower()}, hold same-sample, u=0 for k<k_w, "
+                       f"RK45 {'ode45 defaults' if integ == 'ode45' else integ}, R_B {att}")
+            record(scenario, "python", reading, t, phi, phi_acos, div,
+                   f"/usr/bin/python3 studies/sgcmg/paper_readings.py (python_trace {scenario} {ct} {th} {aw} "
+                   f"same-sample k<k_w {integ} {att})")
 
     keys = list(rows[0].keys())
-    with open(a.out + ".csv", "w", newline="") as f:
+    os.makedirs(a.out, exist_ok=True)
+    stem = os.path.join(a.out, a.name)
+    with open(stem + ".csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
         w.writerows(rows)
@@ -281,7 +284,7 @@ def main():
     def fmt(v, digits=3):
         return "never" if v is None else f"{v:.{digits}g}"
 
-    with open(a.out + ".md", "w") as f:
+    with open(stem + ".md", "w") as f:
         for scenario in a.scenarios.split(","):
             ts_pub, fe_pub = PUBLISHED[scenario]
             f.write(f"\n### {scenario}: published T_s = {ts_pub} s, final error {fe_pub:g} deg\n\n")
