@@ -58,8 +58,11 @@ set_tests_properties(docs_output_keys PROPERTIES LABELS "cli")
 # The oracles (oracles/README.md) import nothing of the project and name none of its C++ folders.
 add_test(NAME oracles_independence COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/oracles/check_independence.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(oracles_independence PROPERTIES LABELS "unit;quick")
-# Tests that drive the rcac executable (tests/cli/*.sh).
-file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+# Code names a system only in that system's folders and the registration (docs/ARCHITECTURE.md).
+add_test(NAME layout_system_homes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_system_homes.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layout_system_homes PROPERTIES LABELS "unit;quick")
+# Tests that drive the rcac executable (tests/cli/*.sh, and a system's own in tests/cli/<system>/).
+file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/*/*.sh)
 foreach(script ${RCAC_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})

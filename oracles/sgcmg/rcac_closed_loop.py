@@ -5,7 +5,7 @@ Written from the specification of the equations (now docs/MODEL.md sections 2-7,
 docs/ERRATA.md), not translated from
 the C++ code of this repository.  It serves two purposes:
 
-1. a speed baseline for the C++ fast path (bench/python_speed_ratio.sh, docs/SPEED.md);
+1. a speed baseline for the C++ fast path (bench/sgcmg_python_speed_ratio.sh, docs/SPEED.md);
 2. an independent cross-check of the settling time and final error.
 
 Choices (docs/ERRATA.md defaults):

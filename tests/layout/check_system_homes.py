@@ -5,9 +5,9 @@ docs/ARCHITECTURE.md ("Adding a system") lists what a new system adds; this chec
 true: every file of code (C++, CMake, Python, shell) outside a system's homes that names a system
 (its name as a word in code, comments left out) is reported, and the check fails.
 
-A system's homes are the paths with a component equal to its name or starting with "name."
-(scenario/include/rcac/scenario/systems/sgcmg.hpp, reference/.../systems/sgcmg/, tests/sgcmg/,
-bench/sgcmg.cpp, oracles/sgcmg/, ...). The systems are the scenario parts of
+A system's homes are the paths with a folder of its name, or a file whose name starts with
+"name." or "name_" (scenario/include/rcac/scenario/systems/sgcmg.hpp, reference/.../systems/sgcmg/,
+tests/sgcmg/, tests/cli/sgcmg/, bench/sgcmg.cpp, bench/sgcmg_python_speed_ratio.sh, oracles/sgcmg/, ...). The systems are the scenario parts of
 scenario/include/rcac/scenario/systems/; the registration is scenario/include/rcac/scenario/systems.hpp.
 EXCEPTIONS below are the places that name systems on purpose, each with its reason.
 
@@ -26,6 +26,11 @@ EXCEPTIONS = {
     "tests/test_trace_compare.cpp": "checks that docs/TRACE_FORMAT.md's column list is the one System A's code writes",
     "cmake/rcac_attitudeConfig.cmake.in": "the installed package recreates System B's libraries (GeographicLib, ERFA) for its users",
     "tests/layout/check_system_homes.py": "this check",
+    "tests/cli/scenario.sh": "checks `rcac scenario show` of every built-in scenario, each system's keys",
+    "tests/install/install_package.sh": "a user's program against the installed package, which holds every system",
+    "tests/oracles/check_independence.py": "names the comparison harnesses that the oracles' rule exempts",
+    "tools/migrate_golden_format2.py": "converts System A's golden files of manifest format 1, which predates System B",
+    "tools/mutation_check.sh": "names the files of each system that its mutations change",
 }
 CODE = re.compile(r"(\.(cpp|hpp|h|in|py|sh|cmake)|CMakeLists\.txt)$")
 SKIP_DIRS = ("docs/", "golden/", "data/", "examples/", "fuzz/corpus/")
@@ -51,7 +56,7 @@ def main():
     for path in files:
         if not CODE.search(path) or path.startswith(SKIP_DIRS) or path in EXCEPTIONS:
             continue
-        if any(re.search(r"(^|/)" + re.escape(s) + r"(/|\.)", path) for s in systems):
+        if any(re.search(r"(^|/)" + re.escape(s) + r"(/|\.|_[^/]*$)", path) for s in systems):
             continue  # a system's home
         full = os.path.join(src, path)
         if not os.path.isfile(full):

@@ -5,7 +5,7 @@
 # u 1e-12 N m, d 1e-9 A m^2, phi 1e-7 deg); over 1000 s the measured differences are
 # 1e-12 or below (oracles/magnetic/README.md).
 # shellcheck source=common.sh
-source "$(dirname "$0")/common.sh"
+source "$2/tests/cli/common.sh"
 PY=/usr/bin/python3  # Debian's interpreter, with python3-numpy (scripts/setup.sh)
 "$PY" -c "import numpy" 2>/dev/null || fail "python3-numpy is missing from $PY (run scripts/setup.sh)"
 for case in "M2R-arbitrary-averaged R_U=3e-4" "M2S-cylinder-decentralized R_U=3e-3"; do
