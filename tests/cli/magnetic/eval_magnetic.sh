@@ -1,4 +1,4 @@
-# `rcac eval` for System B's components `igrf` and `orbit` (engine/src/systems/magnetic_field.hpp):
+# `rcac eval` for System B's components `igrf` and `orbit` (engine/src/systems/magnetic/field_components.hpp):
 # the published IGRF-14 check values (data/igrf/CHECK_VALUES.md) to 0.01 nT in both paths and every
 # eval precision, reference against fast, the frames, the Table 1 orbit (radius, period, Earth
 # rotation), mp50 decimal strings, and each bad request.

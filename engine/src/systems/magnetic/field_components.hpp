@@ -6,7 +6,7 @@
 // The request is read here once, in T, for both paths; the evaluation is the path's own code: the
 // reference templates (reference/.../systems/magnetic/{igrf,orbit,earth_rotation}.hpp) at T in
 // eval_reference, GeographicLib and ERFA (fast/.../systems/magnetic/) at double in eval_fast
-// (magnetic_field_fast.cpp).
+// (field_components_fast.cpp).
 #pragma once
 
 #include "../../run_support.hpp"

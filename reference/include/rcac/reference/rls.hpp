@@ -1,6 +1,6 @@
 // Recursive least squares: one exact step of the weighted problem, in the three covariance forms of
-// A-1 (docs/ERRATA.md). Shared by every RCAC form in the project: System A's (A.30–A.31) and the
-// fit of the controller to the retrospective controls in System B (B.32–B.33).
+// A-1 (docs/ERRATA.md), for System A's RCAC (A.30–A.31, systems/sgcmg/rcac.hpp). System B's fit
+// (B.32–B.33, with B-1) is rls_step in systems/magnetic/rcac.hpp.
 #pragma once
 
 #include "rcac/reference/instantiation.hpp"
