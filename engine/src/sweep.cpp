@@ -1,4 +1,4 @@
-// `rcac sweep NAME`: the System A study of section VI (SPEC §7, docs/SWEEPS.md) as one closed loop
+// `rcac sweep NAME`: the System A study of section VI (docs/SWEEPS.md) as one closed loop
 // per grid point, on every core, resumable.
 //
 // Layout of --out DIR:

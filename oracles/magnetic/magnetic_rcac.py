@@ -3,7 +3,7 @@
 AIAA 2013-4563): a magnetically actuated spacecraft on the circular orbit of Table 1 in the
 IGRF-14 field, controlled by the PD test controller or by RCAC (averaged, decentralized).
 
-Written from the paper, the specification of the project (SPEC sections 8, 9, restated in docs/MODEL.md §8) and the project's documents
+Written from the paper, the project's specification (restated in docs/MODEL.md §8) and its documents
 (docs/MODEL.md section 8, docs/ERRATA.md, docs/SCENARIO_FORMAT.md, docs/TRACE_FORMAT.md) only;
 no C++ source of the project was read. See README.md in this directory.
 

@@ -54,7 +54,7 @@ std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
                       "finished point). Run the same command again to resume: finished points are skipped")
         ->type_name("DIR");
     sweep->footer(
-        "Grids (SPEC section 7; docs/SWEEPS.md): angle-sweep phi_C = -180..180 deg about [1 1 1], e1, e2, e3 (1444 points); "
+        "Grids (docs/SWEEPS.md): angle-sweep phi_C = -180..180 deg about [1 1 1], e1, e2, e3 (1444 points); "
         "misalignment -40..25 deg about the same four axes (264); rotated-inertia -180..180 deg about [1 1 1], 300 s each "
         "(73); inertia-grid lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, "
         "lambda2 + lambda3 >= lambda1 (434); passthrough the inertia grid without noise, reporting every run with min "
