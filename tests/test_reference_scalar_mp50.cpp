@@ -1,6 +1,6 @@
 // eps_five_sixths<T>() (reference/include/rcac/reference/scalar.hpp), the reference integrator's
 // default tolerance ε^(5/6), against its exact value: within an ulp in every working precision.
-// (The std::pow it replaced was ~10 ulps off in long double and differed between g++ and clang++,
+// (Not std::pow: it is ~10 ulps off in long double and differs between g++ and clang++,
 // docs/TOOLCHAINS.md.) The exact value is ε^(5/6) = 2^(−5b/6) with b = digits − 1, computed as the
 // real sixth root of 2^(−5b) by Newton's iteration in a type of 300 decimal digits, where its
 // rounding error is far below any ulp checked here.
@@ -48,7 +48,7 @@ TEST(ReferenceScalar, EpsFiveSixthsIsWithinAnUlpOfTheExactValue) {
   const double m50 = ulps_from_exact(rcac::eps_five_sixths<rcac::mp50>());
   const double m100 = ulps_from_exact(rcac::eps_five_sixths<rcac::mp100>());
   std::printf("eps_five_sixths: %.3f ulp (double), %.3f (long double), %.3f (mp50), %.3f (mp100)\n", d, ld, m50, m100);
-  // What it replaced, as this compiler evaluates it (printed, not checked: it depends on the
+  // std::pow's value, as this compiler evaluates it (printed, not checked: it depends on the
   // compiler and the C library; the exponent 5/6 itself is rounded).
   const volatile long double eps_ld = std::numeric_limits<long double>::epsilon();  // volatile: not folded
   std::printf("std::pow(eps, 5/6L) in long double: %.3f ulp\n", ulps_from_exact(std::pow(eps_ld, 5.0L / 6.0L)));

@@ -313,10 +313,9 @@ TEST(FastPlant, InertiaRateMatchesAC2) {
 
 // ---------------------------------------------------------------- performance (A.18–A.23, A.36)
 
-// The fast path has no performance code of its own any more: its z and φ_eig are those of
+// The fast path has no performance code of its own: its z and φ_eig are those of
 // reference::sgcmg::measure at double (z_of(reference::performance<double>), eigenangle_rad<double>).
-// What is checked is what was checked of the former fast performance_z / eigenangle_deg: that in
-// double they agree with the long-double evaluation to a few hundred ulps.
+// Checked: in double they agree with the long-double evaluation to a few hundred ulps.
 TEST(FastPerformance, ZAndEigenangleMatchReference) {
   Rng rng;
   const Vec3 a(1, 2, 3);
@@ -339,8 +338,8 @@ TEST(FastPerformance, ZAndEigenangleMatchReference) {
   }
 }
 
-// The command frame of (A.16) evaluated per sample, as reference::command_at_sample did before the
-// schedule was read once at construction (reference::CommandSchedule, now used by both paths).
+// The command frame of (A.16) evaluated from the scenario at each sample, independently of
+// reference::CommandSchedule (which both paths use: the schedule read once at construction).
 reference::CommandAtSample<double> command_per_sample(const Scenario& sc, int k) {
   reference::CommandAtSample<double> c;
   c.R_C = reference::rodrigues(deg_to_rad(sc.command_attitude.angle_deg), Vec3(sc.command_attitude.axis));
@@ -358,9 +357,8 @@ reference::CommandAtSample<double> command_per_sample(const Scenario& sc, int k)
   return c;
 }
 
-// Formerly: the fast path's CommandSchedule against reference::command_at_sample<double>. Both are
-// now reference::CommandSchedule<double>, so the schedule the fast loop uses (read once) is checked
-// bit for bit against the per-sample evaluation it replaced, written out above.
+// reference::CommandSchedule<double>, the schedule the fast loop uses (read once), and
+// reference::command_at_sample<double>, bit for bit against the per-sample evaluation above.
 TEST(FastPerformance, CommandScheduleIsReferenceCommandBitForBit) {
   Scenario sc = builtin_scenario("slew");
   sc.command_rate.push_back(RateSegment{20.0, 23.5, Vec3(-0.05, 0.02, 0.1)});
@@ -378,8 +376,8 @@ TEST(FastPerformance, CommandScheduleIsReferenceCommandBitForBit) {
 
 // ---------------------------------------------------------------- RCAC updates (A.24–A.31)
 
-// (A.30–A.31) in double, written here from the cost and independently of reference::sgcmg::rcac_update
-// (this is the arithmetic of the fast path's former DenseRcacUpdate): Ψ column by column
+// (A.30–A.31) in double, written here from the cost and independently of reference::sgcmg::rcac_update:
+// Ψ column by column
 // (Φ_{f,k} = H Φ_{k−1}: column c·l_u + a is φ_c H e_a; A-2 unfiltered stacks Φ_k below), W⁻¹ and y
 // of the weighted problem, and the three A-1 forms in the order of reference::weighted_rls_step.
 void dense_update_from_the_cost(const fast::sgcmg::RcacConfig& c, VectorXd& Theta, MatrixXd& P,
@@ -491,7 +489,7 @@ TEST(FastRcac, DenseStepEqualsReferenceDoubleForEveryForm) {
 }
 
 // A-3 × A-4: the eval component (reference::sgcmg::rcac_step<double>, what `rcac eval` runs for both
-// paths; formerly also a fast::rcac_step of its own) from the controller's state before each step
+// paths) from the controller's state before each step
 // agrees with what the reference controller RcacController<double> then does; and fast::Controller
 // (dense and structured) follows RcacController<double> on the same z sequence.
 TEST(FastRcac, ControllerFollowsReferenceSemanticsForA3AndA4) {
@@ -632,7 +630,7 @@ TEST(FastRcac, DowndateTimesIsTheSameBitsWithAndWithoutAvx2) {
 #endif
 }
 
-// Shared work of the structured update (structured_rls.hpp, issue 10): rows of equal σ share one P,
+// Shared work of the structured update (structured_rls.hpp): rows of equal σ share one P,
 // and with phi_next the pass over P forms P_{k+1} φ_k for the next step.
 //  * Sharing: in double the (A.35) σ's 2, 2 and the thruster H's three √2 come out bitwise equal,
 //    so separate P_j for them would be the same numbers (same w_j, same φ, same operations); the

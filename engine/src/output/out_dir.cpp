@@ -88,7 +88,7 @@ void write_outputs(const OutDir& dir, const std::vector<std::pair<std::string, s
   // One writer at a time replaces the set in dir: an exclusive flock on the directory itself, held to the
   // end of this call (a second rcac writing the same directory waits, then replaces the whole set, so the
   // directory ends with one complete set, the last writer's). Best effort: where directories cannot be
-  // locked (some network file systems) the files are written unlocked, as before.
+  // locked (some network file systems) the files are written without the lock.
   const int dir_fd = ::open(dir.path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir_fd >= 0)
     while (::flock(dir_fd, LOCK_EX) != 0 && errno == EINTR) {

@@ -39,11 +39,11 @@ template <class T> T rad_to_deg(const T& rad) { return rad * T(180) / pi<T>(); }
 template <class T> T epsilon() { return std::numeric_limits<T>::epsilon(); }
 
 /// ε^(5/6), the reference integrator's default tolerance, computed with + − × ÷ only, so that it is
-/// the same bits from every compiler. It was std::pow(ε, T(5)/T(6)): in long double that is the C
+/// the same bits from every compiler. Not std::pow(ε, T(5)/T(6)): in long double that is the C
 /// library's powl, which g++ folds at compile time and clang++ calls at run time, and the two
-/// differed in the last bit (issue 12, docs/TOOLCHAINS.md). ε = 2^−b, so ε^(5/6) = 2^−q · 2^−r/6
+/// differ in the last bit (docs/TOOLCHAINS.md). ε = 2^−b, so ε^(5/6) = 2^−q · 2^−r/6
 /// with 5b = 6q + r; the sixth root c = 2^−r/6 is Newton's iteration for c⁶ = 2^−r from c = 1,
-/// which decreases to the root. Within an ulp of the exact value (pow was some ten ulps off in
+/// which decreases to the root. Within an ulp of the exact value (pow is some ten ulps off in
 /// long double, from the rounded exponent 5/6).
 template <class T> T eps_five_sixths() {
   const int b = std::numeric_limits<T>::digits - 1;
