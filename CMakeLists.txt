@@ -15,7 +15,7 @@ option(RCAC_SANITIZE "instrument everything with AddressSanitizer + UndefinedBeh
 # OFF builds the libraries and rcac only, without GoogleTest, RapidCheck, Google Benchmark or
 # pybind11 (scripts/setup.sh run: README command 1).
 option(RCAC_BUILD_TESTS "the tests, proof checks, benchmarks and the Python module" ON)
-# The same bits from every compiler (issue 12): no fused multiply-add contraction. g++ contracts
+# The same bits from every compiler (docs/TOOLCHAINS.md): no fused multiply-add contraction. g++ contracts
 # a*b+c by default in GNU mode and clang++ within an expression, wherever the target has FMA.
 add_compile_options(-ffp-contract=off)
 if(RCAC_SANITIZE)

@@ -14,8 +14,8 @@ BENCHMARK_MAIN();
 extern char** environ;
 
 // ---------------------------------------------------------------- whole processes
-// `rcac run --path fast` of the nominal scenario as a user runs it: spawn, run, exit (issue 10's
-// 5 ms target), with /bin/true spawned the same way as the floor that no command can beat.
+// `rcac run --path fast` of the nominal scenario as a user runs it: spawn, run, exit (the 5 ms
+// target of docs/SPEED.md), with /bin/true spawned the same way as the floor that no command can beat.
 namespace {
 void spawn_and_wait(benchmark::State& state, std::vector<std::string> args) {
   std::vector<char*> argv;

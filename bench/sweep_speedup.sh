@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The speed-up of `rcac sweep --jobs 2` over `--jobs 1` (issue 10 asks for >= 1.8x on 2 cores), and
+# The speed-up of `rcac sweep --jobs 2` over `--jobs 1` (the target is >= 1.8x on 2 cores, docs/SWEEPS.md), and
 # the whole default study's time with --jobs 2 (asked: <= 8 s).
 # On a shared virtual machine one sweep's time drifts by tens of per cent from one run to the next
 # (docs/SPEED.md), so the two settings are run alternately ROUNDS times; each pair's ratio is printed,

@@ -1,5 +1,5 @@
-// What an absurd size would need, for the messages that refuse it before any work (issue 12:
-// "limits checked up front"). Private to scenario/src.
+// What an absurd size would need, for the messages that refuse it before any work.
+// Private to scenario/src.
 #pragma once
 
 #include "rcac/common/bytes_text.hpp"

@@ -10,7 +10,7 @@ Two modes.
   stdout (settling time to phi_eig <= 3 deg for good, phi_eig at the end, the largest |omega_tilde|
   and the largest coil dipole); machine-readable with --json.
 
-* With --out DIR (the study of issue 9): the union of these sets of runs, each for every scenario,
+* With --out DIR (the study of docs/B4_WEIGHTS.md): the union of these sets of runs, each for every scenario,
   every distinct (scenario, R_U, epsilon, alpha) run once:
     published  R_U = 10, eps = 1e-5, alpha = 0.1 (Table 2)
     RU         R_U in --grid-RU, eps = 1e-5, alpha = 0.1

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Gimbal lock as a property of the start (issue 13, first part): settling time against δ, the
+"""Gimbal lock as a property of the start (docs/ERRATA.md A-13, gimbal-lock-delta): settling time against δ, the
 offset of θ₁(0) from the paper's -90°, over 1e-12 … 1e-2 rad, in both paths.
 
     PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/gimbal_lock_delta.py --out DIR

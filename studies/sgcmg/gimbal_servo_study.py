@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The dropped B₁u̇ term of (A.12) (issue 13, ERRATA A-14): the nominal, slew and passthrough
+"""The dropped B₁u̇ term of (A.12) (docs/ERRATA.md A-14): the nominal, slew and passthrough
 scenarios with the gimbal-rate servo ẇ = (u_k − w)/τ_g for τ_g = 0.1 ms … 1 s, in both paths.
 
     PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/gimbal_servo_study.py --out DIR

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The paper's published numbers against the readings of its text (issue 13, docs/ERRATA.md
+"""The paper's published numbers against the readings of its text (docs/ERRATA.md
 "Reconciliation with the published numbers").
 
     PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/paper_readings.py --out DIR

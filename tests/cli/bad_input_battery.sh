@@ -1,4 +1,4 @@
-# A generated battery of bad inputs (issue 12): every key of every kind of scenario (System A: CMG
+# A generated battery of bad inputs: every key of every kind of scenario (System A: CMG
 # and thrusters; System B: uncontrolled, PD, averaged and decentralized RCAC), set by --set to
 # values of the wrong type, null, NaN, ±inf, overflowing numbers, the wrong length or shape, a zero
 # axis, a non-symmetric, indefinite or non-physical inertia, non-distinct a_i. Each must give exit

@@ -1,4 +1,4 @@
-# Bit-for-bit determinism (issue 12), by SHA-256 of the files: the same run twice gives the same
+# Bit-for-bit determinism, by SHA-256 of the files: the same run twice gives the same
 # trace (fast path for both systems; reference path in long double and in 50 digits), and a sweep's
 # table is the same for --jobs 1, 2 and 3 and for 1 and 2 MPI processes. The sums are printed, so
 # that two machines can be compared by hand. The g++/clang++ comparison is the toolchain test

@@ -67,7 +67,7 @@ expect_error 4 manifest.json "$RCAC" golden verify "$TMP/does-not-exist"
 # Scenario in the manifest edited: not a valid scenario.
 fresh; python3 -c 'import json,sys; p=sys.argv[1]; m=json.load(open(p)); m["scenario"]["n_c"]=0; json.dump(m, open(p, "w"))' "$TMP/t/manifest.json"
 expect_error 4 manifest.json "$RCAC" golden verify "$TMP/t"
-# Hostile manifests (issue 12): counts that do not fit (a float such as 1e300 made the conversion
+# Hostile manifests: counts that do not fit (a float such as 1e300 made the conversion
 # undefined, found by UBSan), a listed file that is not a plain name of the directory.
 for edit in 'm["Theta_dim"]=1e300' 'm["Theta_steps"]=[1e300]' 'm["Theta_steps"]=[-1]' 'm["results"]["diverged"]="no"' \
             'm["files"]["../../etc/passwd"]=m["files"]["trace.csv"]' 'm["files"]["/dev/zero"]={"sha256":"0","bytes":0}' \

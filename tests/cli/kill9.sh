@@ -1,4 +1,4 @@
-# Kill -9 at any moment (issue 12): `rcac run --out`, `rcac golden generate` and `rcac sweep` are
+# Kill -9 at any moment: `rcac run --out`, `rcac golden generate` and `rcac sweep` are
 # killed with SIGKILL at random moments (at least 50 kills, the seed printed first). After each kill the
 # output directory must hold the previous complete result, nothing, or the new complete result -- never
 # a file under a final name that is partial, nor a manifest beside another run's data files -- checked

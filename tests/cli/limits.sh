@@ -1,4 +1,4 @@
-# Limits checked up front (issue 12): an absurd input is refused before any work, with exit 2, one
+# Limits checked up front: an absurd input is refused before any work, with exit 2, one
 # line naming the field and saying what the input would need, and nothing written: n_c = 10^6 (the
 # memory P would take), a year of samples (the trace it would write), a tolerance below what mp100
 # resolves, an output directory on a full or a read-only file system (tmpfs mounts, as root; the

@@ -1,4 +1,4 @@
-# The installed C++ package (issue 11): installs the build tree to a temporary prefix, checks that
+# The installed C++ package: installs the build tree to a temporary prefix, checks that
 # the installed tree stands alone (every header an installed header includes is installed; no
 # source or build path in the exported CMake files; pkg-config links a program), builds
 # examples/cpp-crosscheck against that prefix only and runs its suite (must pass), then the same

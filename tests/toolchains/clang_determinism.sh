@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The same bits from g++ and from clang++ (issue 12): the main build's rcac (g++) and the
+# The same bits from g++ and from clang++ (docs/TOOLCHAINS.md): the main build's rcac (g++) and the
 # instrumented build's (clang++-14, instrumented_build.sh) make the same runs, and every
 # trace.csv and sweep table must have the same SHA-256. Both builds compile with
 # -ffp-contract=off; the sanitizers only check, they do not change a floating-point operation.

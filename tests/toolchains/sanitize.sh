@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ASan + UBSan (issue 12): the unit and property tests of common/, scenario/, reference/ (long double),
+# ASan + UBSan: the unit and property tests of common/, scenario/, reference/ (long double),
 # fast/ and cli/, the long-double proof check, and the command-line tests listed below, all run in
 # the instrumented build (instrumented_build.sh). A sanitizer report aborts its test
 # (-fno-sanitize-recover=all), so any report fails this one. Not here: the mp50/mp100 units

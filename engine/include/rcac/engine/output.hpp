@@ -25,7 +25,7 @@ struct OutDir {
   std::vector<std::string> created;  ///< directories this call created (removed again on failure)
 };
 /// needed_bytes > 0: also refused (InputError "out") when the directory's file system has less free
-/// space than that, before any work (issue 12: a full disk is found up front, not after a long run).
+/// space than that, before any work (a full disk is found up front, not after a long run).
 OutDir prepare_out_dir(const std::string& dir, double needed_bytes = 0);
 /// About how many bytes the trace of s takes in `precision` (rows × columns × characters per value).
 double estimated_trace_bytes(const Scenario& s, const std::string& path, const std::string& precision);

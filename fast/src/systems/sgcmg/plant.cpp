@@ -131,7 +131,7 @@ namespace {
 /// arithmetic otherwise): u is the held u_k, or the servo's rate w.
 ///
 /// The same equations as cmg_matrices + cmg_omega_dot, rearranged for the ~6 000 calls of a 50 s
-/// run (issue 10); tests/sgcmg/test_fast_path.cpp holds it to the long-double reference at 1e-13 of the
+/// run (docs/SPEED.md); tests/sgcmg/test_fast_path.cpp holds it to the long-double reference at 1e-13 of the
 /// size of the terms. In scalars rather than Eigen 3-vectors (whose SSE2 shuffles and spills cost
 /// more than the arithmetic), with:
 ///  * J by its lower triangle: J = J_const + Σ (α_i − β_i) o₁ o₁ᵀ is symmetric (A.9–A.10);

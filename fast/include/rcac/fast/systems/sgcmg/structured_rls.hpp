@@ -29,7 +29,7 @@
 // rest of the step.) With the Joseph option the product (I − K φᵀ) P_j (I − K φᵀ)ᵀ + K Kᵀ/w_j is
 // formed in O(p²) (I − Kφᵀ is a rank-one change of I).
 //
-// Work shared between the rows (issue 10):
+// Work shared between the rows, for speed (docs/SPEED.md):
 //  * Rows with equal σ_j have equal weights w_j and the same regressor, so their P_j are the same
 //    matrix at every step: one P per distinct σ (the (A.35) H has σ = 2√2, 2, 2, the thruster H
 //    √2 three times). σ's within max(l_z, l_u) ε σ_max of each other (the rank cutoff, below the
