@@ -58,6 +58,4 @@ int rcac_mpi_recv(int source, int tag, char* buf, int n) {
 
 void rcac_mpi_finalize() { MPI_Finalize(); }
 
-void rcac_mpi_abort(int code) { MPI_Abort(MPI_COMM_WORLD, code); }
-
 }  // extern "C"

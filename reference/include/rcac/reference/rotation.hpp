@@ -52,13 +52,4 @@ template <class T> T eigenangle_rad(const Mat3<T>& R) {
   return atan2(s, c);
 }
 
-/// (A.36) literally: acos of the clamped cosine. Kept to compare with implementations that use it.
-template <class T> T eigenangle_acos_rad(const Mat3<T>& R) {
-  using std::acos;
-  T c = (R.trace() - T(1)) / T(2);
-  if (c > T(1)) c = T(1);
-  if (c < T(-1)) c = T(-1);
-  return acos(c);
-}
-
 }  // namespace rcac::reference

@@ -61,9 +61,6 @@ template <class T> T eps_five_sixths() {
   return c;
 }
 
-/// Decimal digits needed to round-trip T (max_digits10).
-template <class T> int round_trip_digits() { return std::numeric_limits<T>::max_digits10; }
-
 template <class T> std::string precision_name();
 template <> inline std::string precision_name<double>() { return "double"; }
 template <> inline std::string precision_name<long double>() { return "long-double"; }
