@@ -431,8 +431,7 @@ void dense_update_from_the_cost(const fast::sgcmg::RcacConfig& c, VectorXd& Thet
   }
 }
 
-// Formerly: the fast path's DenseRcacUpdate against reference::rcac_update<double>. The fast path now
-// runs reference::sgcmg::rcac_update<double> itself (in the loop when the structured update does not
+// The fast path runs reference::sgcmg::rcac_update<double> itself (in the loop when the structured update does not
 // apply, and in `rcac eval`), so that update is checked against the evaluation from the cost above,
 // for every A-1 form and both A-2 control terms, at an arbitrary Θ and SPD P; and the fast
 // controller's dense update is checked to be the reference controller at double, step by step.
@@ -1055,7 +1054,7 @@ TEST(FastClosedLoop, ScenarioToleranceIsUsedAndRecorded) {
 #ifdef RCAC_COUNT_MALLOC
 // Allocations happen before and after the per-sample loop, never inside it: the count does not
 // grow with the number of samples (structured and dense updates, CMG and thrusters).
-// The dense update is now the reference controller at double (reference::sgcmg::RcacController,
+// The dense update is the reference controller at double (reference::sgcmg::RcacController,
 // fast/.../controller.hpp), which allocates inside its step; for it the growth must be exactly that
 // of the extra controller steps counted on their own, i.e. nothing else in the loop allocates.
 TEST(FastClosedLoop, PerSampleLoopDoesNotAllocate) {

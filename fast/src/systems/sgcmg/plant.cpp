@@ -220,7 +220,7 @@ namespace {
 /// rotations (Golub & Van Loan, Alg. 8.5.3), which reach |a_pq| ≤ ε tr a in 2–4 sweeps. Each rotation
 /// is backward stable, so the eigenvalues have an absolute error of a few ε λ_max whatever their
 /// spacing. (Eigen's closed form, SelfAdjointEigenSolver::computeDirect, does not: with two
-/// eigenvalues close together its smallest one was off by ~1e-5 relative at λ_min/λ_max ~ 1e-3.)
+/// eigenvalues close together its smallest one is off by ~1e-5 relative at λ_min/λ_max ~ 1e-3.)
 /// False if not converged in kMaxSweeps sweeps (NaN or Inf in a).
 inline bool extreme_eigenvalues3(double a[3][3], double& lambda_min, double& lambda_max) {
   constexpr int kMaxSweeps = 10;

@@ -25,7 +25,7 @@
 
 namespace rcac::reference::magnetic {
 
-/// Largest degree and order of IGRF-14 (of every generation since 2000.0; 10 before).
+/// Largest degree and order of IGRF-14 (of every generation since 2000.0; earlier ones stop at 10).
 inline constexpr int kIgrfDegree = 13;
 
 /// IGRF reference radius a = 6371.2 km (the sphere of the expansion, not an ellipsoid).
