@@ -431,8 +431,8 @@ void dense_update_from_the_cost(const fast::sgcmg::RcacConfig& c, VectorXd& Thet
   }
 }
 
-// The fast path runs reference::sgcmg::rcac_update<double> itself (in the loop when the structured update does not
-// apply, and in `rcac eval`), so that update is checked against the evaluation from the cost above,
+// The fast path runs reference::sgcmg::rcac_update<double> itself (in the loop when the structured
+// update does not apply, and in `rcac eval`), so that update is checked against the evaluation from the cost above,
 // for every A-1 form and both A-2 control terms, at an arbitrary Θ and SPD P; and the fast
 // controller's dense update is checked to be the reference controller at double, step by step.
 TEST(FastRcac, DenseStepEqualsReferenceDoubleForEveryForm) {
