@@ -131,7 +131,7 @@ namespace {
 /// arithmetic otherwise): u is the held u_k, or the servo's rate w.
 ///
 /// The same equations as cmg_matrices + cmg_omega_dot, rearranged for the ~6 000 calls of a 50 s
-/// run (issue 10); tests/sgcmg/test_fast_path.cpp holds it to the long-double reference at 1e-13 of the
+/// run (docs/SPEED.md); tests/sgcmg/test_fast_path.cpp holds it to the long-double reference at 1e-13 of the
 /// size of the terms. In scalars rather than Eigen 3-vectors (whose SSE2 shuffles and spills cost
 /// more than the arithmetic), with:
 ///  * J by its lower triangle: J = J_const + Σ (α_i − β_i) o₁ o₁ᵀ is symmetric (A.9–A.10);
@@ -220,7 +220,7 @@ namespace {
 /// rotations (Golub & Van Loan, Alg. 8.5.3), which reach |a_pq| ≤ ε tr a in 2–4 sweeps. Each rotation
 /// is backward stable, so the eigenvalues have an absolute error of a few ε λ_max whatever their
 /// spacing. (Eigen's closed form, SelfAdjointEigenSolver::computeDirect, does not: with two
-/// eigenvalues close together its smallest one was off by ~1e-5 relative at λ_min/λ_max ~ 1e-3.)
+/// eigenvalues close together its smallest one is off by ~1e-5 relative at λ_min/λ_max ~ 1e-3.)
 /// False if not converged in kMaxSweeps sweeps (NaN or Inf in a).
 inline bool extreme_eigenvalues3(double a[3][3], double& lambda_min, double& lambda_max) {
   constexpr int kMaxSweeps = 10;
