@@ -56,8 +56,8 @@ Eigen::Vector3d Environment::evaluate_field_inertial_nT(double t_s) const {
 FastRunResult simulate(const Scenario& sc, const FastSettings& settings) {
   validate(sc);
   Dopri5Options opt;
-  opt.rtol = settings.rtol > 0 ? settings.rtol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultRtol;
-  opt.atol = settings.atol > 0 ? settings.atol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultAtol;
+  opt.rtol = run_tolerance(settings.rtol, sc.integrator_tolerance, kDefaultRtol);
+  opt.atol = run_tolerance(settings.atol, sc.integrator_tolerance, kDefaultAtol);
   opt.max_steps_per_interval = settings.max_steps_per_interval;
   Dopri5<reference::magnetic::kStateDim> integrator(opt);
   FastRunResult r;

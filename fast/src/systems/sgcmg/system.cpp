@@ -56,23 +56,11 @@ template <class Derived, int N> class LoopSystemBase {
 class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
  public:
   CmgLoopSystem(const Scenario& sc, bool allow_structured)
-      : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)),
-        servo_(reference::sgcmg::gimbal_servo_on(p_)), tau_g_(p_.options.gimbal_servo_time_constant_s),
-        servo_B1_term_(p_.options.gimbal_servo_B1_term == rcac::sgcmg::GimbalServoB1Term::Kept) {}
+      : LoopSystemBase(sc, allow_structured), plant_(make_cmg_plant(p_)), servo_(p_, kWheels) {}
   /// The common sample, and with the servo of A-14 w(t_k) from the previous interval's closed form.
   Sample sample(int k, double t_s, const State& x) {
     Sample smp = LoopSystemBase::sample(k, t_s, x);
-    if (servo_) {
-      if (k == 0) {
-        w_at_sample_.setZero();
-      } else {
-        Vec4 w, w_dot;
-        reference::sgcmg::gimbal_servo(u_prev_, w_at_sample_, t_s - t_prev_sample_, tau_g_, w, w_dot);
-        w_at_sample_ = w;
-      }
-      t_prev_sample_ = t_s;
-      smp.gimbal_rate_rad_s = w_at_sample_;
-    }
+    if (servo_.on()) smp.gimbal_rate_rad_s = servo_.at_sample(k, t_s, u_prev_);
     return smp;
   }
   void control(int k, Sample& smp) {
@@ -86,13 +74,12 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
     return x;
   }
   void rhs(double t, const State& x, const Sample& held, State& xdot) const {
-    if (!servo_) {
+    if (!servo_.on()) {
       cmg_rhs(plant_, x, held.u.head<4>(), xdot);
       return;
     }
     Vec4 w, w_dot;  // the servo's known forcing at s = t − t_k
-    reference::sgcmg::gimbal_servo(Vec4(held.u.head<4>()), w_at_sample_, t - held.t_s, tau_g_, w, w_dot);
-    if (!servo_B1_term_) w_dot.setZero();  // options.gimbal_servo_B1_term = dropped: the lag only
+    servo_.forcing(Vec4(held.u.head<4>()), t, held.t_s, w, w_dot);
     cmg_rhs_servo(plant_, x, w, w_dot, xdot);
   }
   SmallVec gimbal_angle(const State& x) const { return x.tail<4>(); }
@@ -104,12 +91,8 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
 
  private:
   CmgPlant plant_;
-  bool servo_;                       ///< A-14 on
-  double tau_g_;                     ///< τ_g, s
-  Vec4 u_prev_ = Vec4::Zero();       ///< u_k of the current interval
-  Vec4 w_at_sample_ = Vec4::Zero();  ///< w(t_k) of the current interval
-  double t_prev_sample_ = 0;         ///< t_k of the current interval
-  bool servo_B1_term_;               ///< B₁ẇ in (A.12) (options.gimbal_servo_B1_term = kept)
+  Vec4 u_prev_ = Vec4::Zero();  ///< u_k of the current interval
+  reference::sgcmg::GimbalServo<double, Vec4> servo_;  ///< A-14
 };
 
 class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {
@@ -130,12 +113,11 @@ class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {
 template <class System> FastRunResult run(const Scenario& sc, const FastSettings& settings) {
   System system(sc, settings.allow_structured);
   Dopri5Options opt;
-  opt.rtol = settings.rtol > 0 ? settings.rtol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultRtol;
-  opt.atol = settings.atol > 0 ? settings.atol : sc.integrator_tolerance > 0 ? sc.integrator_tolerance : kDefaultAtol;
+  opt.rtol = run_tolerance(settings.rtol, sc.integrator_tolerance, kDefaultRtol);
+  opt.atol = run_tolerance(settings.atol, sc.integrator_tolerance, kDefaultAtol);
   opt.max_steps_per_interval = settings.max_steps_per_interval;
   Dopri5<System::State::RowsAtCompileTime> integrator(opt);
-  int n_int = sample_intervals(sc);
-  if (settings.max_intervals >= 0) n_int = std::min(n_int, settings.max_intervals);
+  const int n_int = run_intervals(sample_intervals(sc), settings.max_intervals);
 
   FastRunResult result;
   result.rtol = opt.rtol;
@@ -145,8 +127,7 @@ template <class System> FastRunResult run(const Scenario& sc, const FastSettings
   result.rcac_update = system.controller().update_name();
   if (settings.keep_samples) result.samples.reserve(static_cast<size_t>(n_int) + 1);
   const LoopOutcome outcome = run_sampled_data_loop(system, integrator, n_int, sc.sample_time_s, [&](const Record& r) {
-    for (int ks : settings.Theta_snapshot_steps)
-      if (ks == r.k) result.Theta_snapshots[r.k] = system.controller().Theta();
+    if (is_snapshot_step(settings.Theta_snapshot_steps, r.k)) result.Theta_snapshots[r.k] = system.controller().Theta();
     if (settings.on_sample) settings.on_sample(r);
     if (settings.keep_samples) result.samples.push_back(r);
     if (settings.progress) settings.progress(r.k, n_int);

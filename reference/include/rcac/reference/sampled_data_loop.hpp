@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rcac {
 
@@ -29,6 +30,24 @@ namespace rcac {
 template <class Scalar> struct SampleInterval {
   Scalar t0, t1, dt;
 };
+
+// The settings every closed-loop run of every path reads the same way.
+
+/// The integrator tolerance of a run: the caller's if > 0, else the scenario's
+/// integrator_tolerance if > 0, else the path's default.
+template <class T> T run_tolerance(const T& requested, double scenario_tolerance, const T& path_default) {
+  return requested > T(0) ? requested : scenario_tolerance > 0 ? T(scenario_tolerance) : path_default;
+}
+
+/// The sample intervals N of a run: the scenario's, at most max_intervals (−1: all).
+inline int run_intervals(int scenario_intervals, int max_intervals) {
+  return max_intervals >= 0 ? std::min(scenario_intervals, max_intervals) : scenario_intervals;
+}
+
+/// Whether Θ is kept after the update at sample k (the run's Theta_snapshot_steps).
+inline bool is_snapshot_step(const std::vector<int>& snapshot_steps, int k) {
+  return std::find(snapshot_steps.begin(), snapshot_steps.end(), k) != snapshot_steps.end();
+}
 
 /// How a loop ended: whole, stopped early on request, or diverged (the samples so far are kept).
 struct LoopOutcome {

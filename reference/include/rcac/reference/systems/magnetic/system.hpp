@@ -236,20 +236,16 @@ template <class T> struct RunResult {
 };
 
 /// The closed loop of System B with a given environment, integrator and RCAC block type (both
-/// paths call this).
+/// paths call this, with the scenario validated).
 template <class T, class StateVector, class Block = RcacBlock<T>, class Env, class Integrator>
 RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrator, const RunSettings& settings) {
-  validate(sc);
   LoopSystem<T, Env, StateVector, Block> system(sc, std::move(environment));
-  int N = sample_intervals(sc);
-  if (settings.max_intervals >= 0) N = std::min(N, settings.max_intervals);
+  const int N = run_intervals(sample_intervals(sc), settings.max_intervals);
   RunResult<T> result;
   result.samples.reserve(static_cast<size_t>(N) + 1);
   const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& s) {
     result.samples.push_back(s);
-    if (std::find(settings.Theta_snapshot_steps.begin(), settings.Theta_snapshot_steps.end(), s.k) !=
-        settings.Theta_snapshot_steps.end())
-      result.Theta_snapshots[s.k] = system.Theta_vec();
+    if (is_snapshot_step(settings.Theta_snapshot_steps, s.k)) result.Theta_snapshots[s.k] = system.Theta_vec();
     if (settings.progress) settings.progress(s.k, N);
   });
   result.diverged = outcome.diverged;
@@ -270,7 +266,7 @@ template <class T> struct ReferenceRun {
 
 template <class T> ReferenceRun<T> simulate(const Scenario& sc, const T& tolerance = T(0), const RunSettings& settings = {}) {
   validate(sc);
-  const T tol = tolerance > T(0) ? tolerance : sc.integrator_tolerance > 0 ? T(sc.integrator_tolerance) : default_tolerance<T>();
+  const T tol = run_tolerance(tolerance, sc.integrator_tolerance, default_tolerance<T>());
   ExtrapolationIntegrator<T> integrator(tol);
   ReferenceRun<T> run;
   run.result = run_loop<T, VecX<T>>(sc, Environment<T>(sc.magnetic()), integrator, settings);

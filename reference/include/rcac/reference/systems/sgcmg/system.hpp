@@ -95,6 +95,43 @@ inline bool gimbal_servo_on(const rcac::sgcmg::Parameters& p) {
   return p.variant == Variant::Cmg && p.options.gimbal_servo_time_constant_s > 0;
 }
 
+/// The gimbal-rate servo of A-14 across the samples of a run, in both paths (V: VecX<T>, or the fast
+/// path's Vec4 at double): w(t_k) from the previous interval's closed form, w(0) = 0, and within an
+/// interval the known forcing w(t), ẇ(t) of gimbal_servo.
+template <class T, class V> class GimbalServo {
+ public:
+  GimbalServo(const rcac::sgcmg::Parameters& p, Eigen::Index gimbals)
+      : on_(gimbal_servo_on(p)), tau_g_(T(p.options.gimbal_servo_time_constant_s)),
+        B1_term_(p.options.gimbal_servo_B1_term == rcac::sgcmg::GimbalServoB1Term::Kept), gimbals_(gimbals) {}
+  bool on() const { return on_; }
+  /// w(t_k) at sample k at time t_s, after the interval that ends there with u_prev held over it.
+  const V& at_sample(int k, const T& t_s, const V& u_prev) {
+    if (k == 0) {
+      w_at_sample_ = V::Zero(gimbals_);
+    } else {
+      V w, w_dot;
+      gimbal_servo(u_prev, w_at_sample_, T(t_s - t_prev_sample_), tau_g_, w, w_dot);
+      w_at_sample_ = w;
+    }
+    t_prev_sample_ = t_s;
+    return w_at_sample_;
+  }
+  /// w(t), ẇ(t) at t in the interval from t_k, with u_k held; ẇ = 0 when
+  /// options.gimbal_servo_B1_term = dropped (the lag only).
+  void forcing(const V& u_k, const T& t, const T& t_k, V& w, V& w_dot) const {
+    gimbal_servo(u_k, w_at_sample_, T(t - t_k), tau_g_, w, w_dot);
+    if (!B1_term_) w_dot.setZero();
+  }
+
+ private:
+  bool on_;
+  T tau_g_;           ///< τ_g, s
+  bool B1_term_;      ///< B₁ẇ in (A.12) (options.gimbal_servo_B1_term = kept)
+  Eigen::Index gimbals_;
+  V w_at_sample_;     ///< w(t_k) of the current interval
+  T t_prev_sample_{}; ///< t_k of the current interval
+};
+
 /// The column names for a scenario of System A (gimbal columns only for the CMG variant, gimbal
 /// rate columns only with the servo of A-14).
 inline std::vector<std::string> trace_column_names(const rcac::sgcmg::Parameters& p) {
@@ -144,9 +181,7 @@ template <class T> class LoopSystem {
 
   explicit LoopSystem(const Scenario& sc)
       : sc_(sc), p_(sc.sgcmg()), plant_(make_plant<T>(p_)), controller_(make_rcac_config<T>(sc)),
-        command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), servo_(gimbal_servo_on(p_)),
-        tau_g_(T(p_.options.gimbal_servo_time_constant_s)),
-        servo_B1_term_(p_.options.gimbal_servo_B1_term == rcac::sgcmg::GimbalServoB1Term::Kept) {}
+        command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), servo_(p_, plant_.cmg.n()) {}
 
   State initial_state() const {
     VecX<T> gimbal0(p_.variant == Variant::Cmg ? p_.initial_gimbal_deg.size() : 0);
@@ -165,17 +200,7 @@ template <class T> class LoopSystem {
         p_.variant == Variant::Cmg
             ? min_singular_value(cmg_matrices(plant_.cmg, state_gimbal_angle(x), state_omega(x)).B_cmg)
             : std::numeric_limits<T>::quiet_NaN();
-    if (servo_) {  // w(t_k) from the previous interval's closed form; w(0) = 0
-      if (k == 0) {
-        w_at_sample_ = VecX<T>::Zero(plant_.cmg.n());
-      } else {
-        VecX<T> w, w_dot;
-        gimbal_servo(u_held_, w_at_sample_, T(t_s - t_prev_sample_), tau_g_, w, w_dot);
-        w_at_sample_ = w;
-      }
-      t_prev_sample_ = t_s;
-      smp.gimbal_rate_rad_s = w_at_sample_;
-    }
+    if (servo_.on()) smp.gimbal_rate_rad_s = servo_.at_sample(k, t_s, u_held_);
     return smp;
   }
 
@@ -189,13 +214,12 @@ template <class T> class LoopSystem {
   /// With the servo of A-14, f(t, x, u_k) has the known forcing w(t), ẇ(t) of gimbal_servo, from
   /// w(t_k) and u_k, at s = t − t_k; θ̇ = w is integrated with the rest of the state.
   void rhs(const T& t, const State& x, const Sample& held, State& xdot) const {
-    if (!servo_) {
+    if (!servo_.on()) {
       xdot = plant_.rhs(x, u_held_);
       return;
     }
     VecX<T> w, w_dot;
-    gimbal_servo(u_held_, w_at_sample_, T(t - held.t_s), tau_g_, w, w_dot);
-    if (!servo_B1_term_) w_dot.setZero();  // options.gimbal_servo_B1_term = dropped: the lag only
+    servo_.forcing(u_held_, t, held.t_s, w, w_dot);
     xdot = cmg_rhs_servo(plant_.cmg, x, w, w_dot);
   }
 
@@ -216,30 +240,22 @@ template <class T> class LoopSystem {
   NoiseStream noise_;
   Vec3<T> a_;
   VecX<T> u_held_;  ///< u_k of the last control(), held over the interval
-  bool servo_;      ///< A-14 on
-  T tau_g_;         ///< τ_g, s
-  VecX<T> w_at_sample_;  ///< w(t_k) of the current interval (A-14)
-  T t_prev_sample_;      ///< t_k of the current interval
-  bool servo_B1_term_;   ///< B₁ẇ in (A.12) (options.gimbal_servo_B1_term = kept)
+  GimbalServo<T, VecX<T>> servo_;  ///< A-14
 };
 
 template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T>& settings = {}) {
   validate(sc);
   LoopSystem<T> system(sc);
-  const T tol = settings.integrator_tolerance > T(0) ? settings.integrator_tolerance
-                : sc.integrator_tolerance > 0        ? T(sc.integrator_tolerance)
-                                                     : default_tolerance<T>();
+  const T tol = run_tolerance(settings.integrator_tolerance, sc.integrator_tolerance, default_tolerance<T>());
   ExtrapolationIntegrator<T> integrator(tol);
-  int N = sample_intervals(sc);
-  if (settings.max_intervals >= 0) N = std::min(N, settings.max_intervals);
+  const int N = run_intervals(sample_intervals(sc), settings.max_intervals);
 
   RunResult<T> result;
   result.integrator_tolerance = tol;
   result.integrator_max_rows = integrator.max_rows();
   const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& smp) {
     if (settings.on_rcac_step) settings.on_rcac_step(smp.k, system.controller().state());
-    for (int ks : settings.Theta_snapshot_steps)
-      if (ks == smp.k) result.Theta_snapshots[smp.k] = system.controller().state().Theta;
+    if (is_snapshot_step(settings.Theta_snapshot_steps, smp.k)) result.Theta_snapshots[smp.k] = system.controller().state().Theta;
     result.samples.push_back(smp);
     if (settings.progress) settings.progress(smp.k, N);
   });
