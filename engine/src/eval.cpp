@@ -87,69 +87,51 @@ int eval_lines_sequential(std::istream& in, std::ostream& out, const std::string
   return any_failed ? kExitBadInput : 0;
 }
 
-/// --lines --jobs N: a reader thread hands out the lines, N workers evaluate them, and this thread
-/// writes the responses in input order, each as soon as it and every earlier one are ready (a caller
-/// that writes one line and waits for its answer gets it). At most kWindow lines are in flight.
-/// An error that is not bad input (e.g. out of memory) is rethrown here when its line's turn comes,
-/// after every earlier response has been written, as the sequential loop would.
-int eval_lines_parallel(std::istream& in, std::ostream& out, const std::string& path, const std::string& precision,
-                        int jobs) {
-  constexpr long kWindow = 4096;
-  struct Done {
-    std::string text;
-    bool failed = false;
-    std::exception_ptr error;
-  };
-  // Shared by the threads; held by a shared_ptr so that a reader left blocked on standard input
-  // after an error (below) still has it.
-  struct Shared {
-    std::mutex m;
-    std::condition_variable work_cv, done_cv, room_cv;
-    std::deque<std::pair<long, std::string>> queue;  // read, not yet taken by a worker
-    std::map<long, Done> done;                       // evaluated, not yet written
-    long read = 0, written = 0;
-    bool input_over = false, stop = false, read_failed = false;
-    std::exception_ptr fatal;  // an error in a thread's own bookkeeping (out of memory), for the writer
-  };
-  const auto shared = std::make_shared<Shared>();
-  Shared& sh = *shared;
+/// The state that --lines --jobs N shares between its reader, its workers and its writer (the
+/// calling thread). Held by a shared_ptr so that a reader left blocked on standard input after an
+/// error still has it.
+class LinePipeline {
+ public:
+  /// At most this many lines are in flight (read, not yet written).
+  static constexpr long kWindow = 4096;
 
-  std::thread reader([shared, &in] {
-    Shared& r = *shared;
+  /// The reader: hands out the lines of `in`, numbered from 1, while the window has room.
+  void read(std::istream& in) {
     std::string line;
     try {
       while (true) {
         {
-          std::unique_lock<std::mutex> lk(r.m);
-          r.room_cv.wait(lk, [&] { return r.stop || r.read - r.written < kWindow; });
-          if (r.stop) break;
+          std::unique_lock<std::mutex> lk(m_);
+          room_cv_.wait(lk, [&] { return stop_ || read_ - written_ < kWindow; });
+          if (stop_) break;
         }
         if (!std::getline(in, line)) break;
-        std::lock_guard<std::mutex> lk(r.m);
-        r.queue.emplace_back(++r.read, std::move(line));
-        r.work_cv.notify_one();
+        std::lock_guard<std::mutex> lk(m_);
+        queue_.emplace_back(++read_, std::move(line));
+        work_cv_.notify_one();
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lk(r.m);
-      if (!r.fatal) r.fatal = std::current_exception();
+      fail(std::current_exception());
     }
-    std::lock_guard<std::mutex> lk(r.m);
-    r.read_failed = in.bad();
-    r.input_over = true;
-    r.work_cv.notify_all();
-    r.done_cv.notify_all();
-  });
-  std::vector<std::thread> workers;
-  const auto worker = [&] {
+    std::lock_guard<std::mutex> lk(m_);
+    read_failed_ = in.bad();
+    input_over_ = true;
+    work_cv_.notify_all();
+    done_cv_.notify_all();
+  }
+
+  /// A worker: evaluates lines until the input is over or the pipeline stops. An error that is not
+  /// bad input is kept with its line, for the writer.
+  void evaluate(const std::string& path, const std::string& precision) {
     try {
       while (true) {
         std::pair<long, std::string> item;
         {
-          std::unique_lock<std::mutex> lk(sh.m);
-          sh.work_cv.wait(lk, [&] { return sh.stop || !sh.queue.empty() || sh.input_over; });
-          if (sh.stop || sh.queue.empty()) return;
-          item = std::move(sh.queue.front());
-          sh.queue.pop_front();
+          std::unique_lock<std::mutex> lk(m_);
+          work_cv_.wait(lk, [&] { return stop_ || !queue_.empty() || input_over_; });
+          if (stop_ || queue_.empty()) return;
+          item = std::move(queue_.front());
+          queue_.pop_front();
         }
         Done d;
         try {
@@ -157,72 +139,115 @@ int eval_lines_parallel(std::istream& in, std::ostream& out, const std::string& 
         } catch (...) {
           d.error = std::current_exception();
         }
-        std::lock_guard<std::mutex> lk(sh.m);
-        sh.done.emplace(item.first, std::move(d));
-        sh.done_cv.notify_all();
+        std::lock_guard<std::mutex> lk(m_);
+        done_.emplace(item.first, std::move(d));
+        done_cv_.notify_all();
       }
     } catch (...) {
-      std::lock_guard<std::mutex> lk(sh.m);
-      if (!sh.fatal) sh.fatal = std::current_exception();
-      sh.done_cv.notify_all();
+      fail(std::current_exception());
     }
-  };
-  try {
-    for (int t = 0; t < jobs; ++t) workers.emplace_back(worker);
-  } catch (...) {  // a thread that cannot be started: the others are stopped, then the error is reported
-    std::lock_guard<std::mutex> lk(sh.m);
-    if (!sh.fatal) sh.fatal = std::current_exception();
   }
 
-  bool any_failed = false;
-  std::exception_ptr error;
-  while (true) {
-    Done d;
-    {
-      std::unique_lock<std::mutex> lk(sh.m);
-      if (sh.done.find(sh.written + 1) == sh.done.end()) {
-        lk.unlock();
-        out.flush();  // nothing more to write at once: let the caller see what there is
-        lk.lock();
+  /// The writer: the responses in input order, each as soon as it and every earlier one are ready
+  /// (a caller that writes one line and waits for its answer gets it). Returns whether some line
+  /// failed; `error` is set to the first error that is not bad input, when its line's turn comes,
+  /// after every earlier response has been written, as the sequential loop would.
+  bool write(std::ostream& out, std::exception_ptr& error) {
+    bool any_failed = false;
+    while (true) {
+      Done d;
+      {
+        std::unique_lock<std::mutex> lk(m_);
+        if (done_.find(written_ + 1) == done_.end()) {
+          lk.unlock();
+          out.flush();  // nothing more to write at once: let the caller see what there is
+          lk.lock();
+        }
+        done_cv_.wait(lk, [&] { return fatal_ || done_.count(written_ + 1) > 0 || (input_over_ && written_ == read_); });
+        if (fatal_) {
+          error = fatal_;
+          break;
+        }
+        auto it = done_.find(written_ + 1);
+        if (it == done_.end()) break;  // every line read has been written
+        d = std::move(it->second);
+        done_.erase(it);
       }
-      sh.done_cv.wait(lk, [&] { return sh.fatal || sh.done.count(sh.written + 1) > 0 || (sh.input_over && sh.written == sh.read); });
-      if (sh.fatal) {
-        error = sh.fatal;
+      if (d.error) {
+        error = d.error;
         break;
       }
-      auto it = sh.done.find(sh.written + 1);
-      if (it == sh.done.end()) break;  // every line read has been written
-      d = std::move(it->second);
-      sh.done.erase(it);
+      out << d.text << "\n";
+      any_failed = any_failed || d.failed;
+      std::lock_guard<std::mutex> lk(m_);
+      ++written_;
+      room_cv_.notify_one();
     }
-    if (d.error) {
-      error = d.error;
-      break;
-    }
-    out << d.text << "\n";
-    any_failed = any_failed || d.failed;
-    std::lock_guard<std::mutex> lk(sh.m);
-    ++sh.written;
-    sh.room_cv.notify_one();
+    return any_failed;
   }
-  {
-    std::lock_guard<std::mutex> lk(sh.m);
-    sh.stop = true;
-    sh.work_cv.notify_all();
-    sh.room_cv.notify_all();
+
+  /// Stops the reader and the workers.
+  void stop() {
+    std::lock_guard<std::mutex> lk(m_);
+    stop_ = true;
+    work_cv_.notify_all();
+    room_cv_.notify_all();
   }
+
+  /// An error in a thread's own bookkeeping (out of memory, a thread that cannot start), for the writer.
+  void fail(std::exception_ptr e) {
+    std::lock_guard<std::mutex> lk(m_);
+    if (!fatal_) fatal_ = std::move(e);
+    done_cv_.notify_all();
+  }
+
+  bool read_failed() {
+    std::lock_guard<std::mutex> lk(m_);
+    return read_failed_;
+  }
+
+ private:
+  struct Done {
+    std::string text;
+    bool failed = false;
+    std::exception_ptr error;
+  };
+  std::mutex m_;
+  std::condition_variable work_cv_, done_cv_, room_cv_;
+  std::deque<std::pair<long, std::string>> queue_;  // read, not yet taken by a worker
+  std::map<long, Done> done_;                       // evaluated, not yet written
+  long read_ = 0, written_ = 0;
+  bool input_over_ = false, stop_ = false, read_failed_ = false;
+  std::exception_ptr fatal_;
+};
+
+/// --lines --jobs N: a reader thread hands out the lines, N workers evaluate them, and this thread
+/// writes the responses in input order (LinePipeline).
+int eval_lines_parallel(std::istream& in, std::ostream& out, const std::string& path, const std::string& precision,
+                        int jobs) {
+  const auto pipeline = std::make_shared<LinePipeline>();
+  std::thread reader([pipeline, &in] { pipeline->read(in); });
+  std::vector<std::thread> workers;
+  try {
+    for (int t = 0; t < jobs; ++t) workers.emplace_back([&] { pipeline->evaluate(path, precision); });
+  } catch (...) {  // a thread that cannot be started: the others are stopped, then the error is reported
+    pipeline->fail(std::current_exception());
+  }
+  std::exception_ptr error;
+  const bool any_failed = pipeline->write(out, error);
+  pipeline->stop();
   out.flush();
   for (std::thread& w : workers) w.join();
   if (error) {
     // The reader may be blocked on standard input, which the caller may keep open: the error ends
-    // the process (main prints it), so that reader is not waited for (it holds the shared state
-    // and touches nothing else). A file's reader never blocks.
+    // the process (main prints it), so that reader is not waited for (it holds the pipeline and
+    // touches nothing else). A file's reader never blocks.
     if (&in == &std::cin) reader.detach();
     else reader.join();
     std::rethrow_exception(error);
   }
   reader.join();
-  if (sh.read_failed) throw InputError("request", "cannot read standard input");
+  if (pipeline->read_failed()) throw InputError("request", "cannot read standard input");
   return any_failed ? kExitBadInput : 0;
 }
 

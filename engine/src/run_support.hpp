@@ -43,34 +43,39 @@ template <class T> void set_precision(RunOutcome& o, const std::string& path) {
   o.digits10 = std::numeric_limits<T>::digits10;
 }
 
-/// The manifest's integrator block of a reference run (the extrapolation integrator).
-template <class Stats>
-nlohmann::json reference_integrator_json(const std::string& method, const std::string& tolerance_text, int max_rows,
-                                         const Stats& stats) {
-  return {{"method", method},
-          {"tolerance", tolerance_text},
-          {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
-          {"max_rows", max_rows},
-          {"stats",
-           {{"rhs_evaluations", stats.rhs_evaluations},
-            {"accepted_steps", stats.accepted_steps},
-            {"rejected_steps", stats.rejected_steps},
-            {"max_rows_used", stats.max_rows_used}}}};
+/// The integrator of a reference run (the extrapolation integrator) in its outcome: the tolerance
+/// used, also as text in T, and the manifest's integrator block.
+template <class T, class Stats>
+void set_reference_integrator(RunOutcome& o, const std::string& method, const T& tolerance, int max_rows, const Stats& stats) {
+  o.tolerance = static_cast<double>(tolerance);
+  o.tolerance_text = to_decimal(tolerance);
+  o.integrator = {{"method", method},
+                 {"tolerance", o.tolerance_text},
+                 {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
+                 {"max_rows", max_rows},
+                 {"stats",
+                  {{"rhs_evaluations", stats.rhs_evaluations},
+                   {"accepted_steps", stats.accepted_steps},
+                   {"rejected_steps", stats.rejected_steps},
+                   {"max_rows_used", stats.max_rows_used}}}};
 }
 
-/// The manifest's integrator block of a fast run (Dormand–Prince).
+/// The integrator of a fast run (Dormand–Prince) in its outcome: rtol as the tolerance, and the
+/// manifest's integrator block.
 template <class Stats>
-nlohmann::json fast_integrator_json(const std::string& method, double rtol, double atol, long max_steps, const Stats& stats) {
-  return {{"method", method},
-          {"rtol", to_decimal(rtol)},
-          {"atol", to_decimal(atol)},
-          {"tolerance", to_decimal(rtol)},
-          {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
-          {"max_steps_per_interval", max_steps},
-          {"stats",
-           {{"rhs_evaluations", stats.rhs_evaluations},
-            {"accepted_steps", stats.accepted_steps},
-            {"rejected_steps", stats.rejected_steps}}}};
+void set_fast_integrator(RunOutcome& o, const std::string& method, double rtol, double atol, long max_steps, const Stats& stats) {
+  o.tolerance = rtol;
+  o.tolerance_text = to_decimal(rtol);
+  o.integrator = {{"method", method},
+                 {"rtol", to_decimal(rtol)},
+                 {"atol", to_decimal(atol)},
+                 {"tolerance", to_decimal(rtol)},
+                 {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
+                 {"max_steps_per_interval", max_steps},
+                 {"stats",
+                  {{"rhs_evaluations", stats.rhs_evaluations},
+                   {"accepted_steps", stats.accepted_steps},
+                   {"rejected_steps", stats.rejected_steps}}}};
 }
 
 /// The metric series of every sample and, if `rows` (RunRequest::trace), one trace row per sample

@@ -35,6 +35,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <memory>
 #include <optional>
 #include <sys/file.h>
 #include <thread>
@@ -191,6 +192,158 @@ void sweep_worker_rank(MpiWorld& world, const SweepArgs& a) {
   world.send(0, kTagDone, "");
 }
 
+/// The output directory of a sweep as rank 0 opens it, before any point is computed.
+struct OpenSweepDir {
+  std::string dir;
+  OutDir out;
+  std::unique_ptr<DirLock> lock;        ///< held until the sweep ends
+  nlohmann::json definition;            ///< sweep.json: what the sweep is
+  std::vector<nlohmann::json> results;  ///< one per point; the finished ones read back
+  std::vector<size_t> todo;             ///< the points still to compute, in grid order
+};
+
+/// Creates or reopens dir: checked writable and large enough, locked against a second sweep, the
+/// temporaries of an interrupted write removed, its sweep.json written or checked against this
+/// sweep, and the finished points read back, so that the same command resumes.
+OpenSweepDir open_sweep_dir(const SweepArgs& a, const SweepSetup& s, const std::string& dir) {
+  const SweepDefinition& d = s.d;
+  const std::string& path = s.path;
+  const std::string& precision = s.precision;
+  const size_t n = d.points.size();
+  OpenSweepDir o;
+  o.dir = dir;
+  o.out = prepare_out_dir(dir, 600.0 * static_cast<double>(n) + 16384);  // a point file and a table row each
+  fs::create_directories(dir + "/points");
+  o.lock = std::make_unique<DirLock>(dir);
+  // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
+  for (const auto& e : fs::directory_iterator(dir + "/points"))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+  for (const auto& e : fs::directory_iterator(dir))  // and of sweep.json (table.csv's etc.: write_outputs)
+    if (e.path().filename().string().rfind("sweep.json.tmp.", 0) == 0) fs::remove(e.path());
+
+  o.definition = {{"format", "rcac-sweep-definition/1"},
+                {"sweep", d.name},
+                {"base_scenario", d.base_scenario},
+                {"step", shortest_decimal(d.step)},
+                {"step_meaning", d.step_meaning},
+                {"points", d.points.size()},
+                {"path", path},
+                {"precision", precision},
+                {"tolerance", a.tolerance},
+                {"sets", a.sets}};
+  const std::string definition_file = dir + "/sweep.json";
+  std::error_code ec;
+  if (fs::exists(definition_file, ec)) {
+    nlohmann::json old;
+    try {
+      old = nlohmann::json::parse(read_text_file(definition_file, "out"));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
+    }
+    if (old != o.definition)
+      throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
+                                  ", see its sweep.json); use another --out or remove it");
+  } else {
+    write_file_atomically(definition_file, o.definition.dump(2) + "\n");
+  }
+  // Finished points are kept; the rest are handed out in grid order to this rank's threads and the other ranks.
+  o.results.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    if (!read_point(dir, i, d.points[i], o.results[i])) o.todo.push_back(i);
+  return o;
+}
+
+/// The end of a sweep on rank 0: table.csv and timing.csv in grid order, the summary, and the
+/// manifest (provenance as for a run: the base scenario with --set, errata, integrator, noise,
+/// version), written into the sweep's directory; what `rcac sweep` reports.
+SweepReport write_sweep(const SweepArgs& a, const SweepSetup& s, const OpenSweepDir& opened, size_t resumed,
+                        size_t computed, const std::vector<size_t>& computed_by_rank, int mpi_processes, double wall,
+                        const std::optional<RunOutcome>& first_outcome) {
+  const SweepDefinition& d = s.d;
+  const std::string& path = s.path;
+  const std::string& precision = s.precision;
+  const size_t n = d.points.size();
+  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
+  Table rows, timing_rows;
+  rows.columns = {"point"};
+  rows.columns.insert(rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
+  rows.columns.insert(rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  timing_rows.columns = {"point", "wall_time_s"};
+  size_t settled = 0, diverged = 0;
+  double smallest_sv = std::numeric_limits<double>::infinity();
+  long smallest_sv_point = -1;
+  nlohmann::json below = nlohmann::json::array();  // d.report_min_sv_below
+  for (size_t i = 0; i < n; ++i) {
+    const nlohmann::json& r = opened.results[i];
+    std::vector<std::string> row = {std::to_string(i)};
+    for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
+    const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
+    row.insert(row.end(), m.begin(), m.end());
+    rows.rows.push_back(std::move(row));
+    timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
+    if (m[0] != "nan") ++settled;
+    if (m[4] == "1") ++diverged;
+    const double sv = std::strtod(m[2].c_str(), nullptr);
+    if (std::isfinite(sv)) {
+      if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
+      if (sv < d.report_min_sv_below) below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+    }
+  }
+  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
+                            precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
+                            "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
+  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
+                             table_to_csv(timing_rows);
+  nlohmann::json summary = {{"points", n},
+                            {"resumed", resumed},
+                            {"computed", computed},
+                            {"settled", settled},
+                            {"diverged", diverged},
+                            {"jobs", a.jobs},
+                            {"mpi_processes", mpi_processes},
+                            {"computed_by_mpi_rank", computed_by_rank},
+                            {"wall_time_s", wall},
+                            {"points_per_s", computed == 0 || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(computed / wall)}};
+  if (smallest_sv_point >= 0)
+    summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
+                                              {"params", opened.results[static_cast<size_t>(smallest_sv_point)]["params"]},
+                                              {"min_singular_value", shortest_decimal(smallest_sv)}};
+  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = below;
+
+  // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
+  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
+    RunRequest r = s.rq;
+    r.max_intervals = 0;  // only the outcome's provenance fields are needed
+    return r;
+  }());
+  nlohmann::json m = make_manifest("sweep", s.base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
+  m["format"] = "rcac-sweep/1";
+  m.erase("trace_columns");
+  m.erase("rows");
+  m["sweep"] = opened.definition;
+  m["table_columns"] = rows.columns;
+  write_outputs(opened.out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
+
+  SweepReport result;
+  result.name = d.name;
+  result.path = path;
+  result.precision = precision;
+  result.dir = opened.dir;
+  result.points = n;
+  result.resumed = resumed;
+  result.computed = computed;
+  result.settled = settled;
+  result.diverged = diverged;
+  result.jobs = a.jobs;
+  result.mpi_processes = mpi_processes;
+  result.smallest_sv_point = smallest_sv_point;
+  result.smallest_sv = shortest_decimal(smallest_sv);
+  result.below_threshold = d.report_min_sv_below;
+  result.below = d.report_min_sv_below > 0 ? static_cast<long>(below.size()) : -1;
+  result.wall_time_s = wall;
+  return result;
+}
+
 }  // namespace
 
 SweepReport sweep_command(const SweepArgs& a) {
@@ -235,10 +388,7 @@ SweepReport sweep_command(const SweepArgs& a) {
     }
   };
   std::optional<SweepSetup> setup;
-  std::optional<OutDir> out;
-  std::optional<DirLock> lock;
-  std::vector<nlohmann::json> results;
-  nlohmann::json definition;
+  std::optional<OpenSweepDir> opened;
   try {
     setup = setup_sweep(a);
   } catch (...) {
@@ -248,54 +398,17 @@ SweepReport sweep_command(const SweepArgs& a) {
   }
   const SweepSetup& s = *setup;
   const SweepDefinition& d = s.d;
-  const std::string& path = s.path;
-  const std::string& precision = s.precision;
   const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
   const size_t n = d.points.size();
   try {
-    out = prepare_out_dir(dir, 600.0 * static_cast<double>(n) + 16384);  // a point file and a table row each
-    fs::create_directories(dir + "/points");
-    lock.emplace(dir);
-    // Temporaries of an interrupted write (write_file_atomically's NAME.tmp.PID.N) are never read; remove them.
-    for (const auto& e : fs::directory_iterator(dir + "/points"))
-      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
-    for (const auto& e : fs::directory_iterator(dir))  // and of sweep.json (table.csv's etc.: write_outputs)
-      if (e.path().filename().string().rfind("sweep.json.tmp.", 0) == 0) fs::remove(e.path());
-
-    definition = {{"format", "rcac-sweep-definition/1"},
-                  {"sweep", d.name},
-                  {"base_scenario", d.base_scenario},
-                  {"step", shortest_decimal(d.step)},
-                  {"step_meaning", d.step_meaning},
-                  {"points", d.points.size()},
-                  {"path", path},
-                  {"precision", precision},
-                  {"tolerance", a.tolerance},
-                  {"sets", a.sets}};
-    const std::string definition_file = dir + "/sweep.json";
-    std::error_code ec;
-    if (fs::exists(definition_file, ec)) {
-      nlohmann::json old;
-      try {
-        old = nlohmann::json::parse(read_text_file(definition_file, "out"));
-      } catch (const nlohmann::json::exception&) {
-        throw InputError("out", definition_file + " is not a sweep definition; use another --out or remove it");
-      }
-      if (old != definition)
-        throw InputError("out", dir + " holds a different sweep (" + old.value("sweep", std::string("?")) +
-                                    ", see its sweep.json); use another --out or remove it");
-    } else {
-      write_file_atomically(definition_file, definition.dump(2) + "\n");
-    }
-    // Finished points are kept; the rest are handed out in grid order to this rank's threads and the other ranks.
-    results.resize(n);
-    for (size_t i = 0; i < n; ++i)
-      if (!read_point(dir, i, d.points[i], results[i])) todo.push_back(i);
+    opened = open_sweep_dir(a, s, dir);
   } catch (...) {
     failed = true;
     serve_other_ranks();
     throw;
   }
+  std::vector<nlohmann::json>& results = opened->results;
+  todo = opened->todo;
   const size_t resumed = n - todo.size();
 
   std::optional<RunOutcome> first_outcome;
@@ -354,85 +467,7 @@ SweepReport sweep_command(const SweepArgs& a) {
   report(true);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
-  Table rows, timing_rows;
-  rows.columns = {"point"};
-  rows.columns.insert(rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
-  rows.columns.insert(rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
-  timing_rows.columns = {"point", "wall_time_s"};
-  size_t settled = 0, diverged = 0;
-  double smallest_sv = std::numeric_limits<double>::infinity();
-  long smallest_sv_point = -1;
-  nlohmann::json below = nlohmann::json::array();  // d.report_min_sv_below
-  for (size_t i = 0; i < n; ++i) {
-    const nlohmann::json& r = results[i];
-    std::vector<std::string> row = {std::to_string(i)};
-    for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
-    const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
-    row.insert(row.end(), m.begin(), m.end());
-    rows.rows.push_back(std::move(row));
-    timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
-    if (m[0] != "nan") ++settled;
-    if (m[4] == "1") ++diverged;
-    const double sv = std::strtod(m[2].c_str(), nullptr);
-    if (std::isfinite(sv)) {
-      if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
-      if (sv < d.report_min_sv_below) below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
-    }
-  }
-  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
-                            precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
-                            "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
-  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
-                             table_to_csv(timing_rows);
-  nlohmann::json summary = {{"points", n},
-                            {"resumed", resumed},
-                            {"computed", todo.size()},
-                            {"settled", settled},
-                            {"diverged", diverged},
-                            {"jobs", a.jobs},
-                            {"mpi_processes", world.size()},
-                            {"computed_by_mpi_rank", computed_by_rank},
-                            {"wall_time_s", wall},
-                            {"points_per_s", todo.empty() || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(todo.size() / wall)}};
-  if (smallest_sv_point >= 0)
-    summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
-                                              {"params", results[static_cast<size_t>(smallest_sv_point)]["params"]},
-                                              {"min_singular_value", shortest_decimal(smallest_sv)}};
-  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = below;
-
-  // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
-  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
-    RunRequest r = s.rq;
-    r.max_intervals = 0;  // only the outcome's provenance fields are needed
-    return r;
-  }());
-  nlohmann::json m = make_manifest("sweep", s.base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
-  m["format"] = "rcac-sweep/1";
-  m.erase("trace_columns");
-  m.erase("rows");
-  m["sweep"] = definition;
-  m["table_columns"] = rows.columns;
-  write_outputs(*out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
-
-  SweepReport result;
-  result.name = d.name;
-  result.path = path;
-  result.precision = precision;
-  result.dir = dir;
-  result.points = n;
-  result.resumed = resumed;
-  result.computed = todo.size();
-  result.settled = settled;
-  result.diverged = diverged;
-  result.jobs = a.jobs;
-  result.mpi_processes = world.size();
-  result.smallest_sv_point = smallest_sv_point;
-  result.smallest_sv = shortest_decimal(smallest_sv);
-  result.below_threshold = d.report_min_sv_below;
-  result.below = d.report_min_sv_below > 0 ? static_cast<long>(below.size()) : -1;
-  result.wall_time_s = wall;
-  return result;
+  return write_sweep(a, s, *opened, resumed, todo.size(), computed_by_rank, world.size(), wall, first_outcome);
 }
 
 }  // namespace rcac::engine

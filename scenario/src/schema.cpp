@@ -1,5 +1,7 @@
 #include "rcac/scenario/schema.hpp"
 
+#include "rcac/common/json.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -179,15 +181,8 @@ void read_segment(const json& v, const std::string& path, RateSegment& seg) { re
 
 json vec_json(const Eigen::Vector3d& v) { return json::array({v(0), v(1), v(2)}); }
 
-json matrix_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
+// Scenario values are finite (validated), so each is a plain JSON number.
+json matrix_json(const Eigen::MatrixXd& m) { return rcac::matrix_json(m, [](double x) { return json(x); }); }
 
 json axis_angle_json(const AxisAngle& r) { return write_object(axis_angle_fields(), r); }
 json segment_json(const RateSegment& seg) { return write_object(segment_fields(), seg); }

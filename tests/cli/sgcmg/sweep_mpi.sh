@@ -29,11 +29,14 @@ done
 expect_status 0 timeout 300 "${MPIRUN[@]}" -n 2 "$RCAC" sweep angle-sweep --step 10 --jobs 2 --out "$TMP/mpi2j2"
 cmp -s "$TMP/plain/table.csv" "$TMP/mpi2j2/table.csv" || fail "table.csv differs with mpirun -n 2 --jobs 2"
 
-# Interrupted, then resumed by the same command (without MPI and with it): the same table.
-expect_status 0 "$RCAC" sweep angle-sweep --step 2 --jobs 2 --out "$TMP/whole"
+# Interrupted, then resumed by the same command (without MPI and with it): the same table. The grid
+# is large (2884 points, about 3.6 s on two idle cores) because mpirun takes about 1 s after a SIGTERM
+# to end its ranks: a grid that an idle machine finishes in that time (step 2: 724 points, 0.9 s)
+# would never be partial.
+expect_status 0 "$RCAC" sweep angle-sweep --step 0.5 --jobs 2 --out "$TMP/whole"
 for signal in TERM KILL; do
   out="$TMP/killed-$signal"
-  "${MPIRUN[@]}" -n 2 "$RCAC" sweep angle-sweep --step 2 --jobs 1 --out "$out" >/dev/null 2>&1 &
+  "${MPIRUN[@]}" -n 2 "$RCAC" sweep angle-sweep --step 0.5 --jobs 1 --out "$out" >/dev/null 2>&1 &
   pid=$!
   for _ in $(seq 200); do  # until some points are done
     [ "$(ls "$out/points" 2>/dev/null | grep -c json)" -ge 20 ] && break
@@ -50,9 +53,9 @@ for signal in TERM KILL; do
   for _ in $(seq 100); do pgrep -f -- "--out $out" >/dev/null || break; sleep 0.1; done
   pgrep -f -- "--out $out" >/dev/null && fail "$signal: rank processes left running"
   done_before=$(ls "$out/points" | grep -c '\.json$')
-  [ "$done_before" -ge 1 ] && [ "$done_before" -lt 724 ] || fail "$signal: expected a partial sweep, $done_before points done"
+  [ "$done_before" -ge 1 ] && [ "$done_before" -lt 2884 ] || fail "$signal: expected a partial sweep, $done_before points done"
   [ ! -e "$out/table.csv" ] || fail "$signal: table.csv written by an interrupted sweep"
-  expect_status 0 timeout 300 "${MPIRUN[@]}" -n 3 "$RCAC" sweep angle-sweep --step 2 --jobs 1 --out "$out"
+  expect_status 0 timeout 300 "${MPIRUN[@]}" -n 3 "$RCAC" sweep angle-sweep --step 0.5 --jobs 1 --out "$out"
   printf '%s' "$OUT" | grep -q "resumed" || fail "$signal resume: $OUT"
   cmp -s "$TMP/whole/table.csv" "$out/table.csv" || fail "$signal: resumed table.csv differs from the uninterrupted one"
 done

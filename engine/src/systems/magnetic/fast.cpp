@@ -17,9 +17,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   RunOutcome o;
   set_precision<double>(o, "fast");
   add_run(o, sc, r.result, rq);
-  o.tolerance = r.rtol;
-  o.tolerance_text = to_decimal(r.rtol);
-  o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  set_fast_integrator(o, r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
   o.integrator["environment"] = fast::magnetic::Environment::method();
   o.rcac_update = controller_text(sc.magnetic());
   return o;

@@ -90,10 +90,8 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   RunOutcome o;
   set_precision<T>(o, "reference");
   add_run(o, sc, r.result, rq);
-  o.tolerance = static_cast<double>(r.integrator_tolerance);
-  o.tolerance_text = to_decimal(r.integrator_tolerance);
-  o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
-                                           r.integrator_max_rows, r.integrator);
+  set_reference_integrator(o, reference::ExtrapolationIntegrator<T>::method(), r.integrator_tolerance,
+                           r.integrator_max_rows, r.integrator);
   o.integrator["environment"] = ref::Environment<T>::method();
   o.rcac_update = controller_text(sc.magnetic());
   return o;

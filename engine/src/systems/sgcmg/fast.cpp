@@ -29,9 +29,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
 
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
-  o.tolerance = r.rtol;
-  o.tolerance_text = to_decimal(r.rtol);
-  o.integrator = fast_integrator_json(r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  set_fast_integrator(o, r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
   o.rcac_update = r.rcac_update;
   o.Theta_dim = ref::make_rcac_config<double>(sc).Theta_dim();
   o.Theta_layout = kThetaLayout;

@@ -73,10 +73,8 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   add_samples(o, sc, r.samples, rq);
   o.diverged = r.diverged;
   o.divergence_reason = r.divergence_reason;
-  o.tolerance = static_cast<double>(r.integrator_tolerance);
-  o.tolerance_text = to_decimal(r.integrator_tolerance);
-  o.integrator = reference_integrator_json(reference::ExtrapolationIntegrator<T>::method(), o.tolerance_text,
-                                           r.integrator_max_rows, r.integrator);
+  set_reference_integrator(o, reference::ExtrapolationIntegrator<T>::method(), r.integrator_tolerance,
+                           r.integrator_max_rows, r.integrator);
   o.Theta_dim = ref::make_rcac_config<T>(sc).Theta_dim();
   o.Theta_layout = kThetaLayout;
   const auto& options = sc.sgcmg().options;
