@@ -4,6 +4,7 @@
 
 #include "rcac/common/accuracy.hpp"
 
+#include <Eigen/Dense>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 
 #include <cmath>
@@ -22,6 +23,12 @@ template <class T> class ExactUniform {
   T operator()(double lo, double hi) {
     const long n = 1L << 30;
     return T(lo) + (T(hi) - T(lo)) * T(static_cast<long>(engine_() % n)) / T(n);
+  }
+  /// m entries on [−scale, scale], drawn in order.
+  Eigen::Matrix<T, Eigen::Dynamic, 1> vector(int m, double scale) {
+    Eigen::Matrix<T, Eigen::Dynamic, 1> v(m);
+    for (int i = 0; i < m; ++i) v(i) = (*this)(-scale, scale);
+    return v;
   }
 
  private:

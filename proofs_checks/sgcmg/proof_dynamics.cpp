@@ -15,11 +15,6 @@ using std::abs;
 using std::sqrt;
 
 proofs::ExactUniform<T> uniform(7);
-VecX<T> random_vec(int m, double scale) {
-  VecX<T> v(m);
-  for (int i = 0; i < m; ++i) v(i) = uniform(-scale, scale);
-  return v;
-}
 T norm(const MatX<T>& m) { return sqrt(m.squaredNorm()); }
 
 void b1_constant_along_trajectory(proofs::Report& rep) {
@@ -49,7 +44,7 @@ void inertia_rate_vs_finite_difference(proofs::Report& rep) {
   const CmgPlant<T> p = random_plant();
   T worst = 0, scale = 0;
   for (int c = 0; c < 30; ++c) {
-    const VecX<T> gimbal_angle = random_vec(4, 3), u = random_vec(4, 1);
+    const VecX<T> gimbal_angle = uniform.vector(4, 3), u = uniform.vector(4, 1);
     const Vec3<T> w = Vec3<T>::Zero();
     const T h = T(1e-10);  // 4th-order: truncation ~h⁴ = 1e-40, rounding ~ε/h = 1e-40
     auto J_at = [&](const T& t) { return cmg_matrices(p, VecX<T>(gimbal_angle + t * u), w).J; };
@@ -65,8 +60,8 @@ void momentum_constant_within_interval(proofs::Report& rep) {
   const CmgPlant<T> p = random_plant();
   T worst = 0, scale = 0;
   for (int c = 0; c < 5; ++c) {
-    const VecX<T> u = random_vec(4, 1);
-    VecX<T> x = pack_state<T>(rodrigues(uniform(-3, 3), Vec3<T>(random_vec(3, 1))), Vec3<T>(random_vec(3, 1)), random_vec(4, 3));
+    const VecX<T> u = uniform.vector(4, 1);
+    VecX<T> x = pack_state<T>(rodrigues(uniform(-3, 3), Vec3<T>(uniform.vector(3, 1))), Vec3<T>(uniform.vector(3, 1)), uniform.vector(4, 3));
     auto momentum = [&](const VecX<T>& xx) {
       return inertial_momentum(state_R(xx), cmg_matrices(p, state_gimbal_angle(xx), state_omega(xx)), state_omega(xx), u);
     };
@@ -84,8 +79,8 @@ void integrator_convergence(proofs::Report& rep) {
   // One sample interval of the CMG plant from a non-trivial state; the error against a 1e-49 run
   // must fall with the tolerance (error ≤ 100 tol), with the work growing slowly.
   const CmgPlant<T> p = random_plant();
-  const VecX<T> u = random_vec(4, 1);
-  const VecX<T> x0 = pack_state<T>(rodrigues(T(2), Vec3<T>(1, 2, 3)), Vec3<T>(T(0.5), T(-0.3), T(0.8)), random_vec(4, 3));
+  const VecX<T> u = uniform.vector(4, 1);
+  const VecX<T> x0 = pack_state<T>(rodrigues(T(2), Vec3<T>(1, 2, 3)), Vec3<T>(T(0.5), T(-0.3), T(0.8)), uniform.vector(4, 3));
   auto f = [&](const T&, const VecX<T>& xx, VecX<T>& xdot) { xdot = cmg_rhs(p, xx, u); };
   ExtrapolationIntegrator<T> best(T(1e-49), 24);
   const VecX<T> x_ref = best.integrate(f, x0, T(0), T(1) / T(10));

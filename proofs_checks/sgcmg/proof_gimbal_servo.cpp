@@ -17,11 +17,6 @@ using std::abs;
 using std::sqrt;
 
 proofs::ExactUniform<T> uniform(13);
-VecX<T> random_vec(int m, double scale) {
-  VecX<T> v(m);
-  for (int i = 0; i < m; ++i) v(i) = uniform(-scale, scale);
-  return v;
-}
 T norm(const VecX<T>& v) { return sqrt(v.squaredNorm()); }
 
 CmgPlant<T> random_plant() {
@@ -52,9 +47,9 @@ void momentum_constant_through_the_transient(proofs::Report& rep) {
   const T tau = T(1) / T(50);  // 20 ms: the transient is inside the 0.1 s interval
   T worst = 0, scale = 0, dropped = 0;
   for (int c = 0; c < 4; ++c) {
-    const VecX<T> u = random_vec(4, 1), w0 = random_vec(4, 1);
-    const VecX<T> x0 = pack_state<T>(rodrigues(uniform(-3, 3), Vec3<T>(random_vec(3, 1))), Vec3<T>(random_vec(3, 1)),
-                                     random_vec(4, 3));
+    const VecX<T> u = uniform.vector(4, 1), w0 = uniform.vector(4, 1);
+    const VecX<T> x0 = pack_state<T>(rodrigues(uniform(-3, 3), Vec3<T>(uniform.vector(3, 1))), Vec3<T>(uniform.vector(3, 1)),
+                                     uniform.vector(4, 3));
     const Vec3<T> h0 = momentum(p, x0, w0);
     scale = std::max(scale, T(sqrt(h0.squaredNorm())));
     for (const T& s : {T(tau / 4), tau, T(3 * tau), T(1) / T(10)}) {
@@ -76,8 +71,8 @@ void momentum_constant_through_the_transient(proofs::Report& rep) {
 
 void impulsive_limit(proofs::Report& rep) {
   const CmgPlant<T> p = random_plant();
-  const VecX<T> u_prev = random_vec(4, 1), u = random_vec(4, 1);
-  const VecX<T> x0 = pack_state<T>(rodrigues(T(2), Vec3<T>(1, 2, 3)), Vec3<T>(T(0.05), T(-0.03), T(0.08)), random_vec(4, 3));
+  const VecX<T> u_prev = uniform.vector(4, 1), u = uniform.vector(4, 1);
+  const VecX<T> x0 = pack_state<T>(rodrigues(T(2), Vec3<T>(1, 2, 3)), Vec3<T>(T(0.05), T(-0.03), T(0.08)), uniform.vector(4, 3));
   const T Ts = T(1) / T(10), tol = T(1e-32);
   // The prediction: h_I conserved through an instantaneous change of the rate from u_{k−1} to u_k
   // (θ and R_B do not move in zero time): J (ω⁺ − ω) = B₁ (u_k − u_{k−1}).

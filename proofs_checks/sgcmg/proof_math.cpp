@@ -132,9 +132,8 @@ void rls_equals_batch(proofs::Report& rep, ControlTerm term, int steps) {
   MatX<T> P = MatX<T>::Identity(n, n) / c.eta_Theta;
   MatX<T> A = MatX<T>::Zero(steps * per_step + n, n);
   VecX<T> rhs = VecX<T>::Zero(A.rows());
-  auto random_vec = [](int m) { VecX<T> v(m); for (int i = 0; i < m; ++i) v(i) = uniform(-1, 1); return v; };
   for (int i = 0; i < steps; ++i) {
-    const VecX<T> phi_prev = random_vec(c.phi_dim()), u_prev = random_vec(c.l_u), z = random_vec(c.l_z), phi = random_vec(c.phi_dim());
+    const VecX<T> phi_prev = uniform.vector(c.phi_dim(), 1), u_prev = uniform.vector(c.l_u, 1), z = uniform.vector(c.l_z, 1), phi = uniform.vector(c.phi_dim(), 1);
     rcac_update(c, Theta, P, phi_prev, u_prev, z, phi);
     // The batch least-squares rows of (A.29) for this step, written from the cost.
     const MatX<T> Phi_f = c.H * regressor_matrix(phi_prev, c.l_u);
