@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Where a build's and a test run's time went, from the files Ninja and CTest leave in the build tree.
 
-    python3 tools/build_times.py [BUILD_DIR] [--top N]
+    python3 tools/build_times.py [BUILD_DIR] [--top N] [--by-target]
 
 - build steps: BUILD_DIR/.ninja_log (start and end of each output's newest build, milliseconds); in
   a tree built once from scratch that is the whole build, and the sum is the CPU its steps took
   (with -j 2 on 2 cores the wall time is about half); in a tree built several times it mixes builds;
 - tests: BUILD_DIR/Testing/Temporary/CTestCostData.txt (each test's average time over the runs this
-  tree has seen, as ctest keeps it to schedule the next run: its one time after a single run).
+  tree has seen, as ctest keeps it to schedule the next run: its one time after a single run);
+- --by-target: the translation units' time summed per CMake target (rcac_engine, rcac_cli, ...).
 
 docs/BUILD.md quotes its output.
 """
@@ -53,6 +54,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("build", nargs="?", default="build")
     ap.add_argument("--top", type=int, default=10)
+    ap.add_argument("--by-target", action="store_true", help="also sum the translation units per CMake target")
     a = ap.parse_args()
     steps = ninja_steps(a.build)
     units = [(t, o) for t, o in steps if o.endswith(".o")]
@@ -61,6 +63,15 @@ def main():
     print(f"slowest {a.top} translation units (s):")
     for t, o in units[: a.top]:
         print(f"  {t:7.1f}  {o}")
+    if a.by_target:
+        per = {}
+        for t, o in units:
+            m = re.search(r"CMakeFiles/([^/]+)\.dir/", o)
+            n, s = per.get(m.group(1) if m else "?", (0, 0.0))
+            per[m.group(1) if m else "?"] = (n + 1, s + t)
+        print("translation units per target (s):")
+        for name, (n, s) in sorted(per.items(), key=lambda kv: -kv[1][1]):
+            print(f"  {s:7.1f}  {name} ({n} units)")
     tests = test_costs(a.build)
     if tests:
         print(f"tests with a recorded time: {len(tests)}, {sum(t for t, _ in tests):.0f} s in all (their last runs)")
