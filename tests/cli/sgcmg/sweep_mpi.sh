@@ -32,7 +32,7 @@ cmp -s "$TMP/plain/table.csv" "$TMP/mpi2j2/table.csv" || fail "table.csv differs
 # Interrupted, then resumed by the same command (without MPI and with it): the same table. The grid
 # is large (2884 points, about 3.6 s on two idle cores) because mpirun takes about 1 s after a SIGTERM
 # to end its ranks: a grid that an idle machine finishes in that time (step 2: 724 points, 0.9 s)
-# would never be partial. The delay, measured (1.02 s on the project's machine):
+# would never be partial. The delay, measured on the project's machine (1.02 s, 1.04 s):
 #   mpirun --allow-run-as-root -n 2 build/cli/rcac sweep angle-sweep --step 0.25 --out /tmp/d >/dev/null 2>&1 &
 #   pid=$!; sleep 2; kill -TERM $pid; time wait $pid
 expect_status 0 "$RCAC" sweep angle-sweep --step 0.5 --jobs 2 --out "$TMP/whole"
