@@ -253,65 +253,82 @@ OpenSweepDir open_sweep_dir(const SweepArgs& a, const SweepSetup& s, const std::
   return o;
 }
 
-/// The end of a sweep on rank 0: table.csv and timing.csv in grid order, the summary, and the
-/// manifest (provenance as for a run: the base scenario with --set, errata, integrator, noise,
-/// version), written into the sweep's directory; what `rcac sweep` reports.
-SweepReport write_sweep(const SweepArgs& a, const SweepSetup& s, const OpenSweepDir& opened, size_t resumed,
-                        size_t computed, const std::vector<size_t>& computed_by_rank, int mpi_processes, double wall,
-                        const std::optional<RunOutcome>& first_outcome) {
-  const SweepDefinition& d = s.d;
-  const std::string& path = s.path;
-  const std::string& precision = s.precision;
-  const size_t n = d.points.size();
-  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
+/// How rank 0 came by the points: read back or computed, by which rank, in how long.
+struct SweepWork {
+  size_t resumed = 0, computed = 0;
+  std::vector<size_t> computed_by_rank;  ///< one per MPI rank
+  int mpi_processes = 1;
+  double wall = 0;  ///< s, of computing the points
+};
+
+/// table.csv's and timing.csv's rows in grid order, and what the summary counts over the points.
+struct SweepTables {
   Table rows, timing_rows;
-  rows.columns = {"point"};
-  rows.columns.insert(rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
-  rows.columns.insert(rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
-  timing_rows.columns = {"point", "wall_time_s"};
   size_t settled = 0, diverged = 0;
   double smallest_sv = std::numeric_limits<double>::infinity();
   long smallest_sv_point = -1;
-  nlohmann::json below = nlohmann::json::array();  // d.report_min_sv_below
+  nlohmann::json below = nlohmann::json::array();  ///< the points below d.report_min_sv_below
+};
+
+SweepTables tabulate_points(const SweepDefinition& d, const std::vector<nlohmann::json>& results) {
+  const size_t n = d.points.size();
+  // The tables, in grid order, through the CSV codec of traces (so read_csv and rcac compare --columns read them).
+  SweepTables t;
+  t.rows.columns = {"point"};
+  t.rows.columns.insert(t.rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
+  t.rows.columns.insert(t.rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  t.timing_rows.columns = {"point", "wall_time_s"};
   for (size_t i = 0; i < n; ++i) {
-    const nlohmann::json& r = opened.results[i];
+    const nlohmann::json& r = results[i];
     std::vector<std::string> row = {std::to_string(i)};
     for (const std::string& c : d.param_columns) row.push_back(r["params"][c].get<std::string>());
     const std::vector<std::string> m = r["metrics"].get<std::vector<std::string>>();
     row.insert(row.end(), m.begin(), m.end());
-    rows.rows.push_back(std::move(row));
-    timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
-    if (m[0] != "nan") ++settled;
-    if (m[4] == "1") ++diverged;
+    t.rows.rows.push_back(std::move(row));
+    t.timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
+    if (m[0] != "nan") ++t.settled;
+    if (m[4] == "1") ++t.diverged;
     const double sv = std::strtod(m[2].c_str(), nullptr);
     if (std::isfinite(sv)) {
-      if (sv < smallest_sv) smallest_sv = sv, smallest_sv_point = static_cast<long>(i);
-      if (sv < d.report_min_sv_below) below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+      if (sv < t.smallest_sv) t.smallest_sv = sv, t.smallest_sv_point = static_cast<long>(i);
+      if (sv < d.report_min_sv_below) t.below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
     }
   }
-  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + path + " path, " +
-                            precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
-                            "); columns: docs/SWEEPS.md\n" + table_to_csv(rows);
-  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
-                             table_to_csv(timing_rows);
-  nlohmann::json summary = {{"points", n},
-                            {"resumed", resumed},
-                            {"computed", computed},
-                            {"settled", settled},
-                            {"diverged", diverged},
-                            {"jobs", a.jobs},
-                            {"mpi_processes", mpi_processes},
-                            {"computed_by_mpi_rank", computed_by_rank},
-                            {"wall_time_s", wall},
-                            {"points_per_s", computed == 0 || wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(computed / wall)}};
-  if (smallest_sv_point >= 0)
-    summary["smallest_min_singular_value"] = {{"point", smallest_sv_point},
-                                              {"params", opened.results[static_cast<size_t>(smallest_sv_point)]["params"]},
-                                              {"min_singular_value", shortest_decimal(smallest_sv)}};
-  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = below;
+  return t;
+}
 
+/// The manifest's summary: the counts, how the points were computed, the smallest min singular value.
+nlohmann::json sweep_summary(const SweepArgs& a, const SweepDefinition& d, const std::vector<nlohmann::json>& results,
+                             const SweepTables& t, const SweepWork& w) {
+  nlohmann::json summary = {{"points", d.points.size()},
+                            {"resumed", w.resumed},
+                            {"computed", w.computed},
+                            {"settled", t.settled},
+                            {"diverged", t.diverged},
+                            {"jobs", a.jobs},
+                            {"mpi_processes", w.mpi_processes},
+                            {"computed_by_mpi_rank", w.computed_by_rank},
+                            {"wall_time_s", w.wall},
+                            {"points_per_s", w.computed == 0 || w.wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(w.computed / w.wall)}};
+  if (t.smallest_sv_point >= 0)
+    summary["smallest_min_singular_value"] = {{"point", t.smallest_sv_point},
+                                              {"params", results[static_cast<size_t>(t.smallest_sv_point)]["params"]},
+                                              {"min_singular_value", shortest_decimal(t.smallest_sv)}};
+  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = t.below;
+  return summary;
+}
+
+/// table.csv, timing.csv and manifest.json, written into the sweep's directory.
+void write_sweep_files(const SweepSetup& s, const OpenSweepDir& opened, const SweepTables& t,
+                       const nlohmann::json& summary, const std::optional<RunOutcome>& first_outcome) {
+  const SweepDefinition& d = s.d;
+  const std::string table = "# rcac " + std::string(RCAC_VERSION) + " sweep " + d.name + ", " + s.path + " path, " +
+                            s.precision + ", step " + shortest_decimal(d.step) + " (" + d.step_meaning +
+                            "); columns: docs/SWEEPS.md\n" + table_to_csv(t.rows);
+  const std::string timing = "# rcac sweep " + d.name + ": wall time of each point's closed loop, s (varies run to run)\n" +
+                             table_to_csv(t.timing_rows);
   // Provenance as for a run (scenario = the base with --set, errata, integrator, noise, version).
-  RunOutcome o = first_outcome ? *first_outcome : run_engine(path, precision, s.base, [&] {
+  RunOutcome o = first_outcome ? *first_outcome : run_engine(s.path, s.precision, s.base, [&] {
     RunRequest r = s.rq;
     r.max_intervals = 0;  // only the outcome's provenance fields are needed
     return r;
@@ -321,27 +338,171 @@ SweepReport write_sweep(const SweepArgs& a, const SweepSetup& s, const OpenSweep
   m.erase("trace_columns");
   m.erase("rows");
   m["sweep"] = opened.definition;
-  m["table_columns"] = rows.columns;
+  m["table_columns"] = t.rows.columns;
   write_outputs(opened.out, {{"table.csv", table}, {"timing.csv", timing}, {"manifest.json", m.dump(2) + "\n"}});
+}
+
+/// The end of a sweep on rank 0: table.csv and timing.csv in grid order, the summary, and the
+/// manifest (provenance as for a run: the base scenario with --set, errata, integrator, noise,
+/// version), written into the sweep's directory; what `rcac sweep` reports.
+SweepReport write_sweep(const SweepArgs& a, const SweepSetup& s, const OpenSweepDir& opened, const SweepWork& w,
+                        const std::optional<RunOutcome>& first_outcome) {
+  const SweepDefinition& d = s.d;
+  const SweepTables t = tabulate_points(d, opened.results);
+  write_sweep_files(s, opened, t, sweep_summary(a, d, opened.results, t, w), first_outcome);
 
   SweepReport result;
   result.name = d.name;
-  result.path = path;
-  result.precision = precision;
+  result.path = s.path;
+  result.precision = s.precision;
   result.dir = opened.dir;
-  result.points = n;
-  result.resumed = resumed;
-  result.computed = computed;
-  result.settled = settled;
-  result.diverged = diverged;
+  result.points = d.points.size();
+  result.resumed = w.resumed;
+  result.computed = w.computed;
+  result.settled = t.settled;
+  result.diverged = t.diverged;
   result.jobs = a.jobs;
-  result.mpi_processes = mpi_processes;
-  result.smallest_sv_point = smallest_sv_point;
-  result.smallest_sv = shortest_decimal(smallest_sv);
+  result.mpi_processes = w.mpi_processes;
+  result.smallest_sv_point = t.smallest_sv_point;
+  result.smallest_sv = shortest_decimal(t.smallest_sv);
   result.below_threshold = d.report_min_sv_below;
-  result.below = d.report_min_sv_below > 0 ? static_cast<long>(below.size()) : -1;
-  result.wall_time_s = wall;
+  result.below = d.report_min_sv_below > 0 ? static_cast<long>(t.below.size()) : -1;
+  result.wall_time_s = w.wall;
   return result;
+}
+
+/// Rank 0 while the points are computed: its threads, and the other ranks through the thread that
+/// serves them, take the points still to do one at a time in grid order. Each finished point is
+/// written to its file and kept; the first failure is kept and stops the handing out; a progress
+/// line goes to standard error.
+class PointDealer {
+ public:
+  explicit PointDealer(MpiWorld& world) : world_(world), computed_by_rank_(static_cast<size_t>(world.size()), 0) {}
+
+  /// Answers the other ranks until each has said kDone; once failed, every answer is "stop".
+  void serve_other_ranks();
+  /// For a sweep that failed before its points: the other ranks are told to stop, so that they end.
+  void stop_other_ranks() {
+    failed_ = true;
+    serve_other_ranks();
+  }
+  /// Computes opened.todo on --jobs threads and the other ranks, storing the results in opened;
+  /// rethrows the first failure. Returns the wall time, s.
+  double compute(const SweepArgs& a, const SweepSetup& s, OpenSweepDir& opened);
+
+  const std::vector<size_t>& computed_by_rank() const { return computed_by_rank_; }
+  const std::optional<RunOutcome>& first_outcome() const { return first_outcome_; }
+
+ private:
+  void compute_on_this_rank();               // one thread's loop
+  void accept(nlohmann::json point, int rank);  // a finished point: its file, its result, progress
+  void keep_failure(std::exception_ptr e);
+  void report(bool final);
+
+  MpiWorld& world_;
+  const SweepSetup* s_ = nullptr;
+  OpenSweepDir* opened_ = nullptr;
+  std::vector<size_t> todo_;
+  size_t resumed_ = 0;
+  std::atomic<size_t> next_{0}, done_{0};
+  std::atomic<bool> failed_{false};
+  std::exception_ptr failure_;
+  std::mutex mutex_;  // results, failure, first_outcome, progress output
+  std::vector<size_t> computed_by_rank_;
+  std::optional<RunOutcome> first_outcome_;
+  std::chrono::steady_clock::time_point t0_, last_report_;
+  bool tty_ = false;
+};
+
+void PointDealer::serve_other_ranks() {
+  for (int finished = 0; finished < world_.size() - 1;) {
+    const MpiWorld::Message m = world_.receive(-1);
+    if (m.tag == kTagDone) {
+      ++finished;
+      continue;
+    }
+    if (m.tag == kTagError) {
+      keep_failure(std::make_exception_ptr(std::runtime_error(m.data)));
+    } else if (!m.data.empty()) {
+      try {
+        accept(nlohmann::json::parse(m.data), m.source);
+      } catch (...) {
+        keep_failure(std::current_exception());
+      }
+    }
+    const size_t j = failed_ ? todo_.size() : next_++;
+    world_.send(m.source, kTagReply, j < todo_.size() ? std::to_string(todo_[j]) : "stop");
+  }
+}
+
+double PointDealer::compute(const SweepArgs& a, const SweepSetup& s, OpenSweepDir& opened) {
+  s_ = &s;
+  opened_ = &opened;
+  todo_ = opened.todo;
+  resumed_ = s.d.points.size() - todo_.size();
+  t0_ = std::chrono::steady_clock::now();
+  tty_ = ::isatty(STDERR_FILENO);
+  last_report_ = t0_;
+  std::vector<std::thread> threads;
+  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo_.size(), 1)));
+  for (int t = 0; t < jobs; ++t) threads.emplace_back([this] { compute_on_this_rank(); });
+  serve_other_ranks();  // this thread answers the other ranks while the threads compute
+  for (std::thread& t : threads) t.join();
+  if (failure_) std::rethrow_exception(failure_);
+  report(true);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+void PointDealer::compute_on_this_rank() {
+  for (;;) {
+    const size_t j = next_++;
+    if (j >= todo_.size() || failed_) return;
+    try {
+      std::optional<RunOutcome> o;
+      nlohmann::json pj = compute_point(*s_, todo_[j], &o);
+      {
+        std::lock_guard<std::mutex> g(mutex_);
+        if (!first_outcome_) first_outcome_ = std::move(o);
+      }
+      accept(std::move(pj), 0);
+    } catch (...) {
+      keep_failure(std::current_exception());
+      return;
+    }
+  }
+}
+
+void PointDealer::accept(nlohmann::json pj, int rank) {
+  const long i = pj.value("point", -1L);
+  if (i < 0 || static_cast<size_t>(i) >= s_->d.points.size())
+    throw std::runtime_error("a result for no point of this sweep: " + pj.dump());
+  write_file_atomically(point_file(opened_->dir, static_cast<size_t>(i)), pj.dump() + "\n");
+  std::lock_guard<std::mutex> g(mutex_);
+  opened_->results[static_cast<size_t>(i)] = std::move(pj);
+  ++computed_by_rank_[static_cast<size_t>(rank)];
+  ++done_;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_report_ > std::chrono::milliseconds(tty_ ? 200 : 10000)) {
+    last_report_ = now;
+    report(false);
+  }
+}
+
+void PointDealer::keep_failure(std::exception_ptr e) {
+  std::lock_guard<std::mutex> g(mutex_);
+  if (!failure_) failure_ = std::move(e);
+  failed_ = true;
+}
+
+void PointDealer::report(bool final) {
+  const size_t n = s_->d.points.size();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  const size_t k = done_.load();
+  const double rate = elapsed > 0 ? k / elapsed : 0;
+  const double left = rate > 0 ? (todo_.size() - k) / rate : 0;
+  std::fprintf(stderr, "%srcac sweep %s: %zu/%zu points (%zu resumed), %.1f points/s, about %.0f s left%s",
+               tty_ ? "\r" : "", s_->d.name.c_str(), resumed_ + k, n, resumed_, rate, left, (final || !tty_) ? "\n" : "");
+  std::fflush(stderr);
 }
 
 }  // namespace
@@ -356,118 +517,24 @@ SweepReport sweep_command(const SweepArgs& a) {
   }
 
   // Rank 0. Until the other ranks have all said kDone, every exit path must keep answering them.
-  std::vector<size_t> todo;
-  std::atomic<size_t> next{0}, done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex mutex;  // results, failure, first_outcome, progress output
-  std::function<void(nlohmann::json, int)> accept;  // a finished point and its rank: its file, its result, progress
-  std::vector<size_t> computed_by_rank(static_cast<size_t>(world.size()), 0);
-  auto serve_other_ranks = [&] {
-    for (int finished = 0; finished < world.size() - 1;) {
-      const MpiWorld::Message m = world.receive(-1);
-      if (m.tag == kTagDone) {
-        ++finished;
-        continue;
-      }
-      if (m.tag == kTagError) {
-        std::lock_guard<std::mutex> g(mutex);
-        if (!failure) failure = std::make_exception_ptr(std::runtime_error(m.data));
-        failed = true;
-      } else if (!m.data.empty()) {
-        try {
-          accept(nlohmann::json::parse(m.data), m.source);
-        } catch (...) {
-          std::lock_guard<std::mutex> g(mutex);
-          if (!failure) failure = std::current_exception();
-          failed = true;
-        }
-      }
-      const size_t j = failed ? todo.size() : next++;
-      world.send(m.source, kTagReply, j < todo.size() ? std::to_string(todo[j]) : "stop");
-    }
-  };
+  PointDealer dealer(world);
   std::optional<SweepSetup> setup;
   std::optional<OpenSweepDir> opened;
+  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
   try {
     setup = setup_sweep(a);
+    opened = open_sweep_dir(a, *setup, dir);
   } catch (...) {
-    failed = true;
-    serve_other_ranks();
+    dealer.stop_other_ranks();
     throw;
   }
-  const SweepSetup& s = *setup;
-  const SweepDefinition& d = s.d;
-  const std::string dir = a.out.empty() ? "sweep-" + a.name : a.out;
-  const size_t n = d.points.size();
-  try {
-    opened = open_sweep_dir(a, s, dir);
-  } catch (...) {
-    failed = true;
-    serve_other_ranks();
-    throw;
-  }
-  std::vector<nlohmann::json>& results = opened->results;
-  todo = opened->todo;
-  const size_t resumed = n - todo.size();
-
-  std::optional<RunOutcome> first_outcome;
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool tty = ::isatty(STDERR_FILENO);
-  auto last_report = t0;
-  auto report = [&](bool final) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const size_t k = done.load();
-    const double rate = elapsed > 0 ? k / elapsed : 0;
-    const double left = rate > 0 ? (todo.size() - k) / rate : 0;
-    std::fprintf(stderr, "%srcac sweep %s: %zu/%zu points (%zu resumed), %.1f points/s, about %.0f s left%s",
-                 tty ? "\r" : "", d.name.c_str(), resumed + k, n, resumed, rate, left, (final || !tty) ? "\n" : "");
-    std::fflush(stderr);
-  };
-  accept = [&](nlohmann::json pj, int rank) {
-    const long i = pj.value("point", -1L);
-    if (i < 0 || static_cast<size_t>(i) >= n) throw std::runtime_error("a result for no point of this sweep: " + pj.dump());
-    write_file_atomically(point_file(dir, static_cast<size_t>(i)), pj.dump() + "\n");
-    std::lock_guard<std::mutex> g(mutex);
-    results[static_cast<size_t>(i)] = std::move(pj);
-    ++computed_by_rank[static_cast<size_t>(rank)];
-    ++done;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_report > std::chrono::milliseconds(tty ? 200 : 10000)) {
-      last_report = now;
-      report(false);
-    }
-  };
-  auto worker = [&] {
-    for (;;) {
-      const size_t j = next++;
-      if (j >= todo.size() || failed) return;
-      try {
-        std::optional<RunOutcome> o;
-        nlohmann::json pj = compute_point(s, todo[j], &o);
-        {
-          std::lock_guard<std::mutex> g(mutex);
-          if (!first_outcome) first_outcome = std::move(o);
-        }
-        accept(std::move(pj), 0);
-      } catch (...) {
-        std::lock_guard<std::mutex> g(mutex);
-        if (!failure) failure = std::current_exception();
-        failed = true;
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo.size(), 1)));
-  for (int t = 0; t < jobs; ++t) threads.emplace_back(worker);
-  serve_other_ranks();  // this thread answers the other ranks while the threads compute
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
-  report(true);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  return write_sweep(a, s, *opened, resumed, todo.size(), computed_by_rank, world.size(), wall, first_outcome);
+  SweepWork w;
+  w.resumed = setup->d.points.size() - opened->todo.size();
+  w.computed = opened->todo.size();
+  w.mpi_processes = world.size();
+  w.wall = dealer.compute(a, *setup, *opened);
+  w.computed_by_rank = dealer.computed_by_rank();
+  return write_sweep(a, *setup, *opened, w, dealer.first_outcome());
 }
 
 }  // namespace rcac::engine
