@@ -62,31 +62,29 @@ std::string format_number(double x, const char* fmt = "%.3e") {
   return buf;
 }
 
-}  // namespace
+/// The index of column `name` in t, or −1; a name that t has twice is InputError("trace").
+long column_index(const Table& t, const std::string& name) {
+  long found = -1;
+  for (size_t i = 0; i < t.columns.size(); ++i)
+    if (t.columns[i] == name) {
+      if (found >= 0) throw InputError("trace", "duplicate column name \"" + name + "\"");
+      found = static_cast<long>(i);
+    }
+  return found;
+}
 
-CompareResult compare_tables(const Table& ref, const Table& cand, const std::vector<std::string>& columns,
-                             double rtol, double atol, bool keep_rows) {
-  if (!(rtol >= 0) || !(atol >= 0) || !std::isfinite(rtol) || !std::isfinite(atol))
-    throw InputError("tolerance", "rtol and atol must be finite and >= 0");
-  auto index_of = [](const Table& t, const std::string& name) -> long {
-    long found = -1;
-    for (size_t i = 0; i < t.columns.size(); ++i)
-      if (t.columns[i] == name) {
-        if (found >= 0) throw InputError("trace", "duplicate column name \"" + name + "\"");
-        found = static_cast<long>(i);
-      }
-    return found;
-  };
-  auto check_rows = [](const Table& t, const char* which) {
-    for (size_t r = 0; r < t.rows.size(); ++r)
-      if (t.rows[r].size() != t.columns.size())
-        throw InputError("trace", std::string(which) + " row " + std::to_string(r) + ": expected " +
-                                      std::to_string(t.columns.size()) + " fields, found " +
-                                      std::to_string(t.rows[r].size()));
-  };
-  check_rows(ref, "reference");
-  check_rows(cand, "candidate");
+/// Every row of t has one field per column.
+void check_row_lengths(const Table& t, const char* which) {
+  for (size_t r = 0; r < t.rows.size(); ++r)
+    if (t.rows[r].size() != t.columns.size())
+      throw InputError("trace", std::string(which) + " row " + std::to_string(r) + ": expected " +
+                                    std::to_string(t.columns.size()) + " fields, found " +
+                                    std::to_string(t.rows[r].size()));
+}
 
+/// The columns asked for (each once, each a column of the reference), or, if none is, every column
+/// of the reference but k.
+std::vector<std::string> columns_to_compare(const Table& ref, const std::vector<std::string>& columns) {
   std::vector<std::string> wanted = columns;
   if (wanted.empty()) {
     for (const auto& c : ref.columns)
@@ -95,9 +93,73 @@ CompareResult compare_tables(const Table& ref, const Table& cand, const std::vec
     std::set<std::string> seen;
     for (const auto& c : wanted) {
       if (!seen.insert(c).second) throw InputError("columns", "\"" + c + "\" is listed twice");
-      if (index_of(ref, c) < 0) throw InputError("columns", "\"" + c + "\" is not a column of the reference");
+      if (column_index(ref, c) < 0) throw InputError("columns", "\"" + c + "\" is not a column of the reference");
     }
   }
+  return wanted;
+}
+
+/// One channel's values in both tables over the rows compared, and its scale (the largest finite
+/// |reference value|).
+struct ChannelValues {
+  std::vector<Value> r, c;
+  long double scale = 0;
+};
+
+ChannelValues parse_channel(const Table& ref, const Table& cand, const std::string& name, long ri, long ci,
+                            long rows) {
+  ChannelValues v;
+  v.r.resize(rows);
+  v.c.resize(rows);
+  for (long k = 0; k < rows; ++k) {
+    v.r[k] = parse_value(ref.rows[k][ri], name, k, "reference");
+    v.c[k] = parse_value(cand.rows[k][ci], name, k, "candidate");
+    if (std::isfinite(v.r[k].v)) v.scale = std::max(v.scale, std::fabs(v.r[k].v));
+  }
+  return v;
+}
+
+/// The differences of one channel: the largest, the first row beyond tolerance (and its t_s, the
+/// reference's column t_col if >= 0), the digits of agreement.
+ChannelDiff diff_channel(const std::string& name, const ChannelValues& v, const Table& ref, long t_col, double rtol,
+                         double atol, bool keep_rows) {
+  const long rows = static_cast<long>(v.r.size());
+  // Relative differences are taken against max(|r|, floor); the floor only keeps exact zeros of
+  // the reference from dividing by zero, so it is tiny against the channel's own scale.
+  const long double floor = 1e-30L * v.scale;
+  ChannelDiff ch;
+  ch.column = name;
+  long double max_abs = 0;
+  WorstRow worst;  // of the relative difference
+  if (keep_rows) ch.abs_by_row.resize(static_cast<size_t>(rows));
+  for (long k = 0; k < rows; ++k) {
+    const Difference d = difference(v.r[k], v.c[k], rtol, atol);
+    if (keep_rows) ch.abs_by_row[static_cast<size_t>(k)] = d.abs;
+    const long double denom = std::max(std::fabs(v.r[k].v), floor);
+    const long double rel = d.abs == 0 ? 0.0L : (denom > 0 && std::isfinite(denom) ? d.abs / denom : INFINITY);
+    max_abs = std::max(max_abs, d.abs);
+    worst.add(rel, k);
+    if (d.beyond && ch.first_row_beyond_tol < 0) {
+      ch.first_row_beyond_tol = k;
+      if (t_col >= 0) ch.t_first_beyond = static_cast<double>(std::strtold(ref.rows[k][t_col].c_str(), nullptr));
+    }
+  }
+  ch.max_abs = static_cast<double>(max_abs);
+  ch.max_rel = static_cast<double>(worst.error);
+  ch.worst_row = worst.row;
+  ch.digits_of_agreement = digits_of_agreement(worst.error, 1.0L, 40.0);
+  return ch;
+}
+
+}  // namespace
+
+CompareResult compare_tables(const Table& ref, const Table& cand, const std::vector<std::string>& columns,
+                             double rtol, double atol, bool keep_rows) {
+  if (!(rtol >= 0) || !(atol >= 0) || !std::isfinite(rtol) || !std::isfinite(atol))
+    throw InputError("tolerance", "rtol and atol must be finite and >= 0");
+  check_row_lengths(ref, "reference");
+  check_row_lengths(cand, "candidate");
+  const std::vector<std::string> wanted = columns_to_compare(ref, columns);
 
   CompareResult result;
   result.rtol = rtol;
@@ -105,46 +167,17 @@ CompareResult compare_tables(const Table& ref, const Table& cand, const std::vec
   result.reference_rows = static_cast<long>(ref.rows.size());
   result.candidate_rows = static_cast<long>(cand.rows.size());
   result.rows_compared = std::min(result.reference_rows, result.candidate_rows);
-  const long t_col = index_of(ref, "t_s");
+  const long t_col = column_index(ref, "t_s");
 
   for (const auto& name : wanted) {
-    const long ri = index_of(ref, name);
-    const long ci = index_of(cand, name);
+    const long ri = column_index(ref, name);
+    const long ci = column_index(cand, name);
     if (ci < 0) {
       result.missing_in_candidate.push_back(name);
       continue;
     }
-    std::vector<Value> r(result.rows_compared), c(result.rows_compared);
-    long double scale = 0;
-    for (long k = 0; k < result.rows_compared; ++k) {
-      r[k] = parse_value(ref.rows[k][ri], name, k, "reference");
-      c[k] = parse_value(cand.rows[k][ci], name, k, "candidate");
-      if (std::isfinite(r[k].v)) scale = std::max(scale, std::fabs(r[k].v));
-    }
-    // Relative differences are taken against max(|r|, floor); the floor only keeps exact zeros of
-    // the reference from dividing by zero, so it is tiny against the channel's own scale.
-    const long double floor = 1e-30L * scale;
-    ChannelDiff ch;
-    ch.column = name;
-    long double max_abs = 0;
-    WorstRow worst;  // of the relative difference
-    if (keep_rows) ch.abs_by_row.resize(static_cast<size_t>(result.rows_compared));
-    for (long k = 0; k < result.rows_compared; ++k) {
-      const Difference d = difference(r[k], c[k], rtol, atol);
-      if (keep_rows) ch.abs_by_row[static_cast<size_t>(k)] = d.abs;
-      const long double denom = std::max(std::fabs(r[k].v), floor);
-      const long double rel = d.abs == 0 ? 0.0L : (denom > 0 && std::isfinite(denom) ? d.abs / denom : INFINITY);
-      max_abs = std::max(max_abs, d.abs);
-      worst.add(rel, k);
-      if (d.beyond && ch.first_row_beyond_tol < 0) {
-        ch.first_row_beyond_tol = k;
-        if (t_col >= 0) ch.t_first_beyond = static_cast<double>(std::strtold(ref.rows[k][t_col].c_str(), nullptr));
-      }
-    }
-    ch.max_abs = static_cast<double>(max_abs);
-    ch.max_rel = static_cast<double>(worst.error);
-    ch.worst_row = worst.row;
-    ch.digits_of_agreement = digits_of_agreement(worst.error, 1.0L, 40.0);
+    const ChannelValues v = parse_channel(ref, cand, name, ri, ci, result.rows_compared);
+    ChannelDiff ch = diff_channel(name, v, ref, t_col, rtol, atol, keep_rows);
     if (ch.first_row_beyond_tol >= 0) result.within_tolerance = false;
     result.channels.push_back(ch);
   }
