@@ -72,18 +72,13 @@ py::dict table_to_python(const Table& t, bool text) {
 
 std::vector<std::string> scenario_names() { return builtin_scenario_names(); }
 
-}  // namespace
-
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "rcac._core: the compiled part of the rcac package (use the functions of rcac instead).";
-  m.attr("__version__") = RCAC_VERSION;
-
+/// The command line's exit-status mapping (engine::current_failure), as exceptions: bad input
+/// (status 2) as InputError, a failed golden verification (4) as VerifyError; any other exception
+/// goes on to pybind11's own translators (MemoryError, RuntimeError).
+void register_errors() {
   const py::module_ errors = py::module_::import("rcac._errors");
   input_error_type = py::object(errors.attr("InputError")).release();
   verify_error_type = py::object(errors.attr("VerifyError")).release();
-  // The command line's exit-status mapping (engine::current_failure), as exceptions: bad input
-  // (status 2) as InputError, a failed golden verification (4) as VerifyError; any other exception
-  // goes on to pybind11's own translators (MemoryError, RuntimeError).
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -94,8 +89,10 @@ PYBIND11_MODULE(_core, m) {
       else throw;
     }
   });
+}
 
-  // The text is the line the command prints.
+/// `rcac eval`, one request or --lines; the text is the line the command prints.
+void bind_eval(py::module_& m) {
   m.def(
       "eval_json",
       [](const std::string& request, const std::string& path, const std::string& precision) {
@@ -120,7 +117,10 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("requests"), py::arg("path"), py::arg("precision"),
       "The lines `rcac eval --lines --path PATH --precision P` prints for these request texts, each with whether it failed.");
+}
 
+/// `rcac run`, interruptible by Ctrl-C, its result as a dict.
+void bind_run(py::module_& m) {
   m.def(
       "run",
       [](const std::string& scenario, const std::string& path, const std::string& precision,
@@ -167,7 +167,10 @@ PYBIND11_MODULE(_core, m) {
       py::arg("scenario"), py::arg("path"), py::arg("precision"), py::arg("sets"), py::arg("tolerance"),
       py::arg("orbits"), py::arg("out"), py::arg("Theta_steps"), py::arg("text"), py::arg("command_line"),
       "`rcac run` (engine::run_command): summary (JSON text), trace table, Theta snapshots.");
+}
 
+/// Reading a golden directory and `rcac compare`.
+void bind_golden_compare(py::module_& m) {
   m.def(
       "read_golden",
       [](const std::string& dir, bool text) {
@@ -198,7 +201,10 @@ PYBIND11_MODULE(_core, m) {
       },
       py::arg("reference"), py::arg("candidate"), py::arg("columns"), py::arg("rtol"), py::arg("atol"),
       py::arg("plot"), "`rcac compare --json`: the report (JSON text).");
+}
 
+/// The scenarios (`rcac scenario show|list`) and the precisions.
+void bind_scenarios_and_precisions(py::module_& m) {
   m.def(
       "scenario_json",
       [](const std::string& name, const std::vector<std::string>& sets) {
@@ -224,4 +230,16 @@ PYBIND11_MODULE(_core, m) {
         return l;
       },
       "The paths and precisions (engine::precisions()).");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "rcac._core: the compiled part of the rcac package (use the functions of rcac instead).";
+  m.attr("__version__") = RCAC_VERSION;
+  register_errors();
+  bind_eval(m);
+  bind_run(m);
+  bind_golden_compare(m);
+  bind_scenarios_and_precisions(m);
 }
