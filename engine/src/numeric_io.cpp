@@ -1,5 +1,6 @@
 // The checks of `rcac eval` request keys shared by every component.
 #include "numeric_io.hpp"
+#include "json_keys.hpp"
 
 #include "rcac/common/bytes_text.hpp"
 #include "rcac/common/metrics.hpp"
@@ -27,15 +28,9 @@ namespace rcac::engine {
 
 void check_request_keys(const nlohmann::json& request, const std::vector<std::string>& allowed,
                         const std::string& component) {
-  for (auto it = request.begin(); it != request.end(); ++it) {
-    const std::string& key = it.key();
-    if (key == "component" || key == "scenario" || key == "id") continue;
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(key, "unknown key for component \"" + component + "\" (expected " + list +
-                              "; optional: scenario, id)");
-  }
+  if (const auto key = first_unknown_key(request, allowed, {"component", "scenario", "id"}))
+    throw InputError(*key, "unknown key for component \"" + component + "\" (expected " + key_list(allowed) +
+                               "; optional: scenario, id)");
 }
 
 const nlohmann::json& require_key(const nlohmann::json& request, const std::string& key, const std::string& component,

@@ -9,6 +9,7 @@
 // (field_components_fast.cpp).
 #pragma once
 
+#include "../../json_keys.hpp"
 #include "../../run_support.hpp"
 #include "unit.hpp"
 #include "rcac/reference/systems/magnetic/allocation.hpp"
@@ -36,12 +37,10 @@ inline bool is_component(const std::string& name) {
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).
 inline void check_object_keys(const nlohmann::json& j, const std::string& name, const std::vector<std::string>& allowed) {
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  const std::string list = key_list(allowed);
   if (!j.is_object()) throw InputError(name, "expected a JSON object with " + list + ", got " + std::string(j.type_name()));
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end())
-      throw InputError(name + "." + it.key(), "unknown key (expected " + list + ")");
+  if (const auto key = first_unknown_key(j, allowed))
+    throw InputError(name + "." + *key, "unknown key (expected " + list + ")");
 }
 
 /// An `igrf` request, in degrees and km as given.
