@@ -31,11 +31,17 @@ file(GLOB_RECURSE RCAC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 if(NOT RCAC_MULTIPRECISION)  # -DRCAC_MULTIPRECISION=OFF: rcac refuses mp50/mp100 (src/precisions.cpp)
   list(FILTER RCAC_ENGINE_SOURCES EXCLUDE REGEX "_mp(50|100)\\.cpp$")
 endif()
+if(NOT RCAC_INTERVAL)  # no MPFI: rcac refuses --precision interval (src/precisions.cpp)
+  list(FILTER RCAC_ENGINE_SOURCES EXCLUDE REGEX "_interval\\.cpp$")
+endif()
 add_library(rcac_engine STATIC ${RCAC_ENGINE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/compare_plot.cpp)
 target_include_directories(rcac_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 find_package(Threads REQUIRED)
 target_link_libraries(rcac_engine PUBLIC rcac_reference rcac_fast rcac_common Threads::Threads ${CMAKE_DL_LIBS})
+if(RCAC_INTERVAL)
+  target_link_libraries(rcac_engine PRIVATE rcac_interval)
+endif()
 rcac_precompile_headers(rcac_engine)
 
 # MPI for `mpirun -n N rcac sweep` (docs/SWEEPS.md): a plugin that rcac dlopens only when an MPI

@@ -1,12 +1,26 @@
 # Proof checks (proofs_checks/<system>/proof_*.cpp): executables that verify the papers' claims in
 # high precision and print the digits each certifies. ctest label "proof"; run them alone with `ctest --test-dir build -L proof -V`.
 # All but proof_structured_rls (long double) compute in mp50, so -DRCAC_MULTIPRECISION=OFF builds that one only.
-# One executable per <system>/proof_*.cpp, named after its file.
+# One executable per <system>/proof_*.cpp, named after its file (proof_interval_identities: one per
+# system, named proof_interval_identities_<system>; built with the interval precision, RCAC_INTERVAL).
 file(GLOB RCAC_PROOF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/proof_*.cpp)
 set(RCAC_PROOF_CHECKS)
 foreach(src ${RCAC_PROOF_SOURCES})
   get_filename_component(check ${src} NAME_WE)
   if(NOT RCAC_MULTIPRECISION AND NOT check STREQUAL "proof_structured_rls")
+    continue()
+  endif()
+  if(check STREQUAL "proof_interval_identities")  # one per system: <system>/proof_interval_identities.cpp
+    get_filename_component(system_dir ${src} DIRECTORY)
+    get_filename_component(system ${system_dir} NAME)
+    if(RCAC_INTERVAL)
+      set(check proof_interval_identities_${system})
+      add_executable(${check} ${src})
+      target_include_directories(${check} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(${check} PRIVATE rcac_reference rcac_interval)
+      add_test(NAME ${check} COMMAND ${check})
+      set_tests_properties(${check} PROPERTIES LABELS "proof" TIMEOUT 900)
+    endif()
     continue()
   endif()
   list(APPEND RCAC_PROOF_CHECKS ${check})

@@ -50,6 +50,8 @@ class Report {
     failures_ += ok ? 0 : 1;
   }
   void note(const std::string& text) { std::printf("     %s\n", text.c_str()); }
+  /// A check that reports itself (interval_report.hpp).
+  void count(bool passed) { failures_ += passed ? 0 : 1; }
   int exit_code() const {
     std::printf("%s: %d check(s) failed\n", failures_ ? "FAILED" : "ALL PASSED", failures_);
     return failures_ ? 1 : 0;

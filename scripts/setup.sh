@@ -20,6 +20,7 @@ test_packages=(librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev pyth
                octave                      # the MATLAB/Octave example of docs/CROSS_CHECK.md, tested in CI
                python3-numpy python3-scipy python3-matplotlib  # the independent cross-checks (tests/cli), figures
                python3-dev pybind11-dev python3-hypothesis  # the Python module rcac and its tests
+               libmpfi-dev                 # rcac eval --precision interval (left out of `run`: not the main job)
                clang-14 libfuzzer-14-dev)  # the toolchain tier: instrumented clang build, fuzz targets
 case "$mode" in
   run) packages=("${run_packages[@]}"); tests=OFF; targets=(--target rcac) ;;

@@ -68,6 +68,11 @@ foreach(script ${RCAC_CLI_TESTS})
   add_test(NAME cli_${name} COMMAND bash ${script} $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli_${name} PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
 endforeach()
+# The enclosures can fail: a one-character mutation in a throw-away copy, built there. A build of its
+# own, like the toolchain tier's, so it runs in that tier (.ci/run); alone with -L mutation.
+add_test(NAME mutation_enclosures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mutation/enclosure_mutation.sh
+         $<TARGET_FILE:rcac> ${CMAKE_SOURCE_DIR})
+set_tests_properties(mutation_enclosures PROPERTIES LABELS "toolchain;mutation" SKIP_RETURN_CODE 77 TIMEOUT 1800)
 # Golden traces: checksums, completeness and a re-simulation of the first samples (default suite);
 # the whole trace re-simulated in the golden's own precision (label "long").
 file(GLOB RCAC_GOLDEN_MANIFESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/golden/*/manifest.json)

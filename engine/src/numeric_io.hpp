@@ -114,11 +114,15 @@ MatX<T> parse_matrix(const nlohmann::json& j, const std::string& field, Eigen::I
   return m;
 }
 
-/// double → JSON number (shortest round trip); other precisions → decimal string. Non-finite →
+/// double → JSON number (shortest round trip); interval → ["lo", "hi"]; other precisions → decimal
+/// string. Non-finite →
 /// the strings "nan", "inf", "-inf", the JSON output policy of rcac/common/json.hpp.
 template <class T> nlohmann::json number_json(const T& x) {
   if constexpr (std::is_same_v<T, double>) return rcac::json_number(x);
-  else return to_decimal(x);
+  else if constexpr (is_interval_v<T>) {
+    const auto [lo, hi] = IntervalTraits<T>::endpoints_text(x);  // an enclosure: ["lo", "hi"], rounded outward
+    return nlohmann::json::array({lo, hi});
+  } else return to_decimal(x);
 }
 
 template <class D> nlohmann::json vector_json(const Eigen::MatrixBase<D>& v) {

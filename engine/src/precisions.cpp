@@ -1,6 +1,9 @@
 // The registry of precisions: the one list of (path, precision, digits, how to run, how to evaluate).
 #include "precisions/precision_units.hpp"
 #include "rcac/reference/scalar.hpp"
+#if RCAC_HAVE_INTERVAL
+#include "rcac/reference/interval.hpp"
+#endif
 
 #include <limits>
 
@@ -15,7 +18,11 @@ const std::vector<Precision>& precisions() {
        false},
 #if RCAC_HAVE_MULTIPRECISION
       {"reference", "mp50", std::numeric_limits<mp50>::digits10, u::run_reference_mp50, u::eval_reference_mp50, false},
-      {"reference", "mp100", std::numeric_limits<mp100>::digits10, u::run_reference_mp100, {}, false},
+      {"reference", "mp100", std::numeric_limits<mp100>::digits10, u::run_reference_mp100, u::eval_reference_mp100,
+       false},
+#endif
+#if RCAC_HAVE_INTERVAL  // eval only (reference_interval.cpp)
+      {"reference", "interval", static_cast<int>(kIntervalDigits10), {}, u::eval_reference_interval, false},
 #endif
       {"fast", "double", std::numeric_limits<double>::digits10, u::run_fast_double, u::eval_fast_double, true},
   };
@@ -28,11 +35,19 @@ const Precision& resolve_path_precision(std::string& path, std::string& precisio
   if (!path_known) throw InputError("path", "must be \"reference\" or \"fast\", got \"" + path + "\"");
   std::string known;
   for (const Precision& p : precisions()) {
-    if (p.path != path || (eval && !p.eval)) continue;
+    if (p.path != path || (eval ? !p.eval : !p.run)) continue;
     if (precision.empty() && p.is_default) precision = p.name;
     if (p.name == precision) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }
+  if (!eval && precision == "interval")
+    throw InputError("precision", "\"interval\" is for rcac eval only (a closed loop in interval arithmetic widens "
+                                  "step by step and certifies nothing); use mp50 or mp100 for runs");
+#if !RCAC_HAVE_INTERVAL
+  if (eval && path == "reference" && precision == "interval")
+    throw InputError("precision", "\"interval\" is not built into this rcac: MPFI was not found when it was configured "
+                                  "(install libmpfi-dev, then reconfigure)");
+#endif
 #if !RCAC_HAVE_MULTIPRECISION
   if (path == "reference" && (precision == "mp50" || precision == "mp100"))
     throw InputError("precision", "\"" + precision +

@@ -106,6 +106,25 @@ def _decimals(x):
     return x
 
 
+def _enclosures(x):
+    """A response of precision "interval": every ["lo", "hi"] as a tuple (Decimal(lo), Decimal(hi))."""
+    if isinstance(x, dict):
+        return {k: _enclosures(v) for k, v in x.items()}
+    if isinstance(x, list):
+        if len(x) == 2 and all(isinstance(v, str) and _NUMBER.fullmatch(v) for v in x):
+            return (_decimal.Decimal(x[0]), _decimal.Decimal(x[1]))
+        return [_enclosures(v) for v in x]
+    return x
+
+
+def _response(r, precision, decimal):
+    """A good response as the caller asked for it: enclosures as Decimal pairs, or decimal strings
+    as Decimal with decimal=True."""
+    if precision == "interval":
+        return _enclosures(r)
+    return _decimals(r) if decimal else r
+
+
 def _sets(set):
     """set={key: value} (or a list of "KEY=VALUE") as the command's --set arguments."""
     if set is None:
@@ -166,7 +185,7 @@ def eval_many(requests, path="reference", precision=None, decimal=False, errors=
         r = _json.loads(line)
         if failed and errors == "raise":
             raise InputError(prefixed(i, r["error"]["field"]), r["error"]["reason"])
-        out.append(_decimals(r) if decimal and not failed else r)
+        out.append(r if failed else _response(r, precision, decimal))
     return out
 
 
@@ -179,11 +198,13 @@ def eval(request, path="reference", precision=None, decimal=False):
         decimal strings, :class:`decimal.Decimal` or ``numpy.longdouble`` (both sent as decimal
         strings, so they keep their digits in long-double and mp50).
     path: "reference" (default) or "fast". precision: reference "long-double" (default), "mp50",
-        "double"; fast "double". None = the path's default.
+        "mp100", "double", "interval" (certified enclosures); fast "double". None = the path's default.
     decimal: give the decimal strings of the response as Decimal.
 
     Returns the response dict, the same as ``json.loads`` of the command's output line: on double,
-    floats (bit for bit); otherwise decimal strings with max_digits10 digits. Raises InputError
+    floats (bit for bit); otherwise decimal strings with max_digits10 digits; on "interval", each
+    number is an enclosure ``(lo, hi)`` of two :class:`decimal.Decimal` that contains the exact value
+    (docs/CLI.md, "Certified enclosures"). Raises InputError
     with ``.field`` naming the bad key (e.g. ``"state.R[2]"``, ``"u"``, ``"path"``).
 
     Example::
@@ -194,8 +215,7 @@ def eval(request, path="reference", precision=None, decimal=False):
         0.0
     """
     text = _json.dumps(_jsonable(request), allow_nan=False)
-    out = _json.loads(_core.eval_json(text, path, precision or ""))
-    return _decimals(out) if decimal else out
+    return _response(_json.loads(_core.eval_json(text, path, precision or "")), precision, decimal)
 
 
 # ---------------------------------------------------------------- traces

@@ -166,7 +166,7 @@ ev_bad k '{"component":"rcac_step","k":-1}'
 ev_bad k '{"component":"rcac_step","k":1.5}'
 ev_bad Theta '{"component":"rcac_step","k":1,"Theta":[0,0]}'
 ev_bad precision '{"component":"plant"}' --path fast --precision mp50
-ev_bad precision '{"component":"plant"}' --precision mp100
+ev_bad precision '{"component":"plant"}' --precision mp25
 # --lines: every bad request above and good ones between them, one process; each line answered in
 # order, a bad one by {"line": N, "error": {"field", "reason"}} naming the same field; exit 2.
 timeout 300 python3 - "$RCAC" <<'PY' || fail "eval --lines (or it hung: a streaming answer that never came)"

@@ -30,6 +30,7 @@ EXCEPTIONS = {
     "tests/oracles/check_independence.py": "names the comparison harnesses that the oracles' rule exempts",
     "tools/migrate_golden_format2.py": "converts System A's golden files of manifest format 1, which predates System B",
     "tools/mutation_check.sh": "names the files of each system that its mutations change",
+    "tests/mutation/enclosure_mutation.sh": "names the file of each system that its mutation changes",
 }
 CODE = re.compile(r"(\.(cpp|hpp|h|in|py|sh|cmake)|CMakeLists\.txt)$")
 SKIP_DIRS = ("docs/", "golden/", "data/", "examples/", "fuzz/corpus/")

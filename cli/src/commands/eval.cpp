@@ -19,14 +19,16 @@ std::vector<Command> add_eval(CLI::App& app, const CommandContext& c) {
         engine::eval_components_help() +
         "Optional in every request: \"scenario\" (built-in name, file, or scenario object; default nominal), \"id\" "
         "(echoed). Matrices are lists of rows. Numbers: JSON numbers or decimal strings (strings keep every digit in "
-        "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double and mp50 -> decimal "
-        "strings with max_digits10 digits; non-finite -> \"nan\", \"inf\", \"-inf\".\n"
+        "long-double/mp50). Output: double -> JSON numbers (shortest round trip); long-double, mp50, mp100 -> decimal "
+        "strings with max_digits10 digits; non-finite -> \"nan\", \"inf\", \"-inf\"; interval -> every number as "
+        "[\"lo\", \"hi\"], an enclosure of the exact value rounded outward (a branch the enclosures cannot decide is "
+        "an error; docs/CLI.md \"Certified enclosures\").\n"
         "Example:\n"
         "  echo '{\"component\":\"performance\",\"R_B\":[[1,0,0],[0,1,0],[0,0,1]],\"omega\":[0,0,0],"
         "\"R_C\":[[1,0,0],[0,0,-1],[0,1,0]],\"omega_C\":[0,0,0]}' | rcac eval --precision mp50";
     eval->add_option("--path", ea.path, "reference (default) or fast (double)")->type_name("fast|reference");
     eval->add_option("--precision", ea.precision,
-                     "reference: long-double (default), mp50, double; fast: double")
+                     "reference: long-double (default), mp50, mp100, double, interval (certified enclosures); fast: double")
         ->type_name("P");
     eval->add_option("--request", ea.request_file, "read the request from FILE instead of stdin")->type_name("FILE");
     eval->add_flag("--lines", ea.lines,

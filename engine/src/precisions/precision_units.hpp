@@ -12,5 +12,7 @@ RunOutcome run_fast_double(const Scenario&, const RunRequest&);
 nlohmann::json eval_reference_double(const nlohmann::json&, const Scenario&);
 nlohmann::json eval_reference_long_double(const nlohmann::json&, const Scenario&);
 nlohmann::json eval_reference_mp50(const nlohmann::json&, const Scenario&);
+nlohmann::json eval_reference_mp100(const nlohmann::json&, const Scenario&);
+nlohmann::json eval_reference_interval(const nlohmann::json&, const Scenario&);
 nlohmann::json eval_fast_double(const nlohmann::json&, const Scenario&);
 }  // namespace rcac::engine::precision_units

@@ -22,7 +22,7 @@ void weighted_rls_step(VecX<T>& Theta, MatX<T>& P, const MatX<T>& Psi, const Mat
     case CovarianceUpdate::Literal: {
       // As printed, evaluated left to right as MATLAB would (P*Phi'*inv(Gamma)*Phi*P): Γ⁻¹ is
       // formed explicitly and nothing keeps P symmetric.
-      const MatX<T> Gamma_inv = Gamma.inverse();
+      const MatX<T> Gamma_inv = inverse_spd(Gamma);
       const MatX<T> PPsiT_Ginv = (P * Psi.transpose()) * Gamma_inv;
       Theta = (Theta - PPsiT_Ginv * innovation).eval();
       P = (P - (PPsiT_Ginv * Psi) * P).eval();
@@ -30,7 +30,7 @@ void weighted_rls_step(VecX<T>& Theta, MatX<T>& P, const MatX<T>& Psi, const Mat
     }
     case CovarianceUpdate::Symmetric: {
       const MatX<T> U = P * Psi.transpose();  // P Ψᵀ
-      const Eigen::LDLT<MatX<T>> G(Gamma);
+      const SpdFactorization<MatX<T>> G(Gamma);
       Theta = (Theta - U * G.solve(innovation)).eval();
       P = (P - U * G.solve(MatX<T>(U.transpose()))).eval();
       P = ((P + P.transpose()) / T(2)).eval();
@@ -38,7 +38,7 @@ void weighted_rls_step(VecX<T>& Theta, MatX<T>& P, const MatX<T>& Psi, const Mat
     }
     case CovarianceUpdate::Joseph: {
       const MatX<T> U = P * Psi.transpose();
-      const Eigen::LDLT<MatX<T>> G(Gamma);
+      const SpdFactorization<MatX<T>> G(Gamma);
       const MatX<T> K = G.solve(MatX<T>(U.transpose())).transpose();  // K = U Γ⁻¹
       Theta = (Theta - K * innovation).eval();
       const MatX<T> A = MatX<T>::Identity(P.rows(), P.cols()) - K * Psi;

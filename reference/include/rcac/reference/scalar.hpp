@@ -14,7 +14,10 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace rcac {
 
@@ -66,6 +69,95 @@ template <> inline std::string precision_name<double>() { return "double"; }
 template <> inline std::string precision_name<long double>() { return "long-double"; }
 template <> inline std::string precision_name<mp50>() { return "mp50"; }
 template <> inline std::string precision_name<mp100>() { return "mp100"; }
+
+/// Whether T is an interval type (rcac/reference/interval.hpp): its numbers are enclosures, printed
+/// as two outward-rounded endpoints.
+template <class T> struct IntervalTraits {
+  static constexpr bool is_interval = false;
+  template <class Compare> static bool decide(const char*, Compare&& compare) { return compare(); }
+};
+template <class T> inline constexpr bool is_interval_v = IntervalTraits<T>::is_interval;
+
+/// A branch of a formula: `compare()`, which in interval arithmetic is an error naming `what` (for
+/// example "the sign of φᵀPφ (B.32)") when the enclosures do not decide it. The plain comparison
+/// in every other precision.
+template <class T, class Compare> bool decide(const char* what, Compare&& compare) {
+  return IntervalTraits<T>::decide(what, std::forward<Compare>(compare));
+}
+
+/// Cholesky A = L Lᵀ with plain substitutions: no pivoting and nothing on the side. The interval
+/// precision's solver (SpdFactorization): Eigen's LDLT pivots and its LLT takes the L1 norm of A
+/// (for rcond()), and its triangular solves skip zero right-hand sides; each is a comparison that
+/// overlapping enclosures may not decide and the exact solution does not depend on. The one
+/// decision here, that each pivot is positive, is a real one and is named.
+template <class M> class PlainCholesky {
+ public:
+  using Scalar = typename M::Scalar;
+  explicit PlainCholesky(const M& A) : L_(MatX<Scalar>::Zero(A.rows(), A.cols())) {
+    using std::sqrt;
+    for (Eigen::Index j = 0; j < A.rows(); ++j) {
+      Scalar d = A(j, j);
+      for (Eigen::Index k = 0; k < j; ++k) d -= L_(j, k) * L_(j, k);
+      if (!decide<Scalar>("the positive definiteness of the matrix (a Cholesky pivot)", [&] { return d > Scalar(0); }))
+        throw std::domain_error("the matrix is not positive definite (a Cholesky pivot is not positive)");
+      L_(j, j) = sqrt(d);
+      for (Eigen::Index i = j + 1; i < A.rows(); ++i) {
+        Scalar s = A(i, j);
+        for (Eigen::Index k = 0; k < j; ++k) s -= L_(i, k) * L_(j, k);
+        L_(i, j) = s / L_(j, j);
+      }
+    }
+  }
+  /// X = A⁻¹ B, by L Y = B, then Lᵀ X = Y.
+  template <class D> Eigen::Matrix<Scalar, Eigen::Dynamic, D::ColsAtCompileTime> solve(const Eigen::MatrixBase<D>& B) const {
+    Eigen::Matrix<Scalar, Eigen::Dynamic, D::ColsAtCompileTime> X = B;
+    const Eigen::Index n = L_.rows();
+    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index k = 0; k < i; ++k) X(i, c) -= L_(i, k) * X(k, c);
+        X(i, c) /= L_(i, i);
+      }
+      for (Eigen::Index i = n - 1; i >= 0; --i) {
+        for (Eigen::Index k = i + 1; k < n; ++k) X(i, c) -= L_(k, i) * X(k, c);
+        X(i, c) /= L_(i, i);
+      }
+    }
+    return X;
+  }
+
+ private:
+  MatX<Scalar> L_;
+};
+
+/// The factorization that solves with a symmetric positive definite matrix of type M: LDLT, whose
+/// diagonal pivoting helps in floating point; in interval arithmetic PlainCholesky.
+template <class M>
+using SpdFactorization = std::conditional_t<is_interval_v<typename M::Scalar>, PlainCholesky<typename M::PlainObject>,
+                                            Eigen::LDLT<typename M::PlainObject>>;
+
+/// A⁻¹ for a symmetric positive definite A: Eigen's inverse (LU with partial pivoting), or in
+/// interval arithmetic PlainCholesky's.
+template <class Derived> typename Derived::PlainObject inverse_spd(const Eigen::MatrixBase<Derived>& A) {
+  using Plain = typename Derived::PlainObject;
+  if constexpr (is_interval_v<typename Derived::Scalar>)
+    return Plain(PlainCholesky<Plain>(A).solve(Plain::Identity(A.rows(), A.cols())));
+  else return A.inverse();
+}
+
+/// argmin_x ‖A x − B‖ for A of full column rank: Householder QR; in interval arithmetic the normal
+/// equations AᵀA x = AᵀB by PlainCholesky (QR's sign choice of each reflection is, like a pivot, a
+/// choice the enclosures may not decide and the exact minimizer does not depend on).
+template <class DA, class DB>
+auto least_squares_solve(const Eigen::MatrixBase<DA>& A, const Eigen::MatrixBase<DB>& B) {
+  using Scalar = typename DA::Scalar;
+  using Result = Eigen::Matrix<Scalar, Eigen::Dynamic, DB::ColsAtCompileTime>;
+  if constexpr (is_interval_v<Scalar>) {
+    const MatX<Scalar> AtA = A.transpose() * A;
+    return Result(PlainCholesky<MatX<Scalar>>(AtA).solve(MatX<Scalar>(A.transpose() * B)));
+  } else {
+    return Result(Eigen::HouseholderQR<typename DA::PlainObject>(A).solve(B));
+  }
+}
 
 /// True when every entry is finite.
 template <class Derived> bool all_finite(const Eigen::MatrixBase<Derived>& m) {

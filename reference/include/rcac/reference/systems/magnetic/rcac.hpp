@@ -42,7 +42,7 @@ VecX<T> retrospective_control(const MatX<T>& H, const VecX<T>& z, const VecX<T>&
     rhs(i) = -w * residual(i);
   }
   for (Eigen::Index i = 0; i < l_u; ++i) A(l_z + i, i) = sqrt(R_U_diag(i));
-  return Eigen::HouseholderQR<MatX<T>>(A).solve(rhs);
+  return least_squares_solve(A, rhs);
 }
 
 /// (B.32–B.33) with B-1: Θ ← Θ − (Θφ − û) φᵀP / g, P ← P − PφφᵀP / g, g = 1 + φᵀPφ (unit term,
@@ -55,7 +55,7 @@ template <class T>
 void rls_step(MatX<T>& Theta, MatX<T>& P, const VecX<T>& phi, const VecX<T>& u_hat, rcac::magnetic::RlsNormalization n) {
   const VecX<T> Pphi = P * phi;
   const T phiPphi = phi.dot(Pphi);
-  if (!(phiPphi > T(0))) return;
+  if (!decide<T>("the sign of φᵀPφ (B.32)", [&] { return phiPphi > T(0); })) return;
   const T g = n == rcac::magnetic::RlsNormalization::UnitTerm ? T(T(1) + phiPphi) : phiPphi;
   const VecX<T> v = Pphi / g;
   const VecX<T> e = Theta * phi - u_hat;
@@ -79,7 +79,7 @@ MatX<T> batch_fit(const std::vector<VecX<T>>& phis, const std::vector<VecX<T>>& 
     A.row(n + j) = phis[static_cast<size_t>(j)].transpose();
     B.row(n + j) = u_hats[static_cast<size_t>(j)].transpose();
   }
-  return MatX<T>(Eigen::HouseholderQR<MatX<T>>(A).solve(B).transpose());
+  return MatX<T>(least_squares_solve(A, B).transpose());
 }
 
 /// One RCAC controller (B.27–B.33).

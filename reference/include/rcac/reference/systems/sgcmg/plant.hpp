@@ -131,7 +131,7 @@ template <class T>
 Vec3<T> cmg_omega_dot(const CmgPlant<T>& p, const CmgMatrices<T>& m, const Vec3<T>& omega,
                       const VecX<T>& u) {
   const Vec3<T> rhs = -omega.cross(m.J * omega + m.wheel_momentum) + m.B_cmg * u + p.tau_dist;
-  return m.J.ldlt().solve(rhs);
+  return SpdFactorization<Mat3<T>>(m.J).solve(rhs);
 }
 
 /// (A.11) with the B₁u̇ term of (A.12) kept (A-14, the gimbal-rate servo): the actual gimbal rates
@@ -141,7 +141,7 @@ template <class T>
 Vec3<T> cmg_omega_dot(const CmgPlant<T>& p, const CmgMatrices<T>& m, const Vec3<T>& omega, const VecX<T>& w,
                       const VecX<T>& w_dot) {
   const Vec3<T> rhs = -omega.cross(m.J * omega + m.wheel_momentum) + m.B_cmg * w + p.tau_dist + m.B1 * w_dot;
-  return m.J.ldlt().solve(rhs);
+  return SpdFactorization<Mat3<T>>(m.J).solve(rhs);
 }
 
 /// The gimbal-rate servo of A-14 on one sample interval, in closed form: with u_k held and
@@ -201,7 +201,7 @@ template <class T> VecX<T> thruster_rhs(const ThrusterPlant<T>& p, const VecX<T>
   const Mat3<T> R = state_R(x);
   const Vec3<T> omega = state_omega(x);
   const Vec3<T> tau = u.template head<3>();
-  const Vec3<T> omega_dot = p.J_B.ldlt().solve(Vec3<T>(-omega.cross(p.J_B * omega) + tau + p.tau_dist));
+  const Vec3<T> omega_dot = SpdFactorization<Mat3<T>>(p.J_B).solve(Vec3<T>(-omega.cross(p.J_B * omega) + tau + p.tau_dist));
   return pack_state<T>((R * cross_matrix(omega)).eval(), omega_dot, VecX<T>());
 }
 
