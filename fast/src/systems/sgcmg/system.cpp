@@ -40,8 +40,7 @@ template <class Derived, int N> class LoopSystemBase {
   /// x(0) with R_B(0) and ω(0) of the scenario; the gimbal angles are the CMG variant's.
   State initial_attitude_and_rate() const {
     State x = State::Zero();
-    Eigen::Map<Mat3>(x.data()) = reference::rodrigues(rcac::deg_to_rad(sc_.initial_attitude.angle_deg),
-                                                      Vec3(sc_.initial_attitude.axis));
+    Eigen::Map<Mat3>(x.data()) = reference::sgcmg::initial_attitude<double>(sc_);
     x.template segment<3>(9) = sc_.initial_omega_rad_s;
     return x;
   }
@@ -69,8 +68,7 @@ class CmgLoopSystem : public LoopSystemBase<CmgLoopSystem, 16> {
   }
   State initial_state() const {
     State x = initial_attitude_and_rate();
-    for (int i = 0; i < kWheels; ++i) x(12 + i) = rcac::deg_to_rad(p_.initial_gimbal_deg[i]);
-    for (std::size_t i = 0; i < p_.initial_gimbal_offset_rad.size(); ++i) x(12 + i) += p_.initial_gimbal_offset_rad[i];
+    x.template segment<kWheels>(12) = reference::sgcmg::initial_gimbal_angle_rad<double>(p_);
     return x;
   }
   void rhs(double t, const State& x, const Sample& held, State& xdot) const {

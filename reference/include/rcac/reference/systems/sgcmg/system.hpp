@@ -42,6 +42,21 @@ template <class T> struct Sample {
   SmallVec<T> gimbal_rate_rad_s; ///< w(t_k), the actual gimbal rates of the servo (A-14); size 0 when it is off
 };
 
+/// R_B(0): the scenario's initial attitude, axis and angle (deg), by Rodrigues (both paths).
+template <class T> Mat3<T> initial_attitude(const Scenario& sc) {
+  return rodrigues(deg_to_rad(T(sc.initial_attitude.angle_deg)), exact_cast<T>(sc.initial_attitude.axis));
+}
+
+/// θ(0), rad: the initial gimbal angles (deg) plus the initial offsets (rad), added in T, where δ is
+/// far below a degree's ulp; empty for thrusters (both paths).
+template <class T> VecX<T> initial_gimbal_angle_rad(const rcac::sgcmg::Parameters& p) {
+  VecX<T> theta(p.variant == rcac::sgcmg::Variant::Cmg ? p.initial_gimbal_deg.size() : 0);
+  for (Eigen::Index i = 0; i < theta.size(); ++i) theta(i) = deg_to_rad(T(p.initial_gimbal_deg[i]));
+  for (std::size_t i = 0; i < p.initial_gimbal_offset_rad.size(); ++i)
+    theta(static_cast<Eigen::Index>(i)) += T(p.initial_gimbal_offset_rad[i]);
+  return theta;
+}
+
 /// (A.23) z = [ω̃; S; s] ∈ R⁷.
 template <class T> Vec7<T> z_of(const Performance<T>& p) {
   Vec7<T> z;
@@ -184,13 +199,8 @@ template <class T> class LoopSystem {
         command_(sc), noise_(sc.noise_seed), a_(exact_cast<T>(sc.a)), servo_(p_, plant_.cmg.n()) {}
 
   State initial_state() const {
-    VecX<T> gimbal0(p_.variant == Variant::Cmg ? p_.initial_gimbal_deg.size() : 0);
-    for (Eigen::Index i = 0; i < gimbal0.size(); ++i) gimbal0(i) = deg_to_rad(T(p_.initial_gimbal_deg[i]));
-    for (std::size_t i = 0; i < p_.initial_gimbal_offset_rad.size(); ++i)  // in T: δ far below a degree's ulp
-      gimbal0(static_cast<Eigen::Index>(i)) += T(p_.initial_gimbal_offset_rad[i]);
-    return pack_state<T>(
-        rodrigues(deg_to_rad(T(sc_.initial_attitude.angle_deg)), exact_cast<T>(sc_.initial_attitude.axis)),
-        exact_cast<T>(sc_.initial_omega_rad_s), gimbal0);
+    return pack_state<T>(initial_attitude<T>(sc_), exact_cast<T>(sc_.initial_omega_rad_s),
+                         initial_gimbal_angle_rad<T>(p_));
   }
 
   Sample sample(int k, const T& t_s, const State& x) {
