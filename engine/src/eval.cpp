@@ -9,11 +9,13 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -21,12 +23,28 @@
 namespace rcac::engine {
 namespace {
 
-Scenario request_scenario(const nlohmann::json& rq) {
+/// The built-in scenarios, built once: most requests name one, or none ("nominal"), and building
+/// a scenario costs more than evaluating a fast component.
+const Scenario* cached_builtin_scenario(const std::string& name) {
+  static const std::map<std::string, Scenario> builtins = [] {
+    std::map<std::string, Scenario> all;
+    for (const std::string& n : builtin_scenario_names()) all.emplace(n, builtin_scenario(n));
+    return all;
+  }();
+  const auto it = builtins.find(name);
+  return it == builtins.end() ? nullptr : &it->second;
+}
+
+/// The request's scenario: a cached built-in one, or one of its own (kept in `own`).
+const Scenario& request_scenario(const nlohmann::json& rq, std::optional<Scenario>& own) {
   const auto it = rq.find("scenario");
-  if (it == rq.end()) return builtin_scenario("nominal");
+  if (it == rq.end()) return *cached_builtin_scenario("nominal");
   try {
-    if (it->is_string()) return load_scenario(it->get<std::string>());
-    if (it->is_object()) return scenario_from_json(*it);
+    if (it->is_string()) {
+      if (const Scenario* builtin = cached_builtin_scenario(it->get<std::string>())) return *builtin;
+      return own.emplace(load_scenario(it->get<std::string>()));
+    }
+    if (it->is_object()) return own.emplace(scenario_from_json(*it));
   } catch (const InputError& e) {
     if (e.field() == "scenario") throw;
     throw InputError("scenario." + e.field(), e.reason());
@@ -43,7 +61,8 @@ nlohmann::json eval_request_text(const std::string& text, std::string path, std:
   const nlohmann::json rq = parse_json_strict(text, "request");
   if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
   const std::string component = component_name_of(rq);  // checked before the scenario is read
-  const Scenario s = request_scenario(rq);
+  std::optional<Scenario> own;
+  const Scenario& s = request_scenario(rq, own);
   nlohmann::json out = eval_engine(path, precision, rq, s);
   out["component"] = component;
   out["path"] = path;
@@ -73,16 +92,20 @@ nlohmann::json eval_line(const std::string& line, long line_number, const std::s
 namespace {
 
 /// --lines: each line of standard input is one request; each response is written as soon as it is
-/// ready, in order, so that a caller can stream requests through one process.
+/// ready, in order, so that a caller can stream requests through one process. The output is
+/// flushed whenever no further input is already read, that is before rcac could wait for input: a
+/// caller that writes one line and waits for its answer gets it, and a file of requests is answered
+/// without a write per line.
 int eval_lines_sequential(std::istream& in, std::ostream& out, const std::string& path, const std::string& precision) {
   bool any_failed = false;
   std::string line;
   for (long n = 1; std::getline(in, line); ++n) {
     bool failed = false;
     out << eval_line(line, n, path, precision, failed).dump() << "\n";
-    out.flush();
+    if (in.rdbuf()->in_avail() <= 0) out.flush();
     any_failed = any_failed || failed;
   }
+  out.flush();
   if (in.bad()) throw InputError("request", "cannot read standard input");
   return any_failed ? kExitBadInput : 0;
 }
@@ -265,7 +288,8 @@ int eval_command(const EvalArgs& a, std::istream& in, std::ostream& out) {
   if (a.jobs > 1 && !a.lines) throw InputError("jobs", "only with --lines (one request is evaluated by one thread)");
   if (a.lines) {
     if (a.request_file.empty() || a.request_file == "-") return eval_lines(in, out, path, precision, a.jobs);
-    std::istringstream file(read_text_file(a.request_file, "request"));
+    std::ifstream file(a.request_file, std::ios::binary);  // streamed: a file of 10⁵ lines is not copied
+    if (!file) read_text_file(a.request_file, "request");  // throws the error that names why
     return eval_lines(file, out, path, precision, a.jobs);
   }
   std::string text;

@@ -3,7 +3,7 @@
 # enclosures away from the true values (the mp100 values of the unmutated rcac), at every one of 20
 # random inputs, while the outputs the mutation does not touch still contain theirs.
 #   (1) (A.20) ω̃ = ω − R̃ᵀ ω_C  →  ω + R̃ᵀ ω_C   (performance: omega_tilde and z moved; R_tilde, S not)
-#   (2) (B.55) B_SC = −b^× b^× / |b|²  →  +b^× b^× / |b|²  (dipole_allocation: B_SC moved; d_Am2 not)
+#   (2) (B.55) B_SC = −b^× b^× / |b|²  →  −b^× b^× · |b|²  (dipole_allocation: B_SC moved; d_Am2 not)
 # ctest label "mutation" (README "Tiers"; .ci/run runs it): some 5 minutes, mostly the build.
 # Usage: bash enclosure_mutation.sh RCAC SOURCE_DIR
 set -u
@@ -31,7 +31,7 @@ PY
 mutate reference/include/rcac/reference/performance.hpp \
   "p.omega_tilde = omega - p.R_tilde.transpose() * omega_C;" "p.omega_tilde = omega + p.R_tilde.transpose() * omega_C;"
 mutate reference/include/rcac/reference/systems/magnetic/allocation.hpp \
-  "return Mat3<T>(-(bx * bx) / bb);" "return Mat3<T>(+(bx * bx) / bb);"
+  "return Mat3<T>(-(bx * bx) / bb);" "return Mat3<T>(-(bx * bx) * bb);"
 
 echo "building the mutated copy (rcac only) ..."
 cmake -S "$work" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRCAC_BUILD_TESTS=OFF \

@@ -3,6 +3,9 @@
 
 #include "rcac/engine/commands.hpp"
 
+#include <ext/stdio_filebuf.h>
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 
@@ -39,7 +42,15 @@ std::vector<Command> add_eval(CLI::App& app, const CommandContext& c) {
                      "responses keep the order of the lines")->type_name("N");
     eval->footer(eval_details + "\n\n" + c.status_help);
   }
-  return {{eval, [args] { return engine::eval_command(*args, std::cin, std::cout); }}};
+  return {{eval, [args] {
+    if (!args->lines || !(args->request_file.empty() || args->request_file == "-"))
+      return engine::eval_command(*args, std::cin, std::cout);
+    // --lines from standard input: read it in blocks (std::cin, synchronized with C stdio, reads a
+    // character at a time), so that the engine also sees whether more input is already there.
+    __gnu_cxx::stdio_filebuf<char> block_reader(STDIN_FILENO, std::ios::in, 1 << 16);
+    std::istream in(&block_reader);
+    return engine::eval_command(*args, in, std::cout);
+  }}};
 }
 
 }  // namespace rcac::cli
