@@ -5,9 +5,11 @@
 #include "rcac/common/noise.hpp"
 #include "rcac/fast/systems/magnetic/field.hpp"
 #include "rcac/fast/systems/magnetic/orbit.hpp"
+#include "rcac/fast/systems/magnetic/rcac_block.hpp"
 #include "rcac/fast/systems/magnetic/system.hpp"
 #include "rcac/reference/systems/magnetic/earth_rotation.hpp"
 #include "rcac/reference/systems/magnetic/igrf.hpp"
+#include "rcac/reference/systems/magnetic/rcac.hpp"
 #include "rcac/reference/systems/magnetic/system.hpp"
 
 namespace {
@@ -168,4 +170,59 @@ void BM_ReferenceIgrfCoefficientsAtDateLongDouble(benchmark::State& st) {
 }
 BENCHMARK(BM_ReferenceIgrfCoefficientsAtDateLongDouble);
 
+}  // namespace
+
+// ---- System B's RCAC block: the fast path's own pieces against the reference templates at double ----
+// (docs/SPEED.md, "System B's RCAC block"): the RLS step of (B.32–B.33) on the lower triangle of P
+// against the reference's full-matrix step, and the retrospective control of (B.21–B.26) with
+// fixed-capacity matrices against the reference's dynamic ones, at the averaged controller's sizes
+// (l_u = 3, l_z = 6, n_c = 2: n = 18). Each iteration starts from the same Θ and P (copied, in both).
+namespace {
+using namespace rcac;
+namespace rls_bench {
+constexpr int kLu = 3, kLz = 6, kN = 2 * (kLu + kLz);
+struct Data {
+  Eigen::MatrixXd Theta = Eigen::MatrixXd::Constant(kLu, kN, 0.01), P = Eigen::MatrixXd::Identity(kN, kN) * 10.0;
+  Eigen::VectorXd phi = Eigen::VectorXd::LinSpaced(kN, -1.0, 1.0);
+  Eigen::VectorXd u_hat = Eigen::VectorXd::LinSpaced(kLu, 0.1, 0.3);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Constant(kLz, kLu, 0.5) + Eigen::MatrixXd::Identity(kLz, kLu);
+  Eigen::VectorXd z = Eigen::VectorXd::LinSpaced(kLz, -0.2, 0.2), u_prev = Eigen::VectorXd::LinSpaced(kLu, 0.0, 0.1);
+  Eigen::VectorXd R_Z = Eigen::VectorXd::Constant(kLz, 2.0), R_U = Eigen::VectorXd::Constant(kLu, 0.5);
+};
+}  // namespace rls_bench
+
+void BM_FastMagneticRlsStepLower(benchmark::State& state) {
+  const rls_bench::Data d;
+  Eigen::VectorXd Pphi(rls_bench::kN), v(rls_bench::kN);
+  const fast::magnetic::Input u_hat = d.u_hat;
+  for (auto _ : state) {
+    Eigen::MatrixXd Theta = d.Theta, P = d.P;
+    fast::magnetic::rls_step_lower(Theta, P, d.phi, u_hat, magnetic::RlsNormalization::UnitTerm, Pphi, v);
+    benchmark::DoNotOptimize(P.data());
+  }
+}
+BENCHMARK(BM_FastMagneticRlsStepLower);
+
+void BM_ReferenceMagneticRlsStepDouble(benchmark::State& state) {
+  const rls_bench::Data d;
+  for (auto _ : state) {
+    Eigen::MatrixXd Theta = d.Theta, P = d.P;
+    reference::magnetic::rls_step<double>(Theta, P, d.phi, d.u_hat, magnetic::RlsNormalization::UnitTerm);
+    benchmark::DoNotOptimize(P.data());
+  }
+}
+BENCHMARK(BM_ReferenceMagneticRlsStepDouble);
+
+void BM_FastMagneticRetrospectiveControl(benchmark::State& state) {
+  const rls_bench::Data d;
+  for (auto _ : state) benchmark::DoNotOptimize(fast::magnetic::retrospective_control(d.H, d.z, d.u_prev, d.R_Z, d.R_U));
+}
+BENCHMARK(BM_FastMagneticRetrospectiveControl);
+
+void BM_ReferenceMagneticRetrospectiveControlDouble(benchmark::State& state) {
+  const rls_bench::Data d;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(reference::magnetic::retrospective_control<double>(d.H, d.z, d.u_prev, d.R_Z, d.R_U));
+}
+BENCHMARK(BM_ReferenceMagneticRetrospectiveControlDouble);
 }  // namespace

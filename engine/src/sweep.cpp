@@ -333,6 +333,9 @@ void write_sweep_files(const SweepSetup& s, const OpenSweepDir& opened, const Sw
     r.max_intervals = 0;  // only the outcome's provenance fields are needed
     return r;
   }());
+  // The integrator's settings, not one point's work: the outcome is of whichever point finished
+  // first, so its step counts would vary from run to run with --jobs and MPI.
+  o.integrator.erase("stats");
   nlohmann::json m = make_manifest("sweep", s.base, o, summary, {{"table.csv", table}, {"timing.csv", timing}});
   m["format"] = "rcac-sweep/1";
   m.erase("trace_columns");

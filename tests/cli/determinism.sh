@@ -25,6 +25,10 @@ if have_mp; then same_twice reference-mp50 --path reference --precision mp50 --s
 for j in 1 2 3; do expect_status 0 "$RCAC" sweep misalignment --step 10 --jobs $j --out "$TMP/sweep-j$j"; done
 t1=$(sum "$TMP/sweep-j1/table.csv")
 for j in 2 3; do [ "$(sum "$TMP/sweep-j$j/table.csv")" = "$t1" ] || fail "sweep table differs for --jobs $j"; done
+# The manifest's provenance too (not which point finished first): scenario, errata, integrator.
+provenance() { python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); print(json.dumps([m[k] for k in ("scenario","errata","integrator","path","precision","noise")], sort_keys=True))' "$1"; }
+p1=$(provenance "$TMP/sweep-j1/manifest.json")
+for j in 2 3; do [ "$(provenance "$TMP/sweep-j$j/manifest.json")" = "$p1" ] || fail "sweep manifest provenance differs for --jobs $j"; done
 if command -v mpirun >/dev/null; then
   for n in 1 2; do
     expect_status 0 mpirun --allow-run-as-root --oversubscribe -n $n "$RCAC" sweep misalignment --step 10 --out "$TMP/sweep-mpi$n"

@@ -3,6 +3,7 @@
 // (fast.cpp). Included by the one translation unit per precision (engine/src/precisions/*.cpp).
 #pragma once
 
+#include "../../json_keys.hpp"
 #include "../../run_support.hpp"
 #include "unit.hpp"
 #include "rcac/common/json.hpp"
@@ -13,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace rcac::engine::sgcmg {
 
@@ -87,10 +90,11 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
 inline void check_plant_state(const nlohmann::json& state, bool cmg) {
   const char* expected = cmg ? "R, omega, gimbal_angle" : "R, omega";
   if (!state.is_object()) throw InputError("state", std::string("expected a JSON object with ") + expected);
-  for (auto it = state.begin(); it != state.end(); ++it)
-    if (it.key() != "R" && it.key() != "omega" && !(cmg && it.key() == "gimbal_angle"))
-      throw InputError("state." + it.key(), cmg ? "unknown key (expected R, omega, gimbal_angle)"
-                                                : "unknown key (expected R, omega; the thruster plant has no gimbals)");
+  const std::vector<std::string> keys = cmg ? std::vector<std::string>{"R", "omega", "gimbal_angle"}
+                                             : std::vector<std::string>{"R", "omega"};
+  if (const auto unknown = first_unknown_key(state, keys))
+    throw InputError("state." + *unknown, "unknown key (expected " + key_list(keys) +
+                                              (cmg ? ")" : "; the thruster plant has no gimbals)"));
 }
 
 /// What the plant component is given: the state (R_B, ω, θ) and the held control u.
