@@ -47,12 +47,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kMetricColumns = {"settling_time_s", "final_error_deg", "min_singular_value",
-                                                 "min_singular_value_time_s", "diverged", "divergence_reason"};
+/// A point's metric columns: settling_time_s, final_error_deg, the system's own, diverged,
+/// divergence_reason.
+std::vector<std::string> metric_columns(const SweepDefinition& d) {
+  std::vector<std::string> columns = {"settling_time_s", "final_error_deg"};
+  columns.insert(columns.end(), d.own_metrics.begin(), d.own_metrics.end());
+  columns.insert(columns.end(), {"diverged", "divergence_reason"});
+  return columns;
+}
 
-/// A point's metrics from the run summary, as text ("nan": never settled / no B_CMG; reason "none"
-/// if the run did not diverge, so that every field is non-empty, as the CSV codec requires).
-std::vector<std::string> metrics_of(const nlohmann::json& summary) {
+/// A point's metrics from the run summary, as text ("nan": never settled, or a metric the run has
+/// none of; reason "none" if the run did not diverge, so that every field is non-empty, as the CSV
+/// codec requires).
+std::vector<std::string> metrics_of(const SweepDefinition& d, const nlohmann::json& summary) {
   auto num = [&](const char* key) {
     if (!summary.contains(key) || summary[key].is_null()) return std::string("nan");  // absent (a system's own key)
     const nlohmann::json& v = summary[key];
@@ -62,8 +69,10 @@ std::vector<std::string> metrics_of(const nlohmann::json& summary) {
   std::string reason = summary["divergence_reason"].is_null() ? "none" : summary["divergence_reason"].get<std::string>();
   for (char& c : reason)
     if (c == ',' || c == '"' || c == '\n' || c == '\r') c = ';';  // the CSV codec has no quoting
-  return {num("settling_time_s"), num("final_error_deg"), num("min_singular_value"), num("min_singular_value_time_s"),
-          summary["diverged"].get<bool>() ? "1" : "0", reason};
+  std::vector<std::string> metrics = {num("settling_time_s"), num("final_error_deg")};
+  for (const std::string& key : d.own_metrics) metrics.push_back(num(key.c_str()));
+  metrics.insert(metrics.end(), {summary["diverged"].get<bool>() ? "1" : "0", reason});
+  return metrics;
 }
 
 std::string point_file(const std::string& dir, size_t i) {
@@ -73,7 +82,8 @@ std::string point_file(const std::string& dir, size_t i) {
 }
 
 /// The finished point i, if its file exists and is this point's.
-bool read_point(const std::string& dir, size_t i, const GridPoint& p, nlohmann::json& out) {
+bool read_point(const std::string& dir, size_t i, const SweepDefinition& d, nlohmann::json& out) {
+  const GridPoint& p = d.points[i];
   std::error_code ec;
   if (!fs::exists(point_file(dir, i), ec)) return false;
   try {
@@ -81,7 +91,7 @@ bool read_point(const std::string& dir, size_t i, const GridPoint& p, nlohmann::
     if (j.value("point", -1L) != static_cast<long>(i)) return false;
     for (const auto& [k, v] : p.params)
       if (j["params"].value(k, std::string()) != v) return false;
-    if (j["metrics"].size() != kMetricColumns.size()) return false;
+    if (j["metrics"].size() != metric_columns(d).size()) return false;
     out = std::move(j);
     return true;
   } catch (const std::exception&) {
@@ -149,7 +159,7 @@ nlohmann::json compute_point(const SweepSetup& s, size_t i, std::optional<RunOut
   nlohmann::json params = nlohmann::json::object();
   for (const auto& [k, v] : s.d.points[i].params) params[k] = v;
   if (outcome != nullptr) *outcome = std::move(o);
-  return {{"point", i}, {"params", params}, {"metrics", metrics_of(summary)}, {"wall_time_s", shortest_decimal(wall)}};
+  return {{"point", i}, {"params", params}, {"metrics", metrics_of(s.d, summary)}, {"wall_time_s", shortest_decimal(wall)}};
 }
 
 // The MPI protocol (docs/SWEEPS.md, "MPI"). Rank 0 owns the output directory and hands out points one
@@ -249,7 +259,7 @@ OpenSweepDir open_sweep_dir(const SweepArgs& a, const SweepSetup& s, const std::
   // Finished points are kept; the rest are handed out in grid order to this rank's threads and the other ranks.
   o.results.resize(n);
   for (size_t i = 0; i < n; ++i)
-    if (!read_point(dir, i, d.points[i], o.results[i])) o.todo.push_back(i);
+    if (!read_point(dir, i, d, o.results[i])) o.todo.push_back(i);
   return o;
 }
 
@@ -265,9 +275,9 @@ struct SweepWork {
 struct SweepTables {
   Table rows, timing_rows;
   size_t settled = 0, diverged = 0;
-  double smallest_sv = std::numeric_limits<double>::infinity();
-  long smallest_sv_point = -1;
-  nlohmann::json below = nlohmann::json::array();  ///< the points below d.report_min_sv_below
+  double smallest = std::numeric_limits<double>::infinity();  ///< of the watched metric (d.own_metrics[0])
+  long smallest_point = -1;
+  nlohmann::json below = nlohmann::json::array();  ///< the points whose watched metric is below d.report_below
 };
 
 SweepTables tabulate_points(const SweepDefinition& d, const std::vector<nlohmann::json>& results) {
@@ -276,7 +286,9 @@ SweepTables tabulate_points(const SweepDefinition& d, const std::vector<nlohmann
   SweepTables t;
   t.rows.columns = {"point"};
   t.rows.columns.insert(t.rows.columns.end(), d.param_columns.begin(), d.param_columns.end());
-  t.rows.columns.insert(t.rows.columns.end(), kMetricColumns.begin(), kMetricColumns.end());
+  const std::vector<std::string> metrics = metric_columns(d);
+  t.rows.columns.insert(t.rows.columns.end(), metrics.begin(), metrics.end());
+  const size_t diverged_column = 2 + d.own_metrics.size();
   t.timing_rows.columns = {"point", "wall_time_s"};
   for (size_t i = 0; i < n; ++i) {
     const nlohmann::json& r = results[i];
@@ -287,17 +299,22 @@ SweepTables tabulate_points(const SweepDefinition& d, const std::vector<nlohmann
     t.rows.rows.push_back(std::move(row));
     t.timing_rows.rows.push_back({std::to_string(i), r["wall_time_s"].get<std::string>()});
     if (m[0] != "nan") ++t.settled;
-    if (m[4] == "1") ++t.diverged;
-    const double sv = std::strtod(m[2].c_str(), nullptr);
-    if (std::isfinite(sv)) {
-      if (sv < t.smallest_sv) t.smallest_sv = sv, t.smallest_sv_point = static_cast<long>(i);
-      if (sv < d.report_min_sv_below) t.below.push_back({{"point", i}, {"params", r["params"]}, {"min_singular_value", m[2]}, {"time_s", m[3]}});
+    if (m[diverged_column] == "1") ++t.diverged;
+    if (d.own_metrics.empty()) continue;
+    const double value = std::strtod(m[2].c_str(), nullptr);
+    if (std::isfinite(value)) {
+      if (value < t.smallest) t.smallest = value, t.smallest_point = static_cast<long>(i);
+      if (value < d.report_below) {
+        nlohmann::json entry = {{"point", i}, {"params", r["params"]}, {d.own_metrics[0], m[2]}};
+        if (d.own_metrics.size() > 1) entry["time_s"] = m[3];
+        t.below.push_back(std::move(entry));
+      }
     }
   }
   return t;
 }
 
-/// The manifest's summary: the counts, how the points were computed, the smallest min singular value.
+/// The manifest's summary: the counts, how the points were computed, the smallest watched metric.
 nlohmann::json sweep_summary(const SweepArgs& a, const SweepDefinition& d, const std::vector<nlohmann::json>& results,
                              const SweepTables& t, const SweepWork& w) {
   nlohmann::json summary = {{"points", d.points.size()},
@@ -310,11 +327,13 @@ nlohmann::json sweep_summary(const SweepArgs& a, const SweepDefinition& d, const
                             {"computed_by_mpi_rank", w.computed_by_rank},
                             {"wall_time_s", w.wall},
                             {"points_per_s", w.computed == 0 || w.wall <= 0 ? nlohmann::json(nullptr) : nlohmann::json(w.computed / w.wall)}};
-  if (t.smallest_sv_point >= 0)
-    summary["smallest_min_singular_value"] = {{"point", t.smallest_sv_point},
-                                              {"params", results[static_cast<size_t>(t.smallest_sv_point)]["params"]},
-                                              {"min_singular_value", shortest_decimal(t.smallest_sv)}};
-  if (d.report_min_sv_below > 0) summary["min_singular_value_below_" + shortest_decimal(d.report_min_sv_below)] = t.below;
+  if (t.smallest_point >= 0) {
+    const std::string& key = d.own_metrics[0];
+    summary["smallest_" + key] = {{"point", t.smallest_point},
+                                  {"params", results[static_cast<size_t>(t.smallest_point)]["params"]},
+                                  {key, shortest_decimal(t.smallest)}};
+  }
+  if (d.report_below > 0) summary[d.own_metrics.at(0) + "_below_" + shortest_decimal(d.report_below)] = t.below;
   return summary;
 }
 
@@ -366,10 +385,12 @@ SweepReport write_sweep(const SweepArgs& a, const SweepSetup& s, const OpenSweep
   result.diverged = t.diverged;
   result.jobs = a.jobs;
   result.mpi_processes = w.mpi_processes;
-  result.smallest_sv_point = t.smallest_sv_point;
-  result.smallest_sv = shortest_decimal(t.smallest_sv);
-  result.below_threshold = d.report_min_sv_below;
-  result.below = d.report_min_sv_below > 0 ? static_cast<long>(t.below.size()) : -1;
+  result.watched_label = d.watched_label;
+  result.watched_unit = d.watched_unit;
+  result.smallest_point = t.smallest_point;
+  result.smallest = shortest_decimal(t.smallest);
+  result.below_threshold = d.report_below;
+  result.below = d.report_below > 0 ? static_cast<long>(t.below.size()) : -1;
   result.wall_time_s = w.wall;
   return result;
 }

@@ -19,9 +19,12 @@ int print_sweep(const engine::SweepArgs& a) {
             << (r.mpi_processes > 1 ? ", " + std::to_string(r.mpi_processes) + " MPI processes" : std::string()) << "\n"
             << "  settled             " << r.settled << " of " << r.points << "\n"
             << "  diverged            " << r.diverged << "\n";
-  if (r.smallest_sv_point >= 0)
-    std::cout << "  smallest min sv     " << r.smallest_sv << " N m s/rad at point " << r.smallest_sv_point << "\n";
-  if (r.below >= 0) std::cout << "  min sv below " << engine::format_g(r.below_threshold) << "    " << r.below << " runs\n";
+  const auto field = [](const std::string& label) { return "  " + label + std::string(label.size() < 20 ? 20 - label.size() : 1, ' '); };
+  if (r.smallest_point >= 0)
+    std::cout << field("smallest " + r.watched_label) << r.smallest << " " << r.watched_unit << " at point "
+              << r.smallest_point << "\n";
+  if (r.below >= 0)
+    std::cout << "  " << r.watched_label << " below " << engine::format_g(r.below_threshold) << "    " << r.below << " runs\n";
   std::cout << "  wall time           " << engine::format_g(r.wall_time_s, 4) << " s";
   if (r.computed > 0) std::cout << " (" << engine::format_g(r.computed / r.wall_time_s, 4) << " points/s)";
   std::cout << "\n  wrote               " << r.dir << "/{table.csv, timing.csv, manifest.json}\n";

@@ -57,8 +57,13 @@ struct SweepDefinition {
   double step = 0;
   std::vector<std::string> param_columns;
   std::vector<GridPoint> points;
-  /// > 0: the sweep's summary lists the runs whose min singular value of B_CMG is below it (passthrough).
-  double report_min_sv_below = 0;
+  /// The system's own metric columns: run-summary keys after the generic settling_time_s and
+  /// final_error_deg. The first is watched: the summary names the point of its smallest value.
+  std::vector<std::string> own_metrics;
+  std::string watched_label, watched_unit;  ///< how the report prints the watched metric
+  /// > 0: the summary lists the runs whose watched metric is below it (with the second own metric
+  /// as their time_s).
+  double report_below = 0;
 };
 
 /// The largest grid a sweep defines (a larger one needs its own grid file).

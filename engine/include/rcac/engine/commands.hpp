@@ -161,10 +161,12 @@ struct SweepReport {
   std::string name, path, precision, dir;
   size_t points = 0, resumed = 0, computed = 0, settled = 0, diverged = 0;
   int jobs = 1, mpi_processes = 1;
-  long smallest_sv_point = -1;        ///< −1: no finite min singular value
-  std::string smallest_sv;            ///< its value, N m s/rad, shortest round-trip decimal
-  double below_threshold = 0;         ///< passthrough: 0.1 (N m s/rad); 0 for the other sweeps
-  long below = -1;                    ///< runs with min sv(B_CMG) < below_threshold; −1 if none is set
+  /// The sweep's watched metric (System A: σ_min(B_CMG), "min sv", N m s/rad), as its definition names it.
+  std::string watched_label, watched_unit;
+  long smallest_point = -1;           ///< the point of its smallest finite value; −1: none
+  std::string smallest;               ///< that value, shortest round-trip decimal
+  double below_threshold = 0;         ///< > 0: the runs below it are counted (passthrough: 0.1)
+  long below = -1;                    ///< runs with the watched metric < below_threshold; −1 if none is set
   double wall_time_s = 0;
 };
 SweepReport sweep_command(const SweepArgs& a);

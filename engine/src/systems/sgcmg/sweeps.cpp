@@ -35,6 +35,11 @@ SweepDefinition start(const std::string& name, double step, double span) {
   d.name = name;
   d.step = step;
   d.base_scenario = name;
+  // σ_min(B_CMG) over the run and its first time (the unit's summary keys), watched: how near a
+  // point comes to a singularity of the CMG array.
+  d.own_metrics = {"min_singular_value", "min_singular_value_time_s"};
+  d.watched_label = "min sv";
+  d.watched_unit = "N m s/rad";
   return d;
 }
 
@@ -91,7 +96,7 @@ const std::vector<Sweep>& Unit<rcac::sgcmg::Parameters>::sweeps() {
       {"passthrough", 1.0,
        [](double step) {
          SweepDefinition d = principal_moment_grid("passthrough", step);
-         d.report_min_sv_below = 0.1;  // the runs that pass near a singularity of B_CMG
+         d.report_below = 0.1;  // the runs that pass near a singularity of B_CMG
          return d;
        }},
       {"misalignment", 1.0, [](double step) { return axis_angle_grid("misalignment", step); }},
