@@ -12,9 +12,14 @@
 
 namespace rcac::proofs {
 
+/// How narrow a certified zero must be: the identity holds to 45 digits at the least (the papers'
+/// claims checked in 50-digit arithmetic elsewhere; the enclosures here are some 1e-59 wide).
+inline const interval kCertifiedZeroWidth("1e-45");
+
 /// Passes when every entry's enclosure contains 0 and is at most `bound` wide.
 template <class Derived>
-void certify_zero(Report& rep, const std::string& name, const Eigen::MatrixBase<Derived>& x, const interval& bound) {
+void certify_zero(Report& rep, const std::string& name, const Eigen::MatrixBase<Derived>& x,
+                  const interval& bound = kCertifiedZeroWidth) {
   bool contains_zero = true;
   double widest = 0;  // rounded up: the printed width is not smaller than the true one
   for (Eigen::Index j = 0; j < x.cols(); ++j)

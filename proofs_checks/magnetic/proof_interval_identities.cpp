@@ -10,7 +10,6 @@ using T = interval;
 using namespace rcac::reference;
 using namespace rcac::reference::magnetic;
 
-const T kBound("1e-45");
 proofs::ExactUniform<T> uniform(13);
 
 void torque_perpendicular_to_field(proofs::Report& rep) {
@@ -18,9 +17,8 @@ void torque_perpendicular_to_field(proofs::Report& rep) {
     const Vec3<T> u = uniform.vector(3, 1.0), b = uniform.vector(3, 1.0);  // N·m and T, scale 1
     const Vec3<T> tau = magnetic_torque(dipole_for_torque(u, b), b);
     const Eigen::Matrix<T, 1, 1> tau_dot_b(tau.dot(b));
-    proofs::certify_zero(rep, "(B.51-B.53) tau . b = 0, trial " + std::to_string(trial), tau_dot_b, kBound);
-    proofs::certify_zero(rep, "(B.55) B_SC b = 0, trial " + std::to_string(trial), Vec3<T>(torque_projector(b) * b),
-                         kBound);
+    proofs::certify_zero(rep, "(B.51-B.53) tau . b = 0, trial " + std::to_string(trial), tau_dot_b);
+    proofs::certify_zero(rep, "(B.55) B_SC b = 0, trial " + std::to_string(trial), Vec3<T>(torque_projector(b) * b));
   }
 }
 

@@ -14,7 +14,6 @@ using T = interval;
 using namespace rcac::reference;
 using namespace rcac::reference::sgcmg;
 
-const T kBound("1e-45");
 proofs::ExactUniform<T> uniform(11);
 
 /// A rotation with exact decimal entries: about axis `i` by the angle with cosine 3/5, sine 4/5.
@@ -35,15 +34,15 @@ void equilibria(proofs::Report& rep) {
   const Mat3<T> R_C = pythagorean(0) * pythagorean(1) * pythagorean(2) * pythagorean(0);
   const Vec3<T> omega_C = uniform.vector(3, 1.0);
   const Performance<T> at_identity = performance(R_C, omega_C, R_C, omega_C, a);
-  proofs::certify_zero(rep, "(A.23) z = 0 at R~ = I, omega~ = 0 (R_B = R_C exact decimals)", z_of(at_identity), kBound);
+  proofs::certify_zero(rep, "(A.23) z = 0 at R~ = I, omega~ = 0 (R_B = R_C exact decimals)", z_of(at_identity));
   for (int i = 0; i < 3; ++i) {
     Mat3<T> D = -Mat3<T>::Identity();
     D(i, i) = T(1);  // R(π, e_i)
     const Mat3<T> R_B = R_C * D;
     // ω̃ = ω − R̃ᵀ ω_C = 0 with ω = R̃ᵀ ω_C = D ω_C.
     const Performance<T> p = performance(R_B, Vec3<T>(D * omega_C), R_C, omega_C, a);
-    proofs::certify_zero(rep, "Propositions 1-2: S = 0 at R~ = R(pi, e" + std::to_string(i + 1) + ")", p.S, kBound);
-    proofs::certify_zero(rep, "Propositions 1-2: omega~ = 0 there", p.omega_tilde, kBound);
+    proofs::certify_zero(rep, "Propositions 1-2: S = 0 at R~ = R(pi, e" + std::to_string(i + 1) + ")", p.S);
+    proofs::certify_zero(rep, "Propositions 1-2: omega~ = 0 there", p.omega_tilde);
   }
 }
 
@@ -55,7 +54,7 @@ void b1_constant(proofs::Report& rep) {
   for (int trial = 0; trial < 20; ++trial) {
     const VecX<T> theta = uniform.vector(4, 3.0);  // gimbal angles in [−3, 3] rad
     const MatX<T> d = cmg_matrices(p, theta, omega).B1 - B1_0;
-    proofs::certify_zero(rep, "(A.13) B1(theta) - B1(0) = 0, trial " + std::to_string(trial), d, kBound);
+    proofs::certify_zero(rep, "(A.13) B1(theta) - B1(0) = 0, trial " + std::to_string(trial), d);
   }
 }
 

@@ -9,18 +9,20 @@
 
 namespace rcac::engine::precision_units {
 nlohmann::json eval_reference_interval(const nlohmann::json& rq, const Scenario& s) {
+  // What the enclosures do not decide (UndecidedComparison, Boost's interval_error) or decide
+  // against the formula (PlainCholesky's domain_error) is bad input for this request: exit status 2.
+  const auto not_certified = [&](const std::exception& e) {
+    return InputError(component_name_of(rq),
+                      std::string("not certified: ") + e.what() + "; docs/CLI.md, \"Certified enclosures\"");
+  };
   try {
     return eval_reference<interval>(rq, s);
   } catch (const UndecidedComparison& e) {
-    throw InputError(component_name_of(rq), std::string("not certified: ") + e.what() +
-                                                "; docs/CLI.md, \"Certified enclosures\"");
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::domain_error& e) {  // a decided "no" where the formula needs "yes" (PlainCholesky)
-    throw InputError(component_name_of(rq), std::string("not certified: ") + e.what());
+    throw not_certified(e);
   } catch (const boost::multiprecision::interval_error& e) {
-    throw InputError(component_name_of(rq), std::string("not certified: ") + e.what() +
-                                                "; docs/CLI.md, \"Certified enclosures\"");
+    throw not_certified(e);
+  } catch (const std::domain_error& e) {
+    throw not_certified(e);
   }
 }
 }  // namespace rcac::engine::precision_units

@@ -96,17 +96,15 @@ inline bool equal(const interval& a, const interval& b) {
 
 }  // namespace interval_detail
 
-/// The endpoints of x as decimal text rounded outward, with enough digits to keep the enclosure's
-/// width: ["lo", "hi"].
-inline std::pair<std::string, std::string> interval_endpoints_text(const interval& x) {
-  const int digits = static_cast<int>(kIntervalDigits10) + 2;
-  return {interval_detail::endpoint_text(interval_detail::lo(x), MPFR_RNDD, digits),
-          interval_detail::endpoint_text(interval_detail::hi(x), MPFR_RNDU, digits)};
-}
-
 template <> struct IntervalTraits<interval> {
   static constexpr bool is_interval = true;
-  static std::pair<std::string, std::string> endpoints_text(const interval& x) { return interval_endpoints_text(x); }
+  /// The endpoints of x as decimal text rounded outward, with enough digits to keep the
+  /// enclosure's width: ["lo", "hi"].
+  static std::pair<std::string, std::string> endpoints_text(const interval& x) {
+    const int digits = static_cast<int>(kIntervalDigits10) + 2;
+    return {interval_detail::endpoint_text(interval_detail::lo(x), MPFR_RNDD, digits),
+            interval_detail::endpoint_text(interval_detail::hi(x), MPFR_RNDU, digits)};
+  }
   template <class Compare> static bool decide(const char* what, Compare&& compare) {
     try {
       return compare();
