@@ -38,10 +38,12 @@ cmake -S "$work" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRCAC_BUI
   -DRCAC_MULTIPRECISION=OFF -DRCAC_INTERVAL=ON >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "configure"; }
 ninja -C "$work/build" rcac >"$work/build.log" 2>&1 || { tail -40 "$work/build.log"; fail "build of the mutated copy"; }
 
-python3 - "$RCAC" "$work/build/cli/rcac" <<'PY' || fail "the mutated enclosures were not caught"
+python3 - "$RCAC" "$work/build/cli/rcac" "$SRC/python/tests" <<'PY' || fail "the mutated enclosures were not caught"
 import json, random, subprocess, sys
 from decimal import Decimal
-good, mutated = sys.argv[1:]
+good, mutated, requests_dir = sys.argv[1:]
+sys.path.insert(0, requests_dir)
+from enclosure_requests import dipole_allocation, performance  # the enclosure tests' random requests
 
 def ev(rcac, req, precision):
     out = subprocess.run([rcac, "eval", "--precision", precision], input=json.dumps(req), capture_output=True,
@@ -55,30 +57,15 @@ def flat(x):
         return [e for v in x for e in flat(v)]
     return [Decimal(x)] if isinstance(x, str) else []
 
-def d(x):
-    return f"{x:.20e}"
-
 rng = random.Random(5)
-def rotation():
-    import math
-    k = [rng.gauss(0, 1) for _ in range(3)]; n = math.sqrt(sum(v * v for v in k)); k = [v / n for v in k]
-    p = rng.uniform(-3, 3); c, s, v = math.cos(p), math.sin(p), 1 - math.cos(p)
-    return [[d(c + k[0]*k[0]*v), d(k[0]*k[1]*v - k[2]*s), d(k[0]*k[2]*v + k[1]*s)],
-            [d(k[1]*k[0]*v + k[2]*s), d(c + k[1]*k[1]*v), d(k[1]*k[2]*v - k[0]*s)],
-            [d(k[2]*k[0]*v - k[1]*s), d(k[2]*k[1]*v + k[0]*s), d(c + k[2]*k[2]*v)]]
-def vec(n, scale=1.0):
-    return [d(rng.uniform(-scale, scale)) for _ in range(n)]
-
-cases = [("performance", lambda: {"component": "performance", "R_B": rotation(), "omega": vec(3), "R_C": rotation(),
-                                  "omega_C": vec(3)}, ["omega_tilde"], ["R_tilde", "S", "s"]),
-         ("dipole_allocation", lambda: {"component": "dipole_allocation", "u": vec(3), "b": vec(3)}, ["B_SC"],
-          ["d_Am2"])]
+cases = [("performance", performance, ["omega_tilde"], ["R_tilde", "S", "s"]),
+         ("dipole_allocation", dipole_allocation, ["B_SC"], ["d_Am2"])]
 for name, make, moved, kept in cases:
     for trial in range(20):
-        req = make()
+        req = make(rng)
         truth = ev(good, req, "mp100")
         enc = ev(mutated, req, "interval")
-        for key in moved:  # every entry that is not 0 in truth must fall outside its mutated enclosure
+        for key in moved:  # some entry of the mutated output must lie away from its true value
             outside = sum(1 for (lo, hi), x in zip(flat(enc[key]), flat(truth[key])) if not lo <= x <= hi)
             assert outside >= 1, f"{name} trial {trial}: the mutated {key} still encloses the truth"
         for key in kept:
