@@ -111,26 +111,38 @@ int eval_lines_sequential(std::istream& in, std::ostream& out, const std::string
 }
 
 /// The state that --lines --jobs N shares between its reader, its workers and its writer (the
-/// calling thread). Held by a shared_ptr so that a reader left blocked on standard input after an
-/// error still has it.
+/// calling thread). Lines travel in chunks of consecutive lines, so that the threads meet once per
+/// chunk, not once per line (a line of a fast component takes about 10 µs, a hand-over between
+/// threads a few µs). Held by a shared_ptr so that a reader left blocked on standard input after
+/// an error still has it.
 class LinePipeline {
  public:
   /// At most this many lines are in flight (read, not yet written).
   static constexpr long kWindow = 4096;
+  /// At most this many lines in a chunk. A chunk is handed out early, as soon as no further input is
+  /// already there (a caller that writes one line and waits for its answer gets it).
+  static constexpr std::size_t kChunkLines = 64;
 
-  /// The reader: hands out the lines of `in`, numbered from 1, while the window has room.
+  /// The reader: hands out the lines of `in`, numbered from 1, in chunks, while the window has room.
   void read(std::istream& in) {
-    std::string line;
     try {
-      while (true) {
+      for (bool more = true; more;) {
         {
           std::unique_lock<std::mutex> lk(m_);
-          room_cv_.wait(lk, [&] { return stop_ || read_ - written_ < kWindow; });
+          room_cv_.wait(lk, [&] { return stop_ || read_ - written_ + static_cast<long>(kChunkLines) <= kWindow; });
           if (stop_) break;
         }
-        if (!std::getline(in, line)) break;
+        Chunk c;
+        c.first = read_ + 1;  // only this thread changes read_
+        std::string line;
+        while (c.lines.size() < kChunkLines && (more = static_cast<bool>(std::getline(in, line)))) {
+          c.lines.push_back(std::move(line));
+          if (in.rdbuf()->in_avail() <= 0) break;
+        }
+        if (c.lines.empty()) break;
         std::lock_guard<std::mutex> lk(m_);
-        queue_.emplace_back(++read_, std::move(line));
+        read_ += static_cast<long>(c.lines.size());
+        queue_.push_back(std::move(c));
         work_cv_.notify_one();
       }
     } catch (...) {
@@ -143,27 +155,32 @@ class LinePipeline {
     done_cv_.notify_all();
   }
 
-  /// A worker: evaluates lines until the input is over or the pipeline stops. An error that is not
-  /// bad input is kept with its line, for the writer.
+  /// A worker: evaluates chunks until the input is over or the pipeline stops. An error that is not
+  /// bad input ends its chunk there, kept with its line, for the writer.
   void evaluate(const std::string& path, const std::string& precision) {
     try {
       while (true) {
-        std::pair<long, std::string> item;
+        Chunk c;
         {
           std::unique_lock<std::mutex> lk(m_);
           work_cv_.wait(lk, [&] { return stop_ || !queue_.empty() || input_over_; });
           if (stop_ || queue_.empty()) return;
-          item = std::move(queue_.front());
+          c = std::move(queue_.front());
           queue_.pop_front();
         }
         Done d;
-        try {
-          d.text = eval_line(item.second, item.first, path, precision, d.failed).dump();
-        } catch (...) {
-          d.error = std::current_exception();
+        for (std::size_t i = 0; i < c.lines.size(); ++i) {
+          bool failed = false;
+          try {
+            d.texts.push_back(eval_line(c.lines[i], c.first + static_cast<long>(i), path, precision, failed).dump());
+          } catch (...) {
+            d.error = std::current_exception();
+            break;
+          }
+          d.any_failed = d.any_failed || failed;
         }
         std::lock_guard<std::mutex> lk(m_);
-        done_.emplace(item.first, std::move(d));
+        done_.emplace(c.first, std::move(d));
         done_cv_.notify_all();
       }
     } catch (...) {
@@ -171,10 +188,10 @@ class LinePipeline {
     }
   }
 
-  /// The writer: the responses in input order, each as soon as it and every earlier one are ready
-  /// (a caller that writes one line and waits for its answer gets it). Returns whether some line
-  /// failed; `error` is set to the first error that is not bad input, when its line's turn comes,
-  /// after every earlier response has been written, as the sequential loop would.
+  /// The writer: the responses in input order, each chunk as soon as it and every earlier one are
+  /// ready. Returns whether some line failed; `error` is set to the first error that is not bad
+  /// input, when its line's turn comes, after every earlier response has been written, as the
+  /// sequential loop would.
   bool write(std::ostream& out, std::exception_ptr& error) {
     bool any_failed = false;
     while (true) {
@@ -196,14 +213,14 @@ class LinePipeline {
         d = std::move(it->second);
         done_.erase(it);
       }
+      for (const std::string& text : d.texts) out << text << "\n";
+      any_failed = any_failed || d.any_failed;
       if (d.error) {
         error = d.error;
         break;
       }
-      out << d.text << "\n";
-      any_failed = any_failed || d.failed;
       std::lock_guard<std::mutex> lk(m_);
-      ++written_;
+      written_ += static_cast<long>(d.texts.size());
       room_cv_.notify_one();
     }
     return any_failed;
@@ -230,15 +247,19 @@ class LinePipeline {
   }
 
  private:
+  struct Chunk {
+    long first = 0;  ///< the number of its first line
+    std::vector<std::string> lines;
+  };
   struct Done {
-    std::string text;
-    bool failed = false;
-    std::exception_ptr error;
+    std::vector<std::string> texts;  ///< the responses, from the chunk's first line on
+    bool any_failed = false;
+    std::exception_ptr error;  ///< the line after the last text ended the command
   };
   std::mutex m_;
   std::condition_variable work_cv_, done_cv_, room_cv_;
-  std::deque<std::pair<long, std::string>> queue_;  // read, not yet taken by a worker
-  std::map<long, Done> done_;                       // evaluated, not yet written
+  std::deque<Chunk> queue_;    // read, not yet taken by a worker
+  std::map<long, Done> done_;  // evaluated, not yet written, by first line
   long read_ = 0, written_ = 0;
   bool input_over_ = false, stop_ = false, read_failed_ = false;
   std::exception_ptr fatal_;

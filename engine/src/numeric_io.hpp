@@ -64,22 +64,30 @@ template <class T> T parse_decimal(const std::string& s, const std::string& fiel
   return x;
 }
 
-/// A JSON number (exact double) or a decimal string.
-template <class T> T parse_number(const nlohmann::json& j, const std::string& field) {
-  if (j.is_string()) return parse_decimal<T>(j.get<std::string>(), field);
-  if (!j.is_number()) throw InputError(field, "expected a number or a decimal string, got " + std::string(j.type_name()));
+/// The name of a value for an error: a string, or a callable that returns one (so that the names
+/// of a vector's elements, "u[2]", are built only for an error, not for every element read).
+template <class Field> std::string field_name(const Field& field) {
+  if constexpr (std::is_invocable_v<const Field&>) return field();
+  else return std::string(field);
+}
+
+/// A JSON number (exact double) or a decimal string; `field` (field_name) names it in an error.
+template <class T, class Field> T parse_number(const nlohmann::json& j, const Field& field) {
+  if (j.is_string()) return parse_decimal<T>(j.get_ref<const std::string&>(), field_name(field));
+  if (!j.is_number())
+    throw InputError(field_name(field), "expected a number or a decimal string, got " + std::string(j.type_name()));
   if (j.is_number_integer() && !j.is_number_unsigned()) {
     const auto v = j.get<long long>();
     if (static_cast<long long>(static_cast<double>(v)) != v)
-      throw InputError(field, "integer " + std::to_string(v) + " is not exactly a double; give it as a decimal string");
+      throw InputError(field_name(field), "integer " + std::to_string(v) + " is not exactly a double; give it as a decimal string");
   }
   if (j.is_number_unsigned()) {
     const auto v = j.get<unsigned long long>();
     if (static_cast<unsigned long long>(static_cast<double>(v)) != v)
-      throw InputError(field, "integer " + std::to_string(v) + " is not exactly a double; give it as a decimal string");
+      throw InputError(field_name(field), "integer " + std::to_string(v) + " is not exactly a double; give it as a decimal string");
   }
   const double d = j.get<double>();
-  if (!std::isfinite(d)) throw InputError(field, "expected a finite number");
+  if (!std::isfinite(d)) throw InputError(field_name(field), "expected a finite number");
   return T(d);
 }
 
@@ -89,27 +97,28 @@ template <class T> VecX<T> parse_vector(const nlohmann::json& j, const std::stri
   if (static_cast<Eigen::Index>(j.size()) != n)
     throw InputError(field, "expected " + std::to_string(n) + " numbers, got " + std::to_string(j.size()));
   VecX<T> v(n);
-  for (Eigen::Index i = 0; i < n; ++i) v(i) = parse_number<T>(j[static_cast<size_t>(i)], field + "[" + std::to_string(i) + "]");
+  for (Eigen::Index i = 0; i < n; ++i)
+    v(i) = parse_number<T>(j[static_cast<size_t>(i)], [&] { return field + "[" + std::to_string(i) + "]"; });
   return v;
 }
 
 /// A matrix as a list of rows.
 template <class T>
 MatX<T> parse_matrix(const nlohmann::json& j, const std::string& field, Eigen::Index rows, Eigen::Index cols) {
-  const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
+  auto shape = [&] { return std::to_string(rows) + "x" + std::to_string(cols); };
   if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows)
-    throw InputError(field, "expected a " + shape + " matrix as " + std::to_string(rows) + " rows of " +
+    throw InputError(field, "expected a " + shape() + " matrix as " + std::to_string(rows) + " rows of " +
                                 std::to_string(cols) + " numbers, got " +
                                 (j.is_array() ? std::to_string(j.size()) + " rows" : std::string(j.type_name())));
   MatX<T> m(rows, cols);
   for (Eigen::Index r = 0; r < rows; ++r) {
-    const std::string f = field + "[" + std::to_string(r) + "]";
+    auto row_name = [&] { return field + "[" + std::to_string(r) + "]"; };
     const nlohmann::json& row = j[static_cast<size_t>(r)];
     if (!row.is_array() || static_cast<Eigen::Index>(row.size()) != cols)
-      throw InputError(f, "expected a row of " + std::to_string(cols) + " numbers (" + shape + " matrix), got " +
-                              (row.is_array() ? std::to_string(row.size()) + " entries" : std::string(row.type_name())));
+      throw InputError(row_name(), "expected a row of " + std::to_string(cols) + " numbers (" + shape() + " matrix), got " +
+                                       (row.is_array() ? std::to_string(row.size()) + " entries" : std::string(row.type_name())));
     for (Eigen::Index c = 0; c < cols; ++c)
-      m(r, c) = parse_number<T>(row[static_cast<size_t>(c)], f + "[" + std::to_string(c) + "]");
+      m(r, c) = parse_number<T>(row[static_cast<size_t>(c)], [&] { return row_name() + "[" + std::to_string(c) + "]"; });
   }
   return m;
 }
@@ -126,8 +135,8 @@ template <class T> nlohmann::json number_json(const T& x) {
 }
 
 template <class D> nlohmann::json vector_json(const Eigen::MatrixBase<D>& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(number_json(v(i)));
+  nlohmann::json a = rcac::json_array(v.size());
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.get_ref<nlohmann::json::array_t&>().push_back(number_json(v(i)));
   return a;
 }
 

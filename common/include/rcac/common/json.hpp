@@ -40,13 +40,20 @@ nlohmann::json parse_json_strict(const std::string& text, const std::string& fie
 /// x as a JSON number if finite, else "nan", "inf" or "-inf" (the output policy above).
 nlohmann::json json_number(double x);
 
+/// An empty JSON array with room for n elements (an eval response is thousands of small arrays a second).
+inline nlohmann::json json_array(Eigen::Index n) {
+  nlohmann::json a = nlohmann::json::array();
+  a.get_ref<nlohmann::json::array_t&>().reserve(static_cast<std::size_t>(n));
+  return a;
+}
+
 /// A matrix as a list of rows, each element written by element (a functor of one scalar).
 template <class D, class F> nlohmann::json matrix_json(const Eigen::MatrixBase<D>& m, F&& element) {
-  nlohmann::json rows = nlohmann::json::array();
+  nlohmann::json rows = json_array(m.rows());
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(element(m(r, c)));
-    rows.push_back(std::move(row));
+    nlohmann::json row = json_array(m.cols());
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.get_ref<nlohmann::json::array_t&>().push_back(element(m(r, c)));
+    rows.get_ref<nlohmann::json::array_t&>().push_back(std::move(row));
   }
   return rows;
 }
