@@ -1,5 +1,6 @@
 // What every engine does around a run, whatever the system and the precision: the tolerance
-// checks, the precision fields of the outcome, the trace rows and the Θ snapshots as decimal strings.
+// checks, the precision fields of the outcome, the trace rows, divergence and the Θ snapshots as
+// decimal strings.
 #pragma once
 
 #include "numeric_io.hpp"
@@ -99,9 +100,15 @@ void add_trace_rows(RunOutcome& o, const std::vector<Sample>& samples, Channels&
   for (const Sample& s : samples) add_trace_row(o, s, channels, rows);
 }
 
-/// k → Θ_{k+1} as decimal strings.
-template <class Vector> void add_Theta_snapshots(RunOutcome& o, const std::map<int, Vector>& snapshots) {
-  for (const auto& [k, Theta] : snapshots) {
+/// What every run adapter reports alike from its run's result (r.diverged, r.divergence_reason,
+/// r.Theta_snapshots): whether the run diverged and why, and Θ: its size, the layout of its vector,
+/// and the snapshots k → Θ_{k+1} as decimal strings.
+template <class Result> void add_run_end(RunOutcome& o, const Result& r, int Theta_dim, std::string Theta_layout) {
+  o.diverged = r.diverged;
+  o.divergence_reason = r.divergence_reason;
+  o.Theta_dim = Theta_dim;
+  o.Theta_layout = std::move(Theta_layout);
+  for (const auto& [k, Theta] : r.Theta_snapshots) {
     std::vector<std::string> v;
     for (Eigen::Index i = 0; i < Theta.size(); ++i) v.push_back(to_decimal(Theta(i)));
     o.Theta_snapshots[k] = std::move(v);

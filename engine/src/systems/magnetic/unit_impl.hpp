@@ -60,13 +60,10 @@ nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>
 template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
   add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
-  o.diverged = result.diverged;
-  o.divergence_reason = result.divergence_reason;
-  o.system_report = orbit_report(sc, result.samples, o);
-  o.Theta_dim = ref::rcac_block_layout(sc.magnetic().controller).Theta_dim(sc.magnetic().n_c);
-  o.Theta_layout = "vec Theta after the update at sample k, the parameters that computed u_k (B.28), column-major; "
-                   "decentralized: Theta_1, Theta_2, Theta_3 concatenated";
-  add_Theta_snapshots(o, result.Theta_snapshots);
+  add_run_end(o, result, ref::rcac_block_layout(sc.magnetic().controller).Theta_dim(sc.magnetic().n_c),
+              "vec Theta after the update at sample k, the parameters that computed u_k (B.28), column-major; "
+              "decentralized: Theta_1, Theta_2, Theta_3 concatenated");
+  o.system_report = orbit_report(sc, result.samples, o);  // (after o.diverged: no settling time if diverged)
 }
 
 /// What the controller line of the summary says.

@@ -27,13 +27,9 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
   o.system_report = min_sv.report();
 
-  o.diverged = r.diverged;
-  o.divergence_reason = r.divergence_reason;
   set_fast_integrator(o, r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
   o.rcac_update = r.rcac_update;
-  o.Theta_dim = ref::make_rcac_config<double>(sc).Theta_dim();
-  o.Theta_layout = kThetaLayout;
-  add_Theta_snapshots(o, r.Theta_snapshots);
+  add_run_end(o, r, ref::make_rcac_config<double>(sc).Theta_dim(), kThetaLayout);
   return o;
 }
 

@@ -74,15 +74,11 @@ template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest
   RunOutcome o;
   set_precision<T>(o, "reference");
   add_samples(o, sc, r.samples, rq);
-  o.diverged = r.diverged;
-  o.divergence_reason = r.divergence_reason;
   set_reference_integrator(o, reference::ExtrapolationIntegrator<T>::method(), r.integrator_tolerance,
                            r.integrator_max_rows, r.integrator);
-  o.Theta_dim = ref::make_rcac_config<T>(sc).Theta_dim();
-  o.Theta_layout = kThetaLayout;
   const auto& options = sc.sgcmg().options;
   o.rcac_update = "dense/" + to_string(options.covariance_update) + "/" + to_string(options.control_term);
-  add_Theta_snapshots(o, r.Theta_snapshots);
+  add_run_end(o, r, ref::make_rcac_config<T>(sc).Theta_dim(), kThetaLayout);
   return o;
 }
 
