@@ -14,20 +14,21 @@ namespace {
 int print_sweep(const engine::SweepArgs& a) {
   const engine::SweepReport r = engine::sweep_command(a);
   if (r.worker_rank) return engine::kExitOk;  // rank 0 reports
+  // "  label" padded to 22 columns (at least one space), then the value.
+  const auto field = [](const std::string& label) { return "  " + label + std::string(label.size() < 20 ? 20 - label.size() : 1, ' '); };
   std::cout << "rcac sweep " << r.name << ": " << r.points << " points (" << r.resumed << " resumed, " << r.computed
             << " computed), " << r.path << " path, " << r.precision << ", --jobs " << r.jobs
             << (r.mpi_processes > 1 ? ", " + std::to_string(r.mpi_processes) + " MPI processes" : std::string()) << "\n"
-            << "  settled             " << r.settled << " of " << r.points << "\n"
-            << "  diverged            " << r.diverged << "\n";
-  const auto field = [](const std::string& label) { return "  " + label + std::string(label.size() < 20 ? 20 - label.size() : 1, ' '); };
+            << field("settled") << r.settled << " of " << r.points << "\n"
+            << field("diverged") << r.diverged << "\n";
   if (r.smallest_point >= 0)
     std::cout << field("smallest " + r.watched_label) << r.smallest << " " << r.watched_unit << " at point "
               << r.smallest_point << "\n";
   if (r.below >= 0)
-    std::cout << "  " << r.watched_label << " below " << engine::format_g(r.below_threshold) << "    " << r.below << " runs\n";
-  std::cout << "  wall time           " << engine::format_g(r.wall_time_s, 4) << " s";
+    std::cout << field(r.watched_label + " below " + engine::format_g(r.below_threshold)) << r.below << " runs\n";
+  std::cout << field("wall time") << engine::format_g(r.wall_time_s, 4) << " s";
   if (r.computed > 0) std::cout << " (" << engine::format_g(r.computed / r.wall_time_s, 4) << " points/s)";
-  std::cout << "\n  wrote               " << r.dir << "/{table.csv, timing.csv, manifest.json}\n";
+  std::cout << "\n" << field("wrote") << r.dir << "/{table.csv, timing.csv, manifest.json}\n";
   return engine::kExitOk;
 }
 
