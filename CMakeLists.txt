@@ -40,12 +40,21 @@ endif()
 # precompiles its own; the single-unit executables of tests/ and proofs_checks/ share one each
 # (rcac_share_precompiled_headers). No code changes: the same headers, included first.
 option(RCAC_PRECOMPILED_HEADERS "precompile the third-party headers (faster builds)" ON)
-set(RCAC_PRECOMPILED_HEADER_LIST <Eigen/Dense> <boost/multiprecision/cpp_bin_float.hpp> <boost/multiprecision/eigen.hpp>
-    <boost/math/constants/constants.hpp> <nlohmann/json.hpp> <algorithm> <cmath> <deque> <functional> <limits>
-    <map> <memory> <optional> <stdexcept> <string> <vector>)
+set(RCAC_PRECOMPILED_MULTIPRECISION_HEADERS <boost/multiprecision/cpp_bin_float.hpp> <boost/multiprecision/eigen.hpp>
+    <boost/math/constants/constants.hpp>)
+set(RCAC_PRECOMPILED_OTHER_HEADERS <nlohmann/json.hpp> <algorithm> <cmath> <deque> <functional> <limits> <map> <memory>
+    <optional> <stdexcept> <string> <vector>)
 function(rcac_precompile_headers target)  # target [extra headers ...]
   if(RCAC_PRECOMPILED_HEADERS)
-    target_precompile_headers(${target} PRIVATE ${RCAC_PRECOMPILED_HEADER_LIST} ${ARGN})
+    target_precompile_headers(${target} PRIVATE <Eigen/Dense> ${RCAC_PRECOMPILED_MULTIPRECISION_HEADERS}
+                              ${RCAC_PRECOMPILED_OTHER_HEADERS} ${ARGN})
+  endif()
+endfunction()
+# The same without Boost.Multiprecision, for a target whose units never include it (the command
+# line): a header of 180 MB instead of 315 MB, and the CLI's units build in 51 s of CPU instead of 58 s (docs/BUILD.md).
+function(rcac_precompile_headers_without_multiprecision target)  # target [extra headers ...]
+  if(RCAC_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE <Eigen/Dense> ${RCAC_PRECOMPILED_OTHER_HEADERS} ${ARGN})
   endif()
 endfunction()
 # Executables with the same flags: the first one listed precompiles, the others reuse its header.

@@ -8,7 +8,7 @@ add_library(rcac_cli STATIC ${RCAC_CLI_SOURCES})
 target_include_directories(rcac_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${RCAC_CLI11_INCLUDE_DIR})
 target_link_libraries(rcac_cli PUBLIC rcac_engine)
-rcac_precompile_headers(rcac_cli <CLI/CLI.hpp>)
+rcac_precompile_headers_without_multiprecision(rcac_cli <CLI/CLI.hpp>)
 
 add_executable(rcac main.cpp)
 target_link_libraries(rcac PRIVATE rcac_cli)
