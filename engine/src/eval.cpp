@@ -56,14 +56,14 @@ const Scenario& request_scenario(const nlohmann::json& rq, std::optional<Scenari
 }  // namespace
 
 nlohmann::json eval_request_text(const std::string& text, std::string path, std::string precision) {
-  resolve_path_precision(path, precision, true);
+  const Precision& engine = resolve_path_precision(path, precision, true);
   // Strict: a duplicate key or an overflowing number is an error naming its path, e.g. "u[1]".
   const nlohmann::json rq = parse_json_strict(text, "request");
   if (!rq.is_object()) throw InputError("request", "expected a JSON object, got " + std::string(rq.type_name()));
   const std::string component = component_name_of(rq);  // checked before the scenario is read
   std::optional<Scenario> own;
   const Scenario& s = request_scenario(rq, own);
-  nlohmann::json out = eval_engine(path, precision, rq, s);
+  nlohmann::json out = engine.eval(rq, s);
   out["component"] = component;
   out["path"] = path;
   out["precision"] = precision;

@@ -65,12 +65,6 @@ RunOutcome run_engine(const std::string& path, const std::string& precision, con
   return resolve_path_precision(p, q, false).run(s, r);
 }
 
-nlohmann::json eval_engine(const std::string& path, const std::string& precision, const nlohmann::json& request,
-                           const Scenario& s) {
-  std::string p = path, q = precision;
-  return resolve_path_precision(p, q, true).eval(request, s);
-}
-
 std::string precisions_built() {
   std::string out;
   for (const Precision& p : precisions()) out += (out.empty() ? "" : ", ") + p.path + " " + p.name;

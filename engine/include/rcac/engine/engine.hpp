@@ -78,9 +78,7 @@ std::string precisions_built();
 /// "precision", …) otherwise. eval = true: only the precisions `rcac eval` offers.
 const Precision& resolve_path_precision(std::string& path, std::string& precision, bool eval);
 
-/// Dispatch on path and precision (resolved).
+/// Dispatch on path and precision (resolved). (`rcac eval` calls resolve_path_precision(…).eval itself.)
 RunOutcome run_engine(const std::string& path, const std::string& precision, const Scenario& s, const RunRequest& r);
-nlohmann::json eval_engine(const std::string& path, const std::string& precision, const nlohmann::json& request,
-                           const Scenario& s);
 
 }  // namespace rcac::engine
