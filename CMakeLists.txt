@@ -139,8 +139,11 @@ else()
 endif()
 # Each system's build fragment (reference/src/systems/<system>/build.cmake): its data and any
 # library of its own, whose sources it lists in RCAC_REFERENCE_OWN_LIBRARY_SOURCES (kept out of
-# rcac_reference).
+# rcac_reference) and whose name (without rcac_) it adds to RCAC_SYSTEM_LIBRARY_NAMES (installed,
+# and linked by the package's users: RCAC_PC_SYSTEM_LIBS). The fast path's fragments add the
+# outside libraries (fast/CMakeLists.txt): RCAC_PC_SYSTEM_REQUIRES, RCAC_PC_SYSTEM_EXTERNAL_LIBS.
 set(RCAC_REFERENCE_OWN_LIBRARY_SOURCES)
+set(RCAC_SYSTEM_LIBRARY_NAMES)
 file(GLOB RCAC_REFERENCE_SYSTEM_FRAGMENTS CONFIGURE_DEPENDS reference/src/systems/*/build.cmake)
 foreach(fragment ${RCAC_REFERENCE_SYSTEM_FRAGMENTS})
   include(${fragment})
@@ -157,7 +160,11 @@ rcac_precompile_headers(rcac_reference)
 add_subdirectory(fast)
 
 # ---- testing: the public RapidCheck generators (header only) ----
-set(RCAC_LIBRARY_NAMES common scenario reference_headers igrf_table reference fast)
+set(RCAC_LIBRARY_NAMES common scenario reference_headers ${RCAC_SYSTEM_LIBRARY_NAMES} reference fast)
+list(TRANSFORM RCAC_SYSTEM_LIBRARY_NAMES PREPEND -lrcac_ OUTPUT_VARIABLE RCAC_PC_SYSTEM_LIBS)
+list(JOIN RCAC_PC_SYSTEM_LIBS " " RCAC_PC_SYSTEM_LIBS)
+list(JOIN RCAC_PC_SYSTEM_REQUIRES " " RCAC_PC_SYSTEM_REQUIRES)
+list(JOIN RCAC_PC_SYSTEM_EXTERNAL_LIBS " " RCAC_PC_SYSTEM_EXTERNAL_LIBS)
 if(TARGET rapidcheck)
   add_library(rcac_testing INTERFACE)
   target_include_directories(rcac_testing INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/testing/include>
@@ -183,7 +190,8 @@ add_subdirectory(cli)
 # that made the fast RCAC step 20 % slower (docs/SPEED.md, "Position-independent code"). Nothing
 # here is meant to be interposed. (The instrumented build keeps its plain objects.)
 if(NOT RCAC_SANITIZE)
-  set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference rcac_igrf_table rcac_fast rcac_engine)
+  list(TRANSFORM RCAC_SYSTEM_LIBRARY_NAMES PREPEND rcac_ OUTPUT_VARIABLE RCAC_SYSTEM_LIBRARIES)
+  set(RCAC_PIC_LIBRARIES rcac_common rcac_scenario rcac_reference ${RCAC_SYSTEM_LIBRARIES} rcac_fast rcac_engine)
   set_target_properties(${RCAC_PIC_LIBRARIES} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   foreach(lib ${RCAC_PIC_LIBRARIES})
     target_compile_options(${lib} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)

@@ -102,7 +102,7 @@ void BM_FastMagneticPdOrbit(benchmark::State& st) {
 BENCHMARK(BM_FastMagneticPdOrbit)->Unit(benchmark::kMillisecond);
 
 // The paper's controllers over 10 orbits (5615 samples of 10 s), fast path: the averaged RLS is
-// 90×90, the decentralized 3 × 30×30. (Issue 9's target: 50 ms.)
+// 90×90, the decentralized 3 × 30×30 (the target: 50 ms, docs/SPEED.md).
 void magnetic_rcac_10_orbits(benchmark::State& st, const char* name, double R_U) {
   Scenario sc = builtin_scenario(name);
   sc.magnetic().R_U = R_U;
@@ -125,7 +125,7 @@ BENCHMARK(BM_FastMagneticRcacAveragedSettling10Orbits)->Unit(benchmark::kMillise
 BENCHMARK(BM_FastMagneticRcacDecentralizedSettling10Orbits)->Unit(benchmark::kMillisecond);
 
 // The 12 built-in scenarios of section VI as published (Table 2 tuning, 10 orbits each), one
-// after another. (Issue 9's target: 2 s.)
+// after another (the target: 2 s, docs/SPEED.md).
 void BM_FastMagnetic12PublishedScenarios(benchmark::State& st) {
   std::vector<Scenario> scenarios;
   for (const char* m : {"M2R", "M2S"})

@@ -23,10 +23,14 @@ endfunction()
 # Each system's build fragment (src/systems/<system>/build.cmake): the libraries of its own, which
 # rcac_fast links (RCAC_FAST_SYSTEM_LIBRARIES).
 set(RCAC_FAST_SYSTEM_LIBRARIES)
+set(RCAC_PC_SYSTEM_REQUIRES)
+set(RCAC_PC_SYSTEM_EXTERNAL_LIBS)
 file(GLOB RCAC_FAST_SYSTEM_FRAGMENTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/systems/*/build.cmake)
 foreach(fragment ${RCAC_FAST_SYSTEM_FRAGMENTS})
   include(${fragment})
 endforeach()
+set(RCAC_PC_SYSTEM_REQUIRES ${RCAC_PC_SYSTEM_REQUIRES} PARENT_SCOPE)
+set(RCAC_PC_SYSTEM_EXTERNAL_LIBS ${RCAC_PC_SYSTEM_EXTERNAL_LIBS} PARENT_SCOPE)
 
 file(GLOB_RECURSE RCAC_FAST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(rcac_fast STATIC ${RCAC_FAST_SOURCES})

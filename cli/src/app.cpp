@@ -59,16 +59,16 @@ void print_error(const std::string& field_and_reason) {
 
 int run_app(int argc, char** argv) {
   CLI::App app{
-      "rcac " RCAC_VERSION ": retrospective cost adaptive control (RCAC) of spacecraft attitude with 4 single-gimbal "
-      "CMGs (Zhao, Cruz, Bernstein, JGCD 2019), a verified numerical reference implementation.\n\n"
+      "rcac " RCAC_VERSION ": retrospective cost adaptive control (RCAC) of spacecraft attitude, a verified numerical "
+      "reference implementation.\n\nSystems:\n" + engine::systems_help() + "\n"
       "Commands:\n"
-      "  run        one closed-loop run of a scenario: summary (settling time, final error, min singular value of "
-      "B_CMG), optional trace and manifest\n"
+      "  run        one closed-loop run of a scenario: summary (settling time, final error, the system's own "
+      "figures), optional trace and manifest\n"
       "  scenario   show a built-in scenario as a complete JSON file (to edit), or list them\n"
       "  eval       evaluate one component (" + engine::eval_component_names() + ") for a JSON request on stdin\n"
       "  golden     generate or verify a golden dataset (trace, Theta snapshots, manifest with checksums)\n"
       "  compare    compare a trace (yours) against a reference trace (e.g. a golden one), channel by channel\n"
-      "  sweep      a sweep of section VI (angle, inertia, rotated inertia, passthrough, misalignment) on every core\n\n"
+      "  sweep      one closed loop per point of a grid (" + engine::sweep_names() + "), on every core\n\n"
       "Examples:\n"
       "  rcac run                                   # nominal scenario, reference path, long double\n"
       "  rcac run --scenario slew --path fast --json\n"

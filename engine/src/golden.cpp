@@ -87,8 +87,9 @@ nlohmann::json certification(const Scenario& s, const RunOutcome& golden, const 
   j["integrator"] = c.integrator;
   j["method"] = "the same scenario re-run in " + c.precision + " with integrator tolerance " + rq.tolerance +
                 "; per channel, family_digits = -log10(max |golden - certified| / S) with S the largest |certified| of "
-                "the channel's family (R_B, omega, gimbal_angle, z, u, ...; at least 1e-3), the certified figure and the one "
-                "min_digits takes the minimum of (omega_meas excluded: it is omega plus exact noise); relative_digits = "
+                "the channel's family (R_B, omega, z, u, ...; at least the floor of its unit: 1e-3, 1e-12 for N m, 1e-8 for "
+                "A m^2), the certified figure and the one min_digits takes the minimum of (the measured channels *_meas_* "
+                "excluded: each is a true channel plus exact noise); relative_digits = "
                 "-log10(max |golden - certified| / |certified|) per sample (large near zeros: channels that are zero "
                 "by symmetry hold rounding noise only); scaled_digits = -log10(max |golden - certified| / max "
                 "|certified| of the channel); all capped at the digits written (" + std::to_string(golden.digits) + ")";

@@ -1,6 +1,8 @@
 // The scan behind the "unknown key" checks of `rcac eval` requests; each check keeps its own message.
 #pragma once
 
+#include "rcac/common/errors.hpp"  // comma_list, for the messages
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,13 +11,6 @@
 #include <vector>
 
 namespace rcac::engine {
-
-/// The keys as the messages list them: "a, b, c".
-inline std::string key_list(const std::vector<std::string>& keys) {
-  std::string list;
-  for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-  return list;
-}
 
 /// The first key of the object j, in j's order, that is in neither allowed nor also_allowed.
 inline std::optional<std::string> first_unknown_key(const nlohmann::json& j, const std::vector<std::string>& allowed,

@@ -29,7 +29,7 @@ namespace rcac::engine {
 void check_request_keys(const nlohmann::json& request, const std::vector<std::string>& allowed,
                         const std::string& component) {
   if (const auto key = first_unknown_key(request, allowed, {"component", "scenario", "id"}))
-    throw InputError(*key, "unknown key for component \"" + component + "\" (expected " + key_list(allowed) +
+    throw InputError(*key, "unknown key for component \"" + component + "\" (expected " + comma_list(allowed) +
                                "; optional: scenario, id)");
 }
 

@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 """Independent Python/NumPy/SciPy implementation of the System A RCAC closed loop.
 
-Written from the specification of the equations (now docs/MODEL.md sections 2-7, with the defaults of
-docs/ERRATA.md), not translated from
-the C++ code of this repository.  It serves two purposes:
+Written from the equations of docs/MODEL.md sections 2-7, with the defaults of docs/ERRATA.md, not
+translated from the C++ code of this repository.  It serves two purposes:
 
 1. a speed baseline for the C++ fast path (bench/sgcmg_python_speed_ratio.sh, docs/SPEED.md);
 2. an independent cross-check of the settling time and final error.

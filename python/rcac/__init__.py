@@ -367,7 +367,7 @@ class Golden:
     - ``Theta``: Theta.csv as a :class:`Trace` (columns k, Theta_1 ...), None for a run directory;
     - ``certified_digits``: {channel: digits} certified by the higher-precision re-run
       (manifest certification.channels[c].family_digits), ``min_digits`` their minimum
-      (omega_meas excluded), ``certification`` the whole block; empty / None if not certified;
+      (the measured channels ``*_meas_*`` excluded), ``certification`` the whole block; empty / None if not certified;
     - ``precision``, ``path``.
     """
 

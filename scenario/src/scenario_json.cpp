@@ -222,9 +222,7 @@ Scenario load_scenario(const std::string& name_or_path) {
   try {
     text = read_text_file(name_or_path, "scenario");
   } catch (const InputError& e) {
-    std::string known;
-    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("scenario", e.reason() + " (and it is not a built-in scenario: " + known + ")");
+    throw InputError("scenario", e.reason() + " (and it is not a built-in scenario: " + comma_list(names) + ")");
   }
   return scenario_from_json_text(text);
 }

@@ -69,9 +69,7 @@ void unknown_key(const std::string& key_path, const std::string& key, const std:
     if (d < best_distance) best_distance = d, best = k;
   }
   if (best_distance <= 3) fail(key_path, "unknown key (did you mean \"" + best + "\"?)");
-  std::string list;
-  for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  fail(key_path, "unknown key (known keys here: " + list + ")");
+  fail(key_path, "unknown key (known keys here: " + comma_list(known) + ")");
 }
 
 double number(const json& v, const std::string& path) {

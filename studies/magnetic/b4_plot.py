@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """B-4 figures from the results of b4_scan.py --out DIR (results.json, traces/).
 
-Writes PNG and SVG into --out (default: the current directory; --figures is the old name):
+Writes PNG and SVG into --out (default: the current directory):
   b4_settling_RU       settling time (orbits) to 3 deg and to 1 deg over R_U, rows = the 12 scenarios
   b4_settling_eps      settling time to 3 deg over eps, one panel per R_U of the eps scan
   b4_settling_alpha    settling time to 3 deg over alpha, one panel per R_U of the alpha scan
@@ -138,7 +138,7 @@ def phi_figure(runs_by, meta, tdir, R_U, eps, alpha, title, name, figures, dipol
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", default=".", help="the directory b4_scan.py --out wrote (default: the current one)")
-    ap.add_argument("--out", "--figures", dest="figures", default=".",
+    ap.add_argument("--out", dest="figures", default=".",
                     help="where the figures go (default: the current directory)")
     a = ap.parse_args()
     meta, runs, by = load(a.results)

@@ -3,7 +3,8 @@
 
 docs/ARCHITECTURE.md ("Adding a system") lists what a new system adds; this check keeps the list
 true: every file of code (C++, CMake, Python, shell) outside a system's homes that names a system
-(its name as a word in code, comments left out) is reported, and the check fails.
+(its name in code, comments left out, also as a part of a longer name: sgcmg_run, "magnetic_plant")
+is reported, and the check fails.
 
 A system's homes are the paths with a folder of its name, or a file whose name starts with
 "name." or "name_" (scenario/include/rcac/scenario/systems/sgcmg.hpp, reference/.../systems/sgcmg/,
@@ -31,6 +32,13 @@ EXCEPTIONS = {
     "tools/migrate_golden_format2.py": "converts System A's golden files of manifest format 1, which predates System B",
     "tools/mutation_check.sh": "names the files of each system that its mutations change",
     "tests/mutation/enclosure_mutation.sh": "names the file of each system that its mutation changes",
+    # A request for every eval component of every system (System B's names start with its own):
+    "fuzz/make_corpus.sh": "the fuzz corpus' seed requests, one or more per component",
+    "python/tests/enclosure_requests.py": "the random requests of the enclosure tests, a generator per component",
+    "python/tests/test_enclosures.py": "the enclosure tests of every component, an undecided branch of magnetic_rls_step among them",
+    "python/tests/test_module_vs_cli.py": "a request per component, answered by the module and by the command line",
+    "tests/docs/check_output_keys.py": "a request per component, its response's keys checked against docs/CLI.md",
+    "tests/toolchains/sanitize.sh": "the CLI tests that run under the sanitizers, by name (cli_magnetic_plant among them)",
 }
 CODE = re.compile(r"(\.(cpp|hpp|h|in|py|sh|cmake)|CMakeLists\.txt)$")
 SKIP_DIRS = ("docs/", "golden/", "data/", "examples/", "fuzz/corpus/")
@@ -51,7 +59,8 @@ def main():
         print("no systems found in " + systems_dir)
         return 1
     files = subprocess.run(["git", "-C", src, "ls-files"], capture_output=True, text=True, check=True).stdout.split()
-    word = re.compile(r"\b(" + "|".join(map(re.escape, systems)) + r")\b")
+    # Not \b: "_" is a word character, and sgcmg_run or "magnetic_plant" name a system too.
+    word = re.compile(r"(?<![A-Za-z0-9])(" + "|".join(map(re.escape, systems)) + r")(?![A-Za-z0-9])")
     bad = []
     for path in files:
         if not CODE.search(path) or path.startswith(SKIP_DIRS) or path in EXCEPTIONS:

@@ -3,7 +3,7 @@
 
 Usage: python3 tests/oracles/check_independence.py SOURCE_DIR
 
-Every *.py under SOURCE_DIR/oracles/ except the harnesses named in HARNESSES is an oracle. An
+Every *.py under SOURCE_DIR/oracles/ except the harnesses (compare_*.py) is an oracle. An
 oracle fails the check if it
   - imports a module that is neither in the standard library nor numpy / scipy (rcac above all),
     or imports relatively (a sibling file of the project);
@@ -22,9 +22,13 @@ import os
 import re
 import sys
 
-# The comparison harnesses: they run rcac (executable or module) and an oracle, so they may import
-# and run anything. Paths relative to oracles/.
-HARNESSES = {"magnetic/compare_magnetic.py"}
+# The comparison harnesses, named compare_*.py (in any system's folder): they run rcac (executable
+# or module) and an oracle, so they may import and run anything.
+def is_harness(rel):
+    return os.path.basename(rel).startswith("compare_")
+
+
+
 ALLOWED_THIRD_PARTY = {"numpy", "scipy"}
 CPP_FOLDERS = ("reference", "fast", "common", "scenario", "cli", "engine", "testing", "fuzz",
                "proofs_checks", "build", "python/src")
@@ -119,8 +123,9 @@ def main():
     root = os.path.join(sys.argv[1], "oracles")
     files = sorted(os.path.relpath(os.path.join(d, f), root).replace(os.sep, "/")
                    for d, _, fs in os.walk(root) for f in fs if f.endswith(".py"))
-    problems = [f"oracles/{h}: named in HARNESSES but missing" for h in sorted(HARNESSES) if h not in files]
-    oracles = [f for f in files if f not in HARNESSES]
+    harnesses = [f for f in files if is_harness(f)]
+    oracles = [f for f in files if not is_harness(f)]
+    problems = []
     if not oracles:
         problems.append(f"no oracle found under {root}")
     for rel in oracles:
@@ -128,7 +133,7 @@ def main():
     for p in problems:
         print(p)
     print(f"check_independence: {len(oracles)} oracle file(s) ({', '.join(oracles)}); harnesses exempt: "
-          f"{', '.join(sorted(HARNESSES))}; {'FAIL' if problems else 'ok'}")
+          f"{', '.join(harnesses) or 'none'}; {'FAIL' if problems else 'ok'}")
     return 1 if problems else 0
 
 

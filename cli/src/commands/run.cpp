@@ -29,12 +29,12 @@ int print_run(const engine::RunArgs& a) {
 std::vector<Command> add_run(CLI::App& app, const CommandContext& c) {
   const auto args = std::make_shared<engine::RunArgs>();
   engine::RunArgs& ra = *args;
-  CLI::App* run = app.add_subcommand("run", "one closed-loop run: settling time, final error, min singular value of B_CMG");
+  CLI::App* run = app.add_subcommand("run", "one closed-loop run: settling time, final error, the system's own figures");
   if (c.define) {
     const std::string run_details =
         "Run one closed-loop simulation (docs/MODEL.md §5) and print a summary: settling time (first sample time after which "
-        "phi_eig <= 3 deg at every sample), final error (mean phi_eig over the last 1 s, deg), minimum singular value "
-        "of B_CMG (N m s/rad) and its time, steps (samples k = 0..N), wall time, and whether the run diverged. With "
+        "phi_eig <= 3 deg at every sample), final error (mean phi_eig over the last 1 s, deg), the system's own figures "
+        "(" + engine::summary_figures_help() + "), steps (samples k = 0..N), wall time, and whether the run diverged. With "
         "no options: the built-in nominal scenario, reference path, long double.\n"
         "Examples:\n"
         "  rcac run\n"

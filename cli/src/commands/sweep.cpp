@@ -37,7 +37,7 @@ int print_sweep(const engine::SweepArgs& a) {
 std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
   const auto args = std::make_shared<engine::SweepArgs>();
   engine::SweepArgs& sa = *args;
-  CLI::App* sweep = app.add_subcommand("sweep", "a sweep of section VI (System A): one closed loop per grid point, table + manifest");
+  CLI::App* sweep = app.add_subcommand("sweep", "one closed loop per point of a grid (the sweeps of the papers), table + manifest");
   if (c.define) {
     sweep->add_option("NAME", sa.name, "one of " + engine::sweep_names())
         ->required()
@@ -45,9 +45,7 @@ std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
     sweep->add_option("--path", sa.path, "fast (default: double, Dormand-Prince 5(4)) or reference")->type_name("fast|reference");
     sweep->add_option("--precision", sa.precision, kPrecisionHelp)->type_name("P");
     sweep->add_option("--tolerance", sa.tolerance, "integrator tolerance, as for rcac run")->type_name("TOL");
-    sweep->add_option("--step", sa.step,
-                      "grid step (A-12; docs/SWEEPS.md): angle-sweep and misalignment 1 deg, rotated-inertia 5 deg, "
-                      "inertia-grid and passthrough 1 kg m^2 (defaults)")
+    sweep->add_option("--step", sa.step, "grid step (A-12; docs/SWEEPS.md), in the unit of the sweep's grid (below)")
         ->type_name("STEP");
     sweep->add_option("--set", sa.sets, "override a scenario key at every point, as for rcac run (the swept keys are set last)")
         ->type_name("KEY=VALUE")
@@ -58,11 +56,7 @@ std::vector<Command> add_sweep(CLI::App& app, const CommandContext& c) {
                       "finished point). Run the same command again to resume: finished points are skipped")
         ->type_name("DIR");
     sweep->footer(
-        "Grids (docs/SWEEPS.md): angle-sweep phi_C = -180..180 deg about [1 1 1], e1, e2, e3 (1444 points); "
-        "misalignment -40..25 deg about the same four axes (264); rotated-inertia -180..180 deg about [1 1 1], 300 s each "
-        "(73); inertia-grid lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, "
-        "lambda2 + lambda3 >= lambda1 (434); passthrough the inertia grid without noise, reporting every run with min "
-        "sv(B_CMG) < 0.1 and the smallest.\n"
+        "Grids (docs/SWEEPS.md):\n" + engine::sweeps_help() +
         "table.csv is the same bit for bit whatever --jobs and number of MPI processes; the wall times are in timing.csv.\n"
         "MPI (docs/SWEEPS.md): mpirun -n N rcac sweep ... runs the sweep on N processes (one machine or many); rank 0 "
         "writes DIR and hands out the points one at a time; --jobs is per process. As root add --allow-run-as-root.\n"

@@ -6,6 +6,7 @@
 
 #include "rcac/engine/engine.hpp"
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -32,18 +33,12 @@ const std::vector<RegisteredComponent>& registered_components() {
   return list;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string list;
-  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-  return list;
-}
-
 }  // namespace
 
 std::string eval_component_names() {
   std::vector<std::string> names;
   for (const RegisteredComponent& r : registered_components()) names.push_back(r.component->name);
-  return joined(names);
+  return comma_list(names);
 }
 
 std::string eval_components_help() {
@@ -87,7 +82,38 @@ std::string sweep_names() {
   for_each_system_tag([&](auto system, std::size_t) {
     for (const Sweep& s : Unit<typename decltype(system)::type>::sweeps()) names.push_back(s.name);
   });
-  return joined(names);
+  return comma_list(names);
+}
+
+std::string sweeps_help() {
+  std::string t;
+  for_each_system_tag([&](auto system, std::size_t) {
+    for (const Sweep& s : Unit<typename decltype(system)::type>::sweeps()) {
+      char step[32];
+      std::snprintf(step, sizeof step, "%g", s.default_step);
+      t += "  " + s.name + std::string(s.name.size() < 18 ? 18 - s.name.size() : 1, ' ') + s.help + "; --step in " +
+           s.step_unit + ", default " + step + " (" + std::to_string(s.define(s.default_step).points.size()) + " points)\n";
+    }
+  });
+  return t;
+}
+
+std::string systems_help() {
+  std::string t;
+  for_each_system_tag([&](auto system, std::size_t) {
+    using U = Unit<typename decltype(system)::type>;
+    t += std::string("  ") + U::label + "  " + U::description + "\n";
+  });
+  return t;
+}
+
+std::string summary_figures_help() {
+  std::string t;
+  for_each_system_tag([&](auto system, std::size_t) {
+    using U = Unit<typename decltype(system)::type>;
+    t += std::string(t.empty() ? "" : "; ") + U::label + ": " + U::summary_help;
+  });
+  return t;
 }
 
 const Sweep& find_sweep(const std::string& name) {

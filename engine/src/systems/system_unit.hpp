@@ -11,6 +11,8 @@
 //
 // Unit<P> has, as static members:
 //   label, example_scenario       "System A", and a built-in scenario of the system, for messages
+//   description                   what the system is, in one line of `rcac --help`
+//   summary_help                  what its own figures of the run summary are, with their units (`rcac run --help`)
 //   components()                  its `rcac eval` components (Component below)
 //   sweeps()                      its `rcac sweep` grids (Sweep below; may be empty)
 //   trace_columns(p)              the columns of its trace.csv (docs/TRACE_FORMAT.md)
@@ -75,6 +77,8 @@ struct Sweep {
   std::string name;
   double default_step = 1;
   SweepDefinition (*define)(double step) = nullptr;
+  std::string help;       ///< its line of `rcac sweep --help`: the grid
+  std::string step_unit;  ///< of the step: "deg", "kg m^2"
 };
 
 template <class P> struct Unit;  // specialized in engine/src/systems/<system>/unit.hpp

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rcac {
 
@@ -17,5 +18,12 @@ class InputError : public std::runtime_error {
  private:
   std::string field_, reason_;
 };
+
+/// Names as the messages list them: "a, b, c".
+inline std::string comma_list(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
 
 }  // namespace rcac

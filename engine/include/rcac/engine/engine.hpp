@@ -57,6 +57,12 @@ std::string eval_component_names();
 std::string eval_components_help();
 /// The `rcac sweep` names of every system: "angle-sweep, inertia-grid, …".
 std::string sweep_names();
+/// Their lines of `rcac sweep --help`, one per sweep: "  NAME  the grid; --step in UNIT, default S (N points)".
+std::string sweeps_help();
+/// The registered systems, a line each for `rcac --help`: "  System A  what it is".
+std::string systems_help();
+/// Each system's own figures of the run summary, for `rcac run --help`: "System A: …; System B: …".
+std::string summary_figures_help();
 
 /// One precision of one path: what it is called, how many digits it carries, and how to run and
 /// evaluate in it. The one list is precisions() (engine/src/precisions.cpp).

@@ -37,7 +37,7 @@ inline bool is_component(const std::string& name) {
 
 /// Only these keys in the sub-object `name` (InputError("name.key", "unknown key ...")).
 inline void check_object_keys(const nlohmann::json& j, const std::string& name, const std::vector<std::string>& allowed) {
-  const std::string list = key_list(allowed);
+  const std::string list = comma_list(allowed);
   if (!j.is_object()) throw InputError(name, "expected a JSON object with " + list + ", got " + std::string(j.type_name()));
   if (const auto key = first_unknown_key(j, allowed))
     throw InputError(name + "." + *key, "unknown key (expected " + list + ")");

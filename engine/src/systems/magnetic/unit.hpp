@@ -13,6 +13,11 @@ namespace rcac::engine {
 template <> struct Unit<rcac::magnetic::Parameters> {
   static constexpr const char* label = "System B";
   static constexpr const char* example_scenario = "orbit-uncontrolled";
+  static constexpr const char* description =
+      "magnetic torque coils in a circular low Earth orbit in the IGRF-14 field (Cruz, Bernstein, AIAA GNC 2013)";
+  static constexpr const char* summary_help =
+      "per orbit, phi_eig at its end and its largest (deg), the largest |omega~| (rad/s) and |d_i| (A m^2); the "
+      "settling in orbits";
   static const std::vector<Component>& components();
   static const std::vector<Sweep>& sweeps();
   static std::vector<std::string> trace_columns(const rcac::magnetic::Parameters& p);

@@ -90,16 +90,21 @@ SweepDefinition principal_moment_grid(const std::string& name, double step) {
 
 const std::vector<Sweep>& Unit<rcac::sgcmg::Parameters>::sweeps() {
   static const std::vector<Sweep> list = {
-      {"angle-sweep", 1.0, [](double step) { return axis_angle_grid("angle-sweep", step); }},
-      {"inertia-grid", 1.0, [](double step) { return principal_moment_grid("inertia-grid", step); }},
-      {"rotated-inertia", 5.0, rotated_inertia},
+      {"angle-sweep", 1.0, [](double step) { return axis_angle_grid("angle-sweep", step); },
+       "phi_C = -180..180 deg about [1 1 1], e1, e2, e3", "deg"},
+      {"inertia-grid", 1.0, [](double step) { return principal_moment_grid("inertia-grid", step); },
+       "lambda1 in {8, 10, 20, 30}, lambda2 in [lambda1/2, lambda1], lambda3 <= lambda2, lambda2 + lambda3 >= lambda1",
+       "kg m^2"},
+      {"rotated-inertia", 5.0, rotated_inertia, "the inertia rotated -180..180 deg about [1 1 1], 300 s each", "deg"},
       {"passthrough", 1.0,
        [](double step) {
          SweepDefinition d = principal_moment_grid("passthrough", step);
          d.report_below = 0.1;  // the runs that pass near a singularity of B_CMG
          return d;
-       }},
-      {"misalignment", 1.0, [](double step) { return axis_angle_grid("misalignment", step); }},
+       },
+       "the inertia grid without noise, reporting every run with min sv(B_CMG) < 0.1 and the smallest", "kg m^2"},
+      {"misalignment", 1.0, [](double step) { return axis_angle_grid("misalignment", step); },
+       "CMG misalignment -40..25 deg about [1 1 1], e1, e2, e3", "deg"},
   };
   return list;
 }

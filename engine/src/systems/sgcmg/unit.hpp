@@ -12,6 +12,9 @@ namespace rcac::engine {
 template <> struct Unit<rcac::sgcmg::Parameters> {
   static constexpr const char* label = "System A";
   static constexpr const char* example_scenario = "nominal";
+  static constexpr const char* description =
+      "four single-gimbal CMGs or three thrusters, RCAC with the paper's filter (Zhao, Cruz, Bernstein, JGCD 2019)";
+  static constexpr const char* summary_help = "the minimum singular value of B_CMG over the run (N m s/rad) and its time";
   static const std::vector<Component>& components();
   static const std::vector<Sweep>& sweeps();
   static std::vector<std::string> trace_columns(const rcac::sgcmg::Parameters& p);

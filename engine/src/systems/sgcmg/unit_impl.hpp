@@ -89,7 +89,7 @@ inline void check_plant_state(const nlohmann::json& state, bool cmg) {
   const std::vector<std::string> keys = cmg ? std::vector<std::string>{"R", "omega", "gimbal_angle"}
                                              : std::vector<std::string>{"R", "omega"};
   if (const auto unknown = first_unknown_key(state, keys))
-    throw InputError("state." + *unknown, "unknown key (expected " + key_list(keys) +
+    throw InputError("state." + *unknown, "unknown key (expected " + comma_list(keys) +
                                               (cmg ? ")" : "; the thruster plant has no gimbals)"));
 }
 

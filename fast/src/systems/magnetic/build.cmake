@@ -38,3 +38,6 @@ endif()
 rcac_prefer_archive(${RCAC_ERFA_TARGET} erfa)
 
 list(APPEND RCAC_FAST_SYSTEM_LIBRARIES GeographicLib::GeographicLib ${RCAC_ERFA_TARGET})
+# What the installed package's pkg-config file names for them (cmake/rcac_attitude.pc.in).
+list(APPEND RCAC_PC_SYSTEM_REQUIRES erfa)
+list(APPEND RCAC_PC_SYSTEM_EXTERNAL_LIBS -lGeographicLib)

@@ -12,3 +12,4 @@ target_include_directories(rcac_igrf_table PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rcac_reference_headers INTERFACE rcac_igrf_table)
 list(APPEND RCAC_REFERENCE_OWN_LIBRARY_SOURCES ${CMAKE_CURRENT_LIST_DIR}/igrf_table.cpp)
+list(APPEND RCAC_SYSTEM_LIBRARY_NAMES igrf_table)
