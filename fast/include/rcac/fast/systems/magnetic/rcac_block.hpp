@@ -1,46 +1,24 @@
-// System B's RCAC controller (B.27–B.33) in the fast path: the same step as the reference's
-// RcacBlock (reference/.../systems/magnetic/rcac.hpp; read that one against the paper), written
-// for speed. What differs, and why it is faster:
+// System B's RCAC controller (B.27–B.33) in the fast path: the reference's RcacBlock
+// (reference/.../systems/magnetic/rcac.hpp; read that one against the paper), its step and its
+// storage (past z, u and φ in rings allocated once), over kernels of the fast path's own that
+// are faster at double (bench/magnetic.cpp: BM_FastMagneticRlsStepLower against
+// BM_ReferenceMagneticRlsStepDouble, BM_FastMagneticRetrospectiveControl against
+// BM_ReferenceMagneticRetrospectiveControlDouble; docs/SPEED.md, "System B's RCAC block"):
 //  - P is kept as its lower triangle only. Pφ is a symmetric matrix-vector product over that
 //    triangle, and the rank-one downdate touches the triangle column by column (contiguous
 //    memory); the reference writes the mirrored upper triangle too, a strided store that cost as
 //    much as the rest of the step.
-//  - The past z, u and φ live in ring buffers allocated once; the step allocates nothing (the
-//    retrospective-control QR is on fixed-capacity matrices).
+//  - The retrospective-control QR is on fixed-capacity matrices: the step allocates nothing.
 // The arithmetic of each entry is the reference's, except the order of the sums in Pφ, so the
-// two agree to rounding (tests/magnetic/test_fast_rcac_block.cpp).
-// B-3 "refit_all" is the reference's batch fit (reference batch_fit at double): it is an option
-// for studying the reading, not a speed path.
+// two agree to rounding (tests/magnetic/test_magnetic_plant.cpp, test_fast_rcac_block.cpp).
 #pragma once
 
+#include "rcac/reference/systems/magnetic/rcac.hpp"
 #include "rcac/scenario/systems/magnetic.hpp"
 
 #include <Eigen/Dense>
 
-#include <deque>
-#include <vector>
-
 namespace rcac::fast::magnetic {
-
-/// A fixed-capacity ring of equal-length vectors, newest first: (*this)[0] is the newest.
-class VectorRing {
- public:
-  VectorRing(int capacity, Eigen::Index length)
-      : slots_(static_cast<size_t>(capacity), Eigen::VectorXd::Zero(length)) {}
-  /// The slot that becomes [0]; the caller fills it (no allocation: same length).
-  Eigen::VectorXd& push_front() {
-    head_ = (head_ + capacity() - 1) % capacity();
-    if (size_ < capacity()) ++size_;
-    return slots_[static_cast<size_t>(head_)];
-  }
-  const Eigen::VectorXd& operator[](int i) const { return slots_[static_cast<size_t>((head_ + i) % capacity())]; }
-  int size() const { return size_; }
-  int capacity() const { return static_cast<int>(slots_.size()); }
-
- private:
-  std::vector<Eigen::VectorXd> slots_;
-  int head_ = 0, size_ = 0;
-};
 
 /// At most 3 inputs (the averaged controller): u, û returned without allocation.
 using Input = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
@@ -56,35 +34,28 @@ Input retrospective_control(const Eigen::Ref<const Eigen::MatrixXd>& H, const Ei
                             const Eigen::VectorXd& u_prev, const Eigen::VectorXd& R_Z_diag,
                             const Eigen::VectorXd& R_U_diag);
 
-class RcacBlock {
+/// The fast kernels of reference::magnetic::RcacBlock: P kept as its lower triangle, with the
+/// RLS step's work vectors.
+class FastRcacKernels {
  public:
-  RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int horizon);
-
-  int phi_dim() const { return n_c_ * (l_u_ + l_z_); }
-  const Eigen::MatrixXd& Theta() const { return Theta_; }
-  /// P, both triangles (the step keeps only the lower one).
-  Eigen::MatrixXd P() const;
-
-  /// One step at sample k, as the reference's RcacBlock::step: z(k), H (l_z × l_u), the weights'
-  /// diagonals; returns u(k).
-  Input step(const Eigen::Ref<const Eigen::VectorXd>& z_k, const Eigen::Ref<const Eigen::MatrixXd>& H,
-             const Eigen::VectorXd& R_Z_diag, const Eigen::VectorXd& R_U_diag);
+  using Input = magnetic::Input;
+  explicit FastRcacKernels(Eigen::Index phi_dim) : Pphi_(phi_dim), v_(phi_dim) {}
+  /// P, both triangles, from the lower one.
+  static Eigen::MatrixXd full_P(const Eigen::MatrixXd& P_lower) { return P_lower.selfadjointView<Eigen::Lower>(); }
+  Input retrospective(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::VectorXd& z, const Eigen::VectorXd& u_prev,
+                      const Eigen::VectorXd& R_Z_diag, const Eigen::VectorXd& R_U_diag) const {
+    return retrospective_control(H, z, u_prev, R_Z_diag, R_U_diag);
+  }
+  void rls(Eigen::MatrixXd& Theta, Eigen::MatrixXd& P_lower, const Eigen::VectorXd& phi, const Input& u_hat,
+           rcac::magnetic::RlsNormalization n) {
+    rls_step_lower(Theta, P_lower, phi, u_hat, n, Pphi_, v_);
+  }
 
  private:
-  void refit_all(const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::VectorXd& R_Z_diag,
-                 const Eigen::VectorXd& R_U_diag);
-
-  int l_u_, l_z_, n_c_, q_g_, horizon_;
-  rcac::magnetic::RlsNormalization normalization_;
-  rcac::magnetic::RetrospectiveFit fit_;
-  double P0_;
-  Eigen::MatrixXd Theta_, P_lower_;
-  VectorRing z_, u_, phi_;           ///< z(k − j), u(k − j), φ(k − 1 − j), as the reference's deques
-  Eigen::VectorXd Pphi_, v_;         ///< the RLS step's work vectors
-  struct Retrospect {
-    Eigen::VectorXd phi, z, u_prev;
-  };
-  std::deque<Retrospect> window_;    ///< refit_all: the newest horizon_ pairs, newest first
+  Eigen::VectorXd Pphi_, v_;
 };
+
+/// System B's fast RCAC controller: the reference's step over the fast kernels.
+using RcacBlock = reference::magnetic::RcacBlock<double, FastRcacKernels>;
 
 }  // namespace rcac::fast::magnetic

@@ -20,7 +20,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <deque>
+#include <utility>
 #include <vector>
 
 namespace rcac::reference::magnetic {
@@ -82,42 +84,87 @@ MatX<T> batch_fit(const std::vector<VecX<T>>& phis, const std::vector<VecX<T>>& 
   return MatX<T>(least_squares_solve(A, B).transpose());
 }
 
-/// One RCAC controller (B.27–B.33).
-template <class T> class RcacBlock {
+/// A fixed-capacity ring of equal-length vectors, newest first: (*this)[0] is the newest. The
+/// controller's past z, u and φ, allocated once: a step allocates nothing for them.
+template <class T> class VectorRing {
  public:
+  VectorRing(int capacity, Eigen::Index length) : slots_(static_cast<size_t>(capacity), VecX<T>::Zero(length)) {}
+  /// The slot that becomes [0]; the caller fills it (no allocation: same length).
+  VecX<T>& push_front() {
+    head_ = (head_ + capacity() - 1) % capacity();
+    if (size_ < capacity()) ++size_;
+    return slots_[static_cast<size_t>(head_)];
+  }
+  const VecX<T>& operator[](int i) const { return slots_[static_cast<size_t>((head_ + i) % capacity())]; }
+  int size() const { return size_; }
+  int capacity() const { return static_cast<int>(slots_.size()); }
+
+ private:
+  std::vector<VecX<T>> slots_;
+  int head_ = 0, size_ = 0;
+};
+
+/// The two kernels of a step, and how P is kept: here (B.26) by retrospective_control and
+/// (B.32–B.33) by rls_step on the whole of P. The fast path brings its own, faster at double
+/// (fast/.../systems/magnetic/rcac_block.hpp); the step around them is RcacBlock's, for both.
+template <class T> struct ReferenceRcacKernels {
+  using Input = VecX<T>;  ///< u(k) and û
+  /// For a φ of phi_dim entries (the fast kernels size their work space by it).
+  explicit ReferenceRcacKernels(Eigen::Index /*phi_dim*/) {}
+  /// P from what the step keeps (here: all of it).
+  static MatX<T> full_P(const MatX<T>& P) { return P; }
+  Input retrospective(const MatX<T>& H, const VecX<T>& z, const VecX<T>& u_prev, const VecX<T>& R_Z_diag,
+                      const VecX<T>& R_U_diag) const {
+    return retrospective_control<T>(H, z, u_prev, R_Z_diag, R_U_diag);
+  }
+  void rls(MatX<T>& Theta, MatX<T>& P, const VecX<T>& phi, const Input& u_hat, rcac::magnetic::RlsNormalization n) {
+    rls_step<T>(Theta, P, phi, u_hat, n);
+  }
+};
+
+/// One RCAC controller (B.27–B.33), its step over the kernels K (ReferenceRcacKernels, or the fast
+/// path's).
+template <class T, class K = ReferenceRcacKernels<T>> class RcacBlock {
+ public:
+  using Input = typename K::Input;
+
   RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int horizon)
       : l_u_(l_u), l_z_(l_z), n_c_(p.n_c), q_g_(p.q_g), horizon_(horizon), normalization_(p.rls_normalization),
         fit_(p.retrospective_fit), P0_(T(p.P0)), Theta_(MatX<T>::Zero(l_u, p.n_c * (l_u + l_z))),
-        P_(MatX<T>(MatX<T>::Identity(p.n_c * (l_u + l_z), p.n_c * (l_u + l_z)) * T(p.P0))) {}
+        P_(MatX<T>(MatX<T>::Identity(p.n_c * (l_u + l_z), p.n_c * (l_u + l_z)) * T(p.P0))),
+        z_(history_length(p), l_z), u_(history_length(p), l_u), phi_(history_length(p), p.n_c * (l_u + l_z)),
+        k_(p.n_c * (l_u + l_z)) {}
 
   int phi_dim() const { return n_c_ * (l_u_ + l_z_); }
   const MatX<T>& Theta() const { return Theta_; }
-  const MatX<T>& P() const { return P_; }
+  MatX<T> P() const { return K::full_P(P_); }
 
-  /// One step at sample k: z(k), its Markov parameter H, the weights' diagonals; returns u(k).
-  VecX<T> step(const VecX<T>& z_k, const MatX<T>& H, const VecX<T>& R_Z_diag, const VecX<T>& R_U_diag) {
-    z_.push_front(z_k);  // z_[j] = z(k − j)
+  /// One step at sample k: z(k), its Markov parameter H (l_z × l_u), the weights' diagonals;
+  /// returns u(k).
+  template <class ZVector, class HMatrix>
+  Input step(const ZVector& z_k, const HMatrix& H, const VecX<T>& R_Z_diag, const VecX<T>& R_U_diag) {
+    z_.push_front() = z_k;  // z_[j] = z(k − j)
     // 1–2. û(k − q_g) from z(k − q_g + 1) and u(k − q_g), fitted by Θ φ(k − q_g − 1).
     const int j = q_g_;
-    if (static_cast<int>(u_.size()) >= j && static_cast<int>(z_.size()) >= j && static_cast<int>(phi_.size()) >= j) {
+    if (u_.size() >= j && z_.size() >= j && phi_.size() >= j) {
       if (fit_ == rcac::magnetic::RetrospectiveFit::Newest) {
-        rls_step<T>(Theta_, P_, phi_[j - 1], retrospective_control<T>(H, z_[j - 1], u_[j - 1], R_Z_diag, R_U_diag),
-                    normalization_);
+        k_.rls(Theta_, P_, phi_[j - 1], k_.retrospective(H, z_[j - 1], u_[j - 1], R_Z_diag, R_U_diag), normalization_);
       } else {
         window_.push_front({phi_[j - 1], z_[j - 1], u_[j - 1]});
         while (static_cast<int>(window_.size()) > horizon_) window_.pop_back();
         refit_all(H, R_Z_diag, R_U_diag);
       }
     }
-    // 3. u(k) = Θ φ(k − 1).
-    const VecX<T> phi = regressor();
-    const VecX<T> u = Theta_ * phi;
-    phi_.push_front(phi);  // phi_[j] = φ(k − 1 − j)
-    u_.push_front(u);      // u_[j] = u(k − j)
-    const size_t keep = static_cast<size_t>(std::max(n_c_, q_g_) + 1);
-    while (z_.size() > keep) z_.pop_back();
-    while (u_.size() > keep) u_.pop_back();
-    while (phi_.size() > keep) phi_.pop_back();
+    // 3. u(k) = Θ φ(k − 1), φ(k − 1) = [u(k−1); …; u(k−n_c); z(k−1); …; z(k−n_c)] (B.30), zeros
+    // before the first sample. u_[i] = u(k−1−i) (u(k) is not pushed yet), z_[i+1] = z(k−1−i).
+    VecX<T>& phi = phi_.push_front();  // phi_[j] = φ(k − 1 − j)
+    phi.setZero();
+    for (int i = 0; i < n_c_; ++i) {
+      if (i < u_.size()) phi.segment(i * l_u_, l_u_) = u_[i];
+      if (i + 1 < z_.size()) phi.segment(n_c_ * l_u_ + i * l_z_, l_z_) = z_[i + 1];
+    }
+    Input u = Theta_ * phi;
+    u_.push_front() = u;  // u_[j] = u(k − j)
     return u;
   }
 
@@ -127,35 +174,28 @@ template <class T> class RcacBlock {
     VecX<T> phi, z, u_prev;
   };
 
-  /// B-3 refit_all: every û of the window recomputed with the current H, then the batch fit.
-  void refit_all(const MatX<T>& H, const VecX<T>& R_Z_diag, const VecX<T>& R_U_diag) {
+  static int history_length(const rcac::magnetic::Parameters& p) { return std::max(p.n_c, p.q_g) + 1; }
+
+  /// B-3 refit_all: every û of the window recomputed with the current H, then the batch fit (no
+  /// covariance to carry: P is not used under refit_all).
+  template <class HMatrix> void refit_all(const HMatrix& H, const VecX<T>& R_Z_diag, const VecX<T>& R_U_diag) {
     std::vector<VecX<T>> phis, u_hats;
     for (const Retrospect& r : window_) {
       if (!(r.phi.squaredNorm() > T(0))) continue;  // φ = 0 constrains nothing, as in rls_step
       phis.push_back(r.phi);
-      u_hats.push_back(retrospective_control<T>(H, r.z, r.u_prev, R_Z_diag, R_U_diag));
+      u_hats.push_back(k_.retrospective(H, r.z, r.u_prev, R_Z_diag, R_U_diag));
     }
     if (!phis.empty()) Theta_ = batch_fit<T>(phis, u_hats, P0_, l_u_);
-  }
-
-  /// φ(k − 1) = [u(k−1); …; u(k−n_c); z(k−1); …; z(k−n_c)] (B.30), zeros before the first sample.
-  /// Called after z(k) is pushed and before u(k) is: u_[i] = u(k−1−i), z_[i+1] = z(k−1−i).
-  VecX<T> regressor() const {
-    VecX<T> phi = VecX<T>::Zero(phi_dim());
-    for (int i = 0; i < n_c_; ++i) {
-      if (i < static_cast<int>(u_.size())) phi.segment(i * l_u_, l_u_) = u_[i];
-      if (i + 1 < static_cast<int>(z_.size())) phi.segment(n_c_ * l_u_ + i * l_z_, l_z_) = z_[i + 1];
-    }
-    return phi;
   }
 
   int l_u_, l_z_, n_c_, q_g_, horizon_;
   rcac::magnetic::RlsNormalization normalization_;
   rcac::magnetic::RetrospectiveFit fit_;
   T P0_;
-  MatX<T> Theta_, P_;
-  std::deque<VecX<T>> z_, u_, phi_;
-  std::deque<Retrospect> window_;  ///< refit_all: the newest horizon_ pairs, newest first
+  MatX<T> Theta_, P_;                ///< P as K keeps it
+  VectorRing<T> z_, u_, phi_;        ///< z(k − j), u(k − j), φ(k − 1 − j)
+  std::deque<Retrospect> window_;    ///< refit_all: the newest horizon_ pairs, newest first
+  K k_;
 };
 
 // Compiled once per precision, in System B's closed loop (reference/src/systems/magnetic/).

@@ -87,7 +87,8 @@ inline RcacBlockLayout rcac_block_layout(rcac::magnetic::Controller c) {
 
 /// System B for the sampled-data loop: plant (B.1–B.2) in the environment Env, controller and
 /// allocation at the sample, dipole held over the interval. Block is the RCAC controller of one
-/// block: the reference's RcacBlock<T> (rcac.hpp), or the fast path's own (same step, faster).
+/// block: RcacBlock<T> (rcac.hpp) over the reference's kernels, or over the fast path's (faster at
+/// double: fast/.../systems/magnetic/rcac_block.hpp).
 template <class T, class Env, class StateVector, class Block = RcacBlock<T>> class LoopSystem {
  public:
   using Scalar = T;
