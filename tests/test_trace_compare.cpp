@@ -4,7 +4,6 @@
 // the decimal grammar (decimal.hpp), trim (csv.hpp) and the accuracy module (accuracy.hpp).
 #include "rcac/common/json.hpp"
 #include "rcac/common/trace.hpp"
-#include "rcac/reference/systems/sgcmg/system.hpp"
 
 #include "input_error_support.hpp"
 
@@ -176,30 +175,6 @@ RC_GTEST_PROP(Csv, AnyTableOfNumbersRoundTrips, ()) {
   const Table back = rcac::parse_csv(rcac::table_to_csv(t), "generated");
   RC_ASSERT(back.columns == t.columns);
   RC_ASSERT(back.rows == t.rows);
-}
-
-TEST(Csv, TheDocumentedExampleHasTheProjectsColumns) {
-  const auto doc_path = std::filesystem::path(RCAC_SOURCE_DIR) / "docs" / "TRACE_FORMAT.md";
-  const std::string doc = rcac::read_text_file(doc_path.string(), "doc");
-  const size_t example = doc.find("## Example");
-  ASSERT_NE(example, std::string::npos);
-  const size_t begin = doc.find("```\n", example) + 4;
-  const size_t end = doc.find("```", begin);
-  const Table t = rcac::parse_csv(doc.substr(begin, end - begin), "TRACE_FORMAT.md");
-  std::vector<std::string> expected = {"k", "t_s"};
-  for (int i = 1; i <= 3; ++i)
-    for (int j = 1; j <= 3; ++j) expected.push_back("R_B_" + std::to_string(i) + std::to_string(j));
-  for (int i = 1; i <= 3; ++i) expected.push_back("omega_" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= 4; ++i) expected.push_back("gimbal_angle_" + std::to_string(i) + "_rad");
-  for (int i = 1; i <= 3; ++i) expected.push_back("omega_meas_" + std::to_string(i) + "_rad_s");
-  for (int i = 1; i <= 7; ++i) expected.push_back("z_" + std::to_string(i));
-  for (int i = 1; i <= 4; ++i) expected.push_back("u_" + std::to_string(i));
-  expected.push_back("phi_eig_deg");
-  expected.push_back("min_sv_B_cmg");
-  EXPECT_EQ(t.columns, expected);
-  // ... which are the columns the code writes (one definition: reference::sgcmg::trace_channels).
-  EXPECT_EQ(rcac::reference::sgcmg::trace_column_names(rcac::builtin_scenario("nominal").sgcmg()), expected);
-  ASSERT_EQ(t.rows.size(), 1u);
 }
 
 // ---------------------------------------------------------------- atomic writes

@@ -24,7 +24,6 @@ EXCEPTIONS = {
     "scenario/include/rcac/scenario/systems.hpp": "the registration",
     "scenario/include/rcac/scenario/scenario.hpp": "the typed accessors sc.sgcmg(), sc.magnetic(); optional for a new system (part<P>() serves it)",
     "tests/test_scenario_json.cpp": "the scenario format's tests, which read and write every system's part",
-    "tests/test_trace_compare.cpp": "checks that docs/TRACE_FORMAT.md's column list is the one System A's code writes",
     "tests/layout/check_system_homes.py": "this check",
     "tests/cli/scenario.sh": "checks `rcac scenario show` of every built-in scenario, each system's keys",
     "tests/install/install_package.sh": "a user's program against the installed package, which holds every system",

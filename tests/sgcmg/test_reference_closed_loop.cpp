@@ -1,12 +1,40 @@
 // The reference closed loop (docs/MODEL.md §5–§7) in long double: the scenarios settle, the errata options
-// behave as docs/ERRATA.md records.
+// behave as docs/ERRATA.md records, and its trace has the columns docs/TRACE_FORMAT.md documents.
 #include <gtest/gtest.h>
 
 #include "rcac/common/metrics.hpp"
+#include "rcac/common/trace.hpp"
 #include "rcac/reference/systems/sgcmg/system.hpp"
+
+#include <filesystem>
 
 namespace rcac {
 namespace {
+
+TEST(TraceFormat, TheDocumentedExampleHasTheColumnsTheLoopWrites) {
+  const auto doc_path = std::filesystem::path(RCAC_SOURCE_DIR) / "docs" / "TRACE_FORMAT.md";
+  const std::string doc = read_text_file(doc_path.string(), "doc");
+  const size_t example = doc.find("## Example");
+  ASSERT_NE(example, std::string::npos);
+  const size_t begin = doc.find("```\n", example) + 4;
+  const size_t end = doc.find("```", begin);
+  const Table t = parse_csv(doc.substr(begin, end - begin), "TRACE_FORMAT.md");
+  std::vector<std::string> expected = {"k", "t_s"};
+  for (int i = 1; i <= 3; ++i)
+    for (int j = 1; j <= 3; ++j) expected.push_back("R_B_" + std::to_string(i) + std::to_string(j));
+  for (int i = 1; i <= 3; ++i) expected.push_back("omega_" + std::to_string(i) + "_rad_s");
+  for (int i = 1; i <= 4; ++i) expected.push_back("gimbal_angle_" + std::to_string(i) + "_rad");
+  for (int i = 1; i <= 3; ++i) expected.push_back("omega_meas_" + std::to_string(i) + "_rad_s");
+  for (int i = 1; i <= 7; ++i) expected.push_back("z_" + std::to_string(i));
+  for (int i = 1; i <= 4; ++i) expected.push_back("u_" + std::to_string(i));
+  expected.push_back("phi_eig_deg");
+  expected.push_back("min_sv_B_cmg");
+  EXPECT_EQ(t.columns, expected);
+  // ... which are the columns the code writes (one definition: reference::sgcmg::trace_channels).
+  EXPECT_EQ(reference::sgcmg::trace_column_names(builtin_scenario("nominal").sgcmg()), expected);
+  ASSERT_EQ(t.rows.size(), 1u);
+}
+
 using reference::sgcmg::simulate;
 using sgcmg::ControlTerm;
 using sgcmg::ThetaForControl;
