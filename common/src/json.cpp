@@ -38,8 +38,9 @@ class StrictDomBuilder {
   bool key(std::string& k) {
     Frame& f = frames_.back();
     f.key = k;
-    if (f.value->contains(k)) throw InputError(path(), "duplicate key");
-    f.slot = &(*f.value)[k];
+    const auto [slot, added] = f.value->get_ref<json::object_t&>().emplace(k, nullptr);  // one lookup
+    if (!added) throw InputError(path(), "duplicate key");
+    f.slot = &slot->second;
     return true;
   }
   bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& e) {

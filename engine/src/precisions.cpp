@@ -33,12 +33,12 @@ const Precision& resolve_path_precision(std::string& path, std::string& precisio
   bool path_known = false;
   for (const Precision& p : precisions()) path_known |= p.path == path;
   if (!path_known) throw InputError("path", "must be \"reference\" or \"fast\", got \"" + path + "\"");
-  std::string known;
+  std::vector<std::string> known;
   for (const Precision& p : precisions()) {
     if (p.path != path || (eval ? !p.eval : !p.run)) continue;
     if (precision.empty() && p.is_default) precision = p.name;
     if (p.name == precision) return p;
-    known += (known.empty() ? "" : ", ") + p.name;
+    known.push_back(p.name);
   }
   if (!eval && precision == "interval")
     throw InputError("precision", "\"interval\" is for rcac eval only (a closed loop in interval arithmetic widens "
@@ -57,7 +57,7 @@ const Precision& resolve_path_precision(std::string& path, std::string& precisio
   if (path == "fast")
     throw InputError("precision", "the fast path computes in double only, got \"" + precision +
                                       "\" (use --path reference for long-double or mp50)");
-  throw InputError("precision", "unknown precision \"" + precision + "\" for the reference path (known: " + known + ")");
+  throw InputError("precision", "unknown precision \"" + precision + "\" for the reference path (known: " + comma_list(known) + ")");
 }
 
 RunOutcome run_engine(const std::string& path, const std::string& precision, const Scenario& s, const RunRequest& r) {
@@ -66,9 +66,9 @@ RunOutcome run_engine(const std::string& path, const std::string& precision, con
 }
 
 std::string precisions_built() {
-  std::string out;
-  for (const Precision& p : precisions()) out += (out.empty() ? "" : ", ") + p.path + " " + p.name;
-  return out;
+  std::vector<std::string> built;
+  for (const Precision& p : precisions()) built.push_back(p.path + " " + p.name);
+  return comma_list(built);
 }
 
 }  // namespace rcac::engine

@@ -104,12 +104,13 @@ json with_current_keys(json j) {
 std::string default_base(const json& j) {
   if (!j.contains("system")) return "nominal";
   const std::string system = schema::string_value(j["system"], "system");
-  std::string base, known;
+  std::string base;
+  std::vector<std::string> known;
   for_each_system([&](const auto& tag) {
-    known += (known.empty() ? "" : ", ") + std::string(system_name_of(tag));
+    known.push_back(system_name_of(tag));
     if (base.empty() && system == system_name_of(tag)) base = builtin_names(tag).front();
   });
-  if (base.empty()) fail("system", "unknown system \"" + system + "\" (known: " + known + ")");
+  if (base.empty()) fail("system", "unknown system \"" + system + "\" (known: " + comma_list(known) + ")");
   return base;
 }
 

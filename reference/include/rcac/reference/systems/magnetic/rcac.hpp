@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <utility>
 #include <vector>
 
 namespace rcac::reference::magnetic {
@@ -130,10 +129,9 @@ template <class T, class K = ReferenceRcacKernels<T>> class RcacBlock {
 
   RcacBlock(int l_u, int l_z, const rcac::magnetic::Parameters& p, int horizon)
       : l_u_(l_u), l_z_(l_z), n_c_(p.n_c), q_g_(p.q_g), horizon_(horizon), normalization_(p.rls_normalization),
-        fit_(p.retrospective_fit), P0_(T(p.P0)), Theta_(MatX<T>::Zero(l_u, p.n_c * (l_u + l_z))),
-        P_(MatX<T>(MatX<T>::Identity(p.n_c * (l_u + l_z), p.n_c * (l_u + l_z)) * T(p.P0))),
-        z_(history_length(p), l_z), u_(history_length(p), l_u), phi_(history_length(p), p.n_c * (l_u + l_z)),
-        k_(p.n_c * (l_u + l_z)) {}
+        fit_(p.retrospective_fit), P0_(T(p.P0)), Theta_(MatX<T>::Zero(l_u, phi_dim())),
+        P_(MatX<T>(MatX<T>::Identity(phi_dim(), phi_dim()) * T(p.P0))), z_(history_length(p), l_z),
+        u_(history_length(p), l_u), phi_(history_length(p), phi_dim()), k_(phi_dim()) {}
 
   int phi_dim() const { return n_c_ * (l_u_ + l_z_); }
   const MatX<T>& Theta() const { return Theta_; }
