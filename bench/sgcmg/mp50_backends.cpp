@@ -38,8 +38,8 @@ template <class T> void run(const char* label) {
   const ref::RunResult<T> r = ref::simulate<T>(sc, settings);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s: wall %.3f s, %zu samples, %ld right-hand sides, %ld accepted, %ld rejected steps\n", label, wall_s,
-              r.samples.size(), static_cast<long>(r.integrator.rhs_evaluations),
-              static_cast<long>(r.integrator.accepted_steps), static_cast<long>(r.integrator.rejected_steps));
+              r.samples.size(), static_cast<long>(r.integrator.stats.rhs_evaluations),
+              static_cast<long>(r.integrator.stats.accepted_steps), static_cast<long>(r.integrator.stats.rejected_steps));
   const auto& last = r.samples.back();
   for (int i = 0; i < 3; ++i)
     std::cout << label << " omega_" << i + 1 << " " << last.omega_rad_s(i).str(45, std::ios_base::scientific) << "\n";

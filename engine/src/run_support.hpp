@@ -36,6 +36,16 @@ template <class T> T requested_tolerance(const RunRequest& rq, const Scenario& s
   return tol;
 }
 
+/// A path's run settings (a LoopSettings) with what the run request asks of the loop: its
+/// length, the Θ snapshots and the progress.
+template <class Settings> Settings loop_settings(const RunRequest& rq) {
+  Settings st;
+  st.max_intervals = rq.max_intervals;
+  st.Theta_snapshot_steps = rq.Theta_steps;
+  st.progress = rq.progress;
+  return st;
+}
+
 /// path, precision and digit counts of T.
 template <class T> void set_precision(RunOutcome& o, const std::string& path) {
   o.path = path;
@@ -44,39 +54,37 @@ template <class T> void set_precision(RunOutcome& o, const std::string& path) {
   o.digits10 = std::numeric_limits<T>::digits10;
 }
 
-/// The integrator of a reference run (the extrapolation integrator) in its outcome: the tolerance
-/// used, also as text in T, and the manifest's integrator block.
-template <class T, class Stats>
-void set_reference_integrator(RunOutcome& o, const std::string& method, const T& tolerance, int max_rows, const Stats& stats) {
-  o.tolerance = static_cast<double>(tolerance);
-  o.tolerance_text = to_decimal(tolerance);
-  o.integrator = {{"method", method},
+/// The integrator of a reference run (reference::ExtrapolationRecord<T>) in its outcome: the
+/// tolerance used, also as text in T, and the manifest's integrator block.
+template <class Record> void set_reference_integrator(RunOutcome& o, const Record& r) {
+  o.tolerance = static_cast<double>(r.tolerance);
+  o.tolerance_text = to_decimal(r.tolerance);
+  o.integrator = {{"method", r.method},
                  {"tolerance", o.tolerance_text},
                  {"tolerance_meaning", "relative and absolute per component: |err_i| <= tol (1 + |x_i|), restarted every sample"},
-                 {"max_rows", max_rows},
+                 {"max_rows", r.max_rows},
                  {"stats",
-                  {{"rhs_evaluations", stats.rhs_evaluations},
-                   {"accepted_steps", stats.accepted_steps},
-                   {"rejected_steps", stats.rejected_steps},
-                   {"max_rows_used", stats.max_rows_used}}}};
+                  {{"rhs_evaluations", r.stats.rhs_evaluations},
+                   {"accepted_steps", r.stats.accepted_steps},
+                   {"rejected_steps", r.stats.rejected_steps},
+                   {"max_rows_used", r.stats.max_rows_used}}}};
 }
 
-/// The integrator of a fast run (Dormand–Prince) in its outcome: rtol as the tolerance, and the
-/// manifest's integrator block.
-template <class Stats>
-void set_fast_integrator(RunOutcome& o, const std::string& method, double rtol, double atol, long max_steps, const Stats& stats) {
-  o.tolerance = rtol;
-  o.tolerance_text = to_decimal(rtol);
-  o.integrator = {{"method", method},
-                 {"rtol", to_decimal(rtol)},
-                 {"atol", to_decimal(atol)},
-                 {"tolerance", to_decimal(rtol)},
+/// The integrator of a fast run (fast::Dopri5Record) in its outcome: rtol as the tolerance, and
+/// the manifest's integrator block.
+template <class Record> void set_fast_integrator(RunOutcome& o, const Record& r) {
+  o.tolerance = r.options.rtol;
+  o.tolerance_text = to_decimal(r.options.rtol);
+  o.integrator = {{"method", r.method},
+                 {"rtol", to_decimal(r.options.rtol)},
+                 {"atol", to_decimal(r.options.atol)},
+                 {"tolerance", to_decimal(r.options.rtol)},
                  {"tolerance_meaning", "|err_i| <= atol + rtol max(|x_i|, |x_i,new|) per component, restarted every sample"},
-                 {"max_steps_per_interval", max_steps},
+                 {"max_steps_per_interval", r.options.max_steps_per_interval},
                  {"stats",
-                  {{"rhs_evaluations", stats.rhs_evaluations},
-                   {"accepted_steps", stats.accepted_steps},
-                   {"rejected_steps", stats.rejected_steps}}}};
+                  {{"rhs_evaluations", r.stats.rhs_evaluations},
+                   {"accepted_steps", r.stats.accepted_steps},
+                   {"rejected_steps", r.stats.rejected_steps}}}};
 }
 
 /// The metric series of every sample and, if `rows` (RunRequest::trace), one trace row per sample

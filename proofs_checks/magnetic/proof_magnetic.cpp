@@ -101,8 +101,8 @@ void uncontrolled_plant_conserves(proofs::Report& rep) {
   // the arbitrary inertia: the body tumbles (ω moves in the body frame) for the whole orbit.
   // (A faster tumble costs proportionally more right-hand sides, each an IGRF evaluation in mp50.)
   const Scenario sc = builtin_scenario("orbit-uncontrolled");
-  const ReferenceRun<T> run = simulate<T>(sc, T(1e-36));
-  const auto& s = run.result.samples;
+  const RunResult<T> run = simulate<T>(sc, T(1e-36));
+  const auto& s = run.samples;
   const Mat3<T> J = exact_cast<T>(sc.magnetic().J_kgm2);
   const T E0 = kinetic_energy_J(J, s.front().omega_rad_s);
   const Vec3<T> H0 = inertial_momentum_Nms(J, s.front().R, s.front().omega_rad_s);
@@ -115,7 +115,7 @@ void uncontrolled_plant_conserves(proofs::Report& rep) {
   T moved = 0;  // how far ω turns in the body frame: the check is not passed by a body at rest
   for (const auto& x : s) moved = std::max(moved, T(norm(Vec3<T>(x.omega_rad_s - s.front().omega_rad_s)) / norm(s.front().omega_rad_s)));
   rep.note("one orbit (" + std::to_string(s.size() - 1) + " intervals of 10 s), integrator tolerance 1e-36, " +
-           std::to_string(run.integrator.rhs_evaluations) + " right-hand sides; max |omega - omega(0)| / |omega(0)| = " +
+           std::to_string(run.integrator.stats.rhs_evaluations) + " right-hand sides; max |omega - omega(0)| / |omega(0)| = " +
            std::to_string(static_cast<double>(moved)));
   const T bound = T(1e-30);
   rep.check("uncontrolled (B.1-B.2): kinetic energy constant over one orbit: max |E - E0|", dE, E0, T(E0 * bound));

@@ -157,8 +157,8 @@ struct PathDifferences {
   double R = 0, omega = 0, dipole = 0, u = 0, u_max = 0;
 };
 PathDifferences fast_against_long_double(const Scenario& sc) {
-  const auto ref = refm::simulate<LD>(sc).result;
-  const auto fast = fast::magnetic::simulate(sc).result;
+  const auto ref = refm::simulate<LD>(sc);
+  const auto fast = fast::magnetic::simulate(sc);
   EXPECT_FALSE(ref.diverged);
   EXPECT_FALSE(fast.diverged);
   EXPECT_EQ(ref.samples.size(), fast.samples.size());
@@ -262,9 +262,9 @@ TEST(MagneticLoop, TheTorqueHeldReadingAppliesTheProjectionOfUOnTheCurrentField)
   EXPECT_GT(norm(Vec3<LD>(held - projected)), 1e-4L * norm(s.u));
 
   sc.duration_s = 5620;
-  const auto torque_run = fast::magnetic::simulate(sc).result;
+  const auto torque_run = fast::magnetic::simulate(sc);
   sc.magnetic().actuation_hold = rcac::magnetic::ActuationHold::Dipole;
-  const auto dipole_run = fast::magnetic::simulate(sc).result;
+  const auto dipole_run = fast::magnetic::simulate(sc);
   EXPECT_GT((torque_run.samples.back().R - dipole_run.samples.back().R).cwiseAbs().maxCoeff(), 1e-6);
 }
 
@@ -274,8 +274,8 @@ TEST(MagneticLoop, FieldNoiseIsDrawnIdenticallyInBothPathsAndOnlyWhereAsked) {
   Scenario sc = builtin_scenario("orbit-pd");
   sc.duration_s = 5620;
   sc.magnetic().field_noise_std_nT = 200;
-  const auto ref = refm::simulate<LD>(sc).result;
-  const auto fast = fast::magnetic::simulate(sc).result;
+  const auto ref = refm::simulate<LD>(sc);
+  const auto fast = fast::magnetic::simulate(sc);
   double sum2 = 0, worst_path = 0;
   int n = 0;
   for (size_t i = 0; i < ref.samples.size(); ++i) {
@@ -288,7 +288,7 @@ TEST(MagneticLoop, FieldNoiseIsDrawnIdenticallyInBothPathsAndOnlyWhereAsked) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 200.0, 16.0);
   EXPECT_LE(worst_path, 1e-9);
   sc.magnetic().field_noise_std_nT = 0;
-  for (const auto& s : fast::magnetic::simulate(sc).result.samples) EXPECT_EQ(s.b_meas_nT, s.b_nT);
+  for (const auto& s : fast::magnetic::simulate(sc).samples) EXPECT_EQ(s.b_meas_nT, s.b_nT);
 }
 
 TEST(MagneticLoop, SaturatedCoilsStayWithinTheirLimit) {
@@ -297,7 +297,7 @@ TEST(MagneticLoop, SaturatedCoilsStayWithinTheirLimit) {
     sc.duration_s = 5620;
     sc.magnetic().dipole_limit_Am2 = 0.05;
     sc.magnetic().dipole_clip = clip;
-    const auto run = fast::magnetic::simulate(sc).result;
+    const auto run = fast::magnetic::simulate(sc);
     double largest = 0;
     for (const auto& s : run.samples) largest = std::max(largest, s.dipole_Am2.cwiseAbs().maxCoeff());
     EXPECT_LE(largest, 0.05);
@@ -314,7 +314,8 @@ TEST(MagneticLoop, ADivergentRunKeepsItsSamplesAndSaysWhy) {
   sc.magnetic().pd_k_omega_Nms = 0;
   sc.magnetic().pd_k_S_Nm = 3e-5;  // an undamped stiff spring through the coils drives |ω| past the bound in ~70 s
   for (bool fast_path : {true, false}) {
-    const refm::RunResult<double> r = fast_path ? fast::magnetic::simulate(sc).result : refm::simulate<double>(sc).result;
+    const LoopRun<refm::Sample<double>, VecX<double>> r =
+        fast_path ? LoopRun<refm::Sample<double>, VecX<double>>(fast::magnetic::simulate(sc)) : refm::simulate<double>(sc);
     EXPECT_TRUE(r.diverged);
     EXPECT_NE(r.divergence_reason.find("omega_divergence_bound_rad_s"), std::string::npos) << r.divergence_reason;
     EXPECT_GT(r.samples.size(), 3u);

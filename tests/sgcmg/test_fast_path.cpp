@@ -811,7 +811,7 @@ void expect_agrees_with_reference(const Scenario& sc, int max_intervals) {
   ASSERT_FALSE(ref.diverged);
   ASSERT_FALSE(f.diverged) << f.divergence_reason;
   ASSERT_EQ(f.samples.size(), ref.samples.size());
-  const double bound = double(ref.samples.size()) * f.rtol;
+  const double bound = double(ref.samples.size()) * f.integrator.options.rtol;
   double dR = 0, dw = 0, du = 0, dphi = 0;
   for (size_t i = 0; i < f.samples.size(); ++i) {
     const auto& a = f.samples[i];
@@ -855,8 +855,8 @@ TEST(FastClosedLoop, NominalSettlesAtTheReferenceSettlingTime) {
   ASSERT_TRUE(settled.has_value());
   EXPECT_NEAR(*settled, 21.6, 1e-9);  // the reference long-double value (checked below as well)
   EXPECT_LT(final_error_deg(tr.t, tr.phi), kSettlingThresholdDeg);
-  EXPECT_EQ(f.rtol, 1e-10);
-  EXPECT_EQ(f.atol, 1e-12);
+  EXPECT_EQ(f.integrator.options.rtol, 1e-10);
+  EXPECT_EQ(f.integrator.options.atol, 1e-12);
   expect_agrees_with_reference(sc, -1);
 }
 
@@ -948,7 +948,7 @@ TEST(FastClosedLoop, StructuredAndDenseClosedLoopsAgree) {
   const auto d = fast::sgcmg::simulate(sc, dense_only);
   const auto s = fast::sgcmg::simulate(sc);
   ASSERT_EQ(d.samples.size(), s.samples.size());
-  const double bound = double(s.samples.size()) * s.rtol;
+  const double bound = double(s.samples.size()) * s.integrator.options.rtol;
   double dR = 0, du = 0;
   for (size_t i = 0; i < s.samples.size(); ++i) {
     dR = std::max(dR, max_abs_diff(s.samples[i].R_B, d.samples[i].R_B));
@@ -1013,7 +1013,7 @@ TEST(FastClosedLoop, SampleSemanticsProgressAndSnapshots) {
   ASSERT_EQ(f.Theta_snapshots.size(), 2u);
   EXPECT_EQ(f.Theta_snapshots.at(40), f.Theta_final);
   EXPECT_NE(f.Theta_snapshots.at(3), f.Theta_final);
-  EXPECT_GT(f.integrator.accepted_steps, 40);
+  EXPECT_GT(f.integrator.stats.accepted_steps, 40);
 }
 
 TEST(FastClosedLoop, DivergenceIsReportedAndTheTraceKept) {
@@ -1041,14 +1041,14 @@ TEST(FastClosedLoop, ScenarioToleranceIsUsedAndRecorded) {
   fast::sgcmg::FastSettings fs;
   fs.max_intervals = 10;
   const auto f = fast::sgcmg::simulate(sc, fs);
-  EXPECT_EQ(f.rtol, 1e-8);
-  EXPECT_EQ(f.atol, 1e-8);
+  EXPECT_EQ(f.integrator.options.rtol, 1e-8);
+  EXPECT_EQ(f.integrator.options.atol, 1e-8);
   fs.rtol = 1e-9;
   fs.atol = 1e-11;
   const auto g = fast::sgcmg::simulate(sc, fs);
-  EXPECT_EQ(g.rtol, 1e-9);
-  EXPECT_EQ(g.atol, 1e-11);
-  EXPECT_FALSE(f.integrator_method.empty());
+  EXPECT_EQ(g.integrator.options.rtol, 1e-9);
+  EXPECT_EQ(g.integrator.options.atol, 1e-11);
+  EXPECT_FALSE(f.integrator.method.empty());
 }
 
 #ifdef RCAC_COUNT_MALLOC

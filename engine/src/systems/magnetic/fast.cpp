@@ -6,18 +6,14 @@
 namespace rcac::engine::magnetic {
 
 RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
-  validate(sc);
-  fast::magnetic::FastSettings st;
+  auto st = loop_settings<fast::magnetic::FastSettings>(rq);
   st.rtol = st.atol = requested_tolerance<double>(rq, sc, "use --path reference");  // one number: rtol = atol
-  st.run.max_intervals = rq.max_intervals;
-  st.run.progress = rq.progress;
-  st.run.Theta_snapshot_steps = rq.Theta_steps;
   const fast::magnetic::FastRunResult r = fast::magnetic::simulate(sc, st);
 
   RunOutcome o;
   set_precision<double>(o, "fast");
-  add_run(o, sc, r.result, rq);
-  set_fast_integrator(o, r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  add_run(o, sc, r, rq);
+  set_fast_integrator(o, r.integrator);
   o.integrator["environment"] = fast::magnetic::Environment::method();
   o.rcac_update = controller_text(sc.magnetic());
   return o;

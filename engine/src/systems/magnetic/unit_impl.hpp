@@ -57,7 +57,8 @@ nlohmann::json orbit_report(const Scenario& sc, const std::vector<ref::Sample<T>
 
 /// The trace layout and metric series of a run of System B, from either path's result, its Θ
 /// snapshots and its per-orbit report.
-template <class T> void add_run(RunOutcome& o, const Scenario& sc, const ref::RunResult<T>& result, const RunRequest& rq) {
+template <class T>
+void add_run(RunOutcome& o, const Scenario& sc, const LoopRun<ref::Sample<T>, VecX<T>>& result, const RunRequest& rq) {
   o.trace.columns = ref::trace_column_names(sc.magnetic());
   add_trace_rows(o, result.samples, [](const ref::Sample<T>& s, auto&& emit) { ref::trace_channels(s, emit); }, rq.trace);
   add_run_end(o, result, ref::rcac_block_layout(sc.magnetic().controller).Theta_dim(sc.magnetic().n_c),
@@ -76,19 +77,13 @@ inline std::string controller_text(const rcac::magnetic::Parameters& p) {
 }
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
-  validate(sc);
   const T tol = requested_tolerance<T>(rq, sc, "use a larger one or a higher precision");
-  ref::RunSettings st;
-  st.max_intervals = rq.max_intervals;
-  st.progress = rq.progress;
-  st.Theta_snapshot_steps = rq.Theta_steps;
-  const ref::ReferenceRun<T> r = ref::simulate<T>(sc, tol, st);
+  const ref::RunResult<T> r = ref::simulate<T>(sc, tol, loop_settings<LoopSettings>(rq));
 
   RunOutcome o;
   set_precision<T>(o, "reference");
-  add_run(o, sc, r.result, rq);
-  set_reference_integrator(o, reference::ExtrapolationIntegrator<T>::method(), r.integrator_tolerance,
-                           r.integrator_max_rows, r.integrator);
+  add_run(o, sc, r, rq);
+  set_reference_integrator(o, r.integrator);
   o.integrator["environment"] = ref::Environment<T>::method();
   o.rcac_update = controller_text(sc.magnetic());
   return o;

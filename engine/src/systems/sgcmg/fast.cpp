@@ -7,13 +7,9 @@
 namespace rcac::engine::sgcmg {
 
 RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
-  validate(sc);
-  fast::sgcmg::FastSettings st;
+  auto st = loop_settings<fast::sgcmg::FastSettings>(rq);
   // One number, as the scenario's integrator_tolerance: rtol = atol.
   st.rtol = st.atol = requested_tolerance<double>(rq, sc, "use --path reference");
-  st.max_intervals = rq.max_intervals;
-  st.Theta_snapshot_steps = rq.Theta_steps;
-  st.progress = rq.progress;
   RunOutcome o;
   set_precision<double>(o, "fast");
   o.trace.columns = ref::trace_column_names(sc.sgcmg());
@@ -27,7 +23,7 @@ RunOutcome run_fast(const Scenario& sc, const RunRequest& rq) {
   const fast::sgcmg::FastRunResult r = fast::sgcmg::simulate(sc, st);
   o.system_report = min_sv.report();
 
-  set_fast_integrator(o, r.integrator_method, r.rtol, r.atol, r.max_steps_per_interval, r.integrator);
+  set_fast_integrator(o, r.integrator);
   o.rcac_update = r.rcac_update;
   add_run_end(o, r, ref::make_rcac_config<double>(sc).Theta_dim(), kThetaLayout);
   return o;

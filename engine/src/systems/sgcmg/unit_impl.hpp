@@ -63,19 +63,14 @@ template <class T> void add_sample(RunOutcome& o, const ref::Sample<T>& s, const
 }
 
 template <class T> RunOutcome run_reference(const Scenario& sc, const RunRequest& rq) {
-  validate(sc);
-  ref::RunSettings<T> st;
+  auto st = loop_settings<ref::RunSettings<T>>(rq);
   st.integrator_tolerance = requested_tolerance<T>(rq, sc, "use a larger one or a higher precision");
-  st.max_intervals = rq.max_intervals;
-  st.Theta_snapshot_steps = rq.Theta_steps;
-  st.progress = rq.progress;
   const ref::RunResult<T> r = ref::simulate<T>(sc, st);
 
   RunOutcome o;
   set_precision<T>(o, "reference");
   add_samples(o, sc, r.samples, rq);
-  set_reference_integrator(o, reference::ExtrapolationIntegrator<T>::method(), r.integrator_tolerance,
-                           r.integrator_max_rows, r.integrator);
+  set_reference_integrator(o, r.integrator);
   const auto& options = sc.sgcmg().options;
   o.rcac_update = "dense/" + to_string(options.covariance_update) + "/" + to_string(options.control_term);
   add_run_end(o, r, ref::make_rcac_config<T>(sc).Theta_dim(), kThetaLayout);

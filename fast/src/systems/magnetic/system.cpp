@@ -55,19 +55,11 @@ Eigen::Vector3d Environment::evaluate_field_inertial_nT(double t_s) const {
 
 FastRunResult simulate(const Scenario& sc, const FastSettings& settings) {
   validate(sc);
-  Dopri5Options opt;
-  opt.rtol = run_tolerance(settings.rtol, sc.integrator_tolerance, kDefaultRtol);
-  opt.atol = run_tolerance(settings.atol, sc.integrator_tolerance, kDefaultAtol);
-  opt.max_steps_per_interval = settings.max_steps_per_interval;
-  Dopri5<reference::magnetic::kStateDim> integrator(opt);
-  FastRunResult r;
-  r.result = reference::magnetic::run_loop<double, State, RcacBlock>(sc, Environment(sc.magnetic()), integrator, settings.run);
-  r.integrator = integrator.stats();
-  r.rtol = opt.rtol;
-  r.atol = opt.atol;
-  r.max_steps_per_interval = opt.max_steps_per_interval;
-  r.integrator_method = decltype(integrator)::method();
-  return r;
+  Dopri5<reference::magnetic::kStateDim> integrator(settings.integrator_options(sc.integrator_tolerance));
+  FastRunResult run;
+  reference::magnetic::run_loop<double, State, RcacBlock>(sc, Environment(sc.magnetic()), integrator, settings, run);
+  run.integrator = record_of(integrator);
+  return run;
 }
 
 }  // namespace rcac::fast::magnetic

@@ -35,6 +35,7 @@ template <class Derived, int N> class LoopSystemBase {
   double omega_norm(const State& x) const { return std::sqrt(x.template segment<3>(9).squaredNorm()); }
   double omega_bound() const { return sc_.omega_divergence_bound_rad_s; }
   const Controller& controller() const { return controller_; }
+  Eigen::VectorXd Theta_vec() const { return controller_.Theta(); }
 
  protected:
   /// x(0) with R_B(0) and ω(0) of the scenario; the gimbal angles are the CMG variant's.
@@ -110,29 +111,13 @@ class ThrusterLoopSystem : public LoopSystemBase<ThrusterLoopSystem, 12> {
 
 template <class System> FastRunResult run(const Scenario& sc, const FastSettings& settings) {
   System system(sc, settings.allow_structured);
-  Dopri5Options opt;
-  opt.rtol = run_tolerance(settings.rtol, sc.integrator_tolerance, kDefaultRtol);
-  opt.atol = run_tolerance(settings.atol, sc.integrator_tolerance, kDefaultAtol);
-  opt.max_steps_per_interval = settings.max_steps_per_interval;
-  Dopri5<System::State::RowsAtCompileTime> integrator(opt);
-  const int n_int = run_intervals(sample_intervals(sc), settings.max_intervals);
-
   FastRunResult result;
-  result.rtol = opt.rtol;
-  result.atol = opt.atol;
-  result.max_steps_per_interval = opt.max_steps_per_interval;
-  result.integrator_method = decltype(integrator)::method();
+  Dopri5<System::State::RowsAtCompileTime> integrator(settings.integrator_options(sc.integrator_tolerance));
   result.rcac_update = system.controller().update_name();
-  if (settings.keep_samples) result.samples.reserve(static_cast<size_t>(n_int) + 1);
-  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, n_int, sc.sample_time_s, [&](const Record& r) {
-    if (is_snapshot_step(settings.Theta_snapshot_steps, r.k)) result.Theta_snapshots[r.k] = system.controller().Theta();
+  run_closed_loop(system, integrator, sample_intervals(sc), sc.sample_time_s, settings, result, [&](const Record& r) {
     if (settings.on_sample) settings.on_sample(r);
-    if (settings.keep_samples) result.samples.push_back(r);
-    if (settings.progress) settings.progress(r.k, n_int);
   });
-  result.diverged = outcome.diverged;
-  result.divergence_reason = outcome.divergence_reason;
-  result.integrator = integrator.stats();
+  result.integrator = record_of(integrator);
   result.Theta_final = system.controller().Theta();
   if (settings.keep_P_final) result.P_final = system.controller().P();
   return result;

@@ -13,12 +13,15 @@
 //   void rhs(const Scalar& t, const State& x, const Sample& held, State& xdot) const   f(t, x, u)
 //   Scalar omega_norm(const State& x) const   |ω|, for the divergence bound
 //   Scalar omega_bound() const                the bound, rad/s
+// and, for run_closed_loop, vec Θ of its controller after the last step: Theta_vec().
 // An Integrator provides advance(f, x, interval) with f(t, x, ẋ).
 #pragma once
 
 #include "rcac/reference/scalar.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +35,18 @@ template <class Scalar> struct SampleInterval {
 };
 
 // The settings every closed-loop run of every path reads the same way.
+
+/// What the caller of a closed-loop run asks of it, in every system and path (a path adds its
+/// integrator's settings).
+struct LoopSettings {
+  int max_intervals = -1;                  ///< stop after this many intervals (e.g. the first 60 s of a golden trace); −1: all
+  std::vector<int> Theta_snapshot_steps;   ///< samples k after whose controller step vec Θ is kept
+  std::function<void(int, int)> progress;  ///< (k, N), once per sample
+  /// false: the samples are not stored, only shown to the caller's observer as they are taken (a
+  /// caller that needs a few numbers per sample then touches a few kB instead of a whole run's
+  /// records, docs/SPEED.md).
+  bool keep_samples = true;
+};
 
 /// The integrator tolerance of a run: the caller's if > 0, else the scenario's
 /// integrator_tolerance if > 0, else the path's default.
@@ -51,6 +66,15 @@ inline bool is_snapshot_step(const std::vector<int>& snapshot_steps, int k) {
 
 /// How a loop ended: whole, stopped early on request, or diverged (the samples so far are kept).
 struct LoopOutcome {
+  bool diverged = false;
+  std::string divergence_reason;
+};
+
+/// What a closed-loop run gives back in every system and path: its samples k = 0..N (up to the
+/// divergence, if it diverged), vec Θ after the requested samples, and how it ended.
+template <class Sample, class ThetaVector> struct LoopRun {
+  std::vector<Sample> samples;
+  std::map<int, ThetaVector> Theta_snapshots;  ///< k → vec Θ after the controller step at k
   bool diverged = false;
   std::string divergence_reason;
 };
@@ -97,6 +121,26 @@ LoopOutcome run_sampled_data_loop(System& system, Integrator& integrator, int N,
     }
   }
   return out;
+}
+
+/// The sampled-data loop with what every run does around it: N from the scenario's intervals and
+/// settings.max_intervals, the stored samples, the Θ snapshots, the progress, and the caller's
+/// observe(sample) after each controller step (the system's controller state is then that of
+/// sample k). Fills the loop part of `run`.
+template <class System, class Integrator, class ThetaVector, class Observe>
+void run_closed_loop(System& system, Integrator& integrator, int scenario_intervals, const typename System::Scalar& Ts,
+                     const LoopSettings& settings, LoopRun<typename System::Sample, ThetaVector>& run,
+                     Observe&& observe) {
+  const int N = run_intervals(scenario_intervals, settings.max_intervals);
+  if (settings.keep_samples) run.samples.reserve(static_cast<size_t>(N) + 1);
+  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, Ts, [&](const typename System::Sample& s) {
+    if (is_snapshot_step(settings.Theta_snapshot_steps, s.k)) run.Theta_snapshots[s.k] = system.Theta_vec();
+    observe(s);
+    if (settings.keep_samples) run.samples.push_back(s);
+    if (settings.progress) settings.progress(s.k, N);
+  });
+  run.diverged = outcome.diverged;
+  run.divergence_reason = outcome.divergence_reason;
 }
 
 }  // namespace rcac

@@ -2,7 +2,7 @@
 #include "rcac/reference/systems/magnetic/system.hpp"
 
 namespace rcac::reference::magnetic {
-template ReferenceRun<long double> simulate<long double>(const Scenario&, const long double&, const RunSettings&);
+template RunResult<long double> simulate<long double>(const Scenario&, const long double&, const LoopSettings&);
 // The heavy pieces that other translation units declare extern (rcac/reference/instantiation.hpp).
 RCAC_REFERENCE_MAGNETIC_RCAC_TEMPLATES(, long double)
 }  // namespace rcac::reference::magnetic

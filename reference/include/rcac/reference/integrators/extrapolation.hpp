@@ -144,4 +144,17 @@ template <class T> class ExtrapolationIntegrator {
   IntegratorStats stats_;
 };
 
+/// What a reference run reports of its integrator: the method, the tolerance and table size it
+/// ran with, its work.
+template <class T> struct ExtrapolationRecord {
+  std::string method;
+  T tolerance = T(0);
+  int max_rows = 0;
+  IntegratorStats stats;
+};
+
+template <class T> ExtrapolationRecord<T> record_of(const ExtrapolationIntegrator<T>& integrator) {
+  return {ExtrapolationIntegrator<T>::method(), integrator.tolerance(), integrator.max_rows(), integrator.stats()};
+}
+
 }  // namespace rcac::reference

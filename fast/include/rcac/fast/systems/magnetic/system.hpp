@@ -4,7 +4,7 @@
 // fixed-size state.
 #pragma once
 
-#include "rcac/fast/dopri5.hpp"
+#include "rcac/fast/closed_loop.hpp"
 #include "rcac/fast/systems/magnetic/environment.hpp"
 #include "rcac/reference/systems/magnetic/system.hpp"
 
@@ -13,23 +13,8 @@ namespace rcac::fast::magnetic {
 using State = Eigen::Matrix<double, reference::magnetic::kStateDim, 1>;
 using Record = reference::magnetic::Sample<double>;
 
-struct FastSettings {
-  double rtol = 0;  ///< 0: the scenario's integrator_tolerance if set, else kDefaultRtol
-  double atol = 0;  ///< 0: the scenario's integrator_tolerance if set, else kDefaultAtol
-  long max_steps_per_interval = 100000;
-  reference::magnetic::RunSettings run;
-};
-
-struct FastRunResult {
-  reference::magnetic::RunResult<double> result;
-  Dopri5Stats integrator;
-  double rtol = 0, atol = 0;
-  long max_steps_per_interval = 0;
-  std::string integrator_method;
-};
-
-/// Integrator defaults of the fast path (as System A's).
-constexpr double kDefaultRtol = 1e-10, kDefaultAtol = 1e-12;
+using FastSettings = FastLoopSettings;
+using FastRunResult = reference::magnetic::Run<double, Dopri5Record>;
 
 FastRunResult simulate(const Scenario& sc, const FastSettings& settings = {});
 

@@ -4,7 +4,7 @@
 // noise draws, the same divergence rules, the same Sample record and trace channels).
 #pragma once
 
-#include "rcac/fast/dopri5.hpp"
+#include "rcac/fast/closed_loop.hpp"
 #include "rcac/fast/systems/sgcmg/types.hpp"
 #include "rcac/reference/systems/sgcmg/system.hpp"
 #include "rcac/scenario/scenario.hpp"
@@ -22,39 +22,20 @@ namespace rcac::fast::sgcmg {
 /// never allocates beyond the vector's reserved storage).
 using Record = reference::sgcmg::Sample<double>;
 
-struct FastSettings {
-  double rtol = 0;  ///< 0: the scenario's integrator_tolerance if set, else 1e-10
-  double atol = 0;  ///< 0: the scenario's integrator_tolerance if set, else 1e-12
-  long max_steps_per_interval = 100000;
-  int max_intervals = -1;                  ///< stop after this many intervals; −1: all
-  bool allow_structured = true;            ///< false: always the dense update (for comparisons)
-  std::vector<int> Theta_snapshot_steps;   ///< steps k after which Θ_{k+1} is kept (allocates there)
-  std::function<void(int, int)> progress;  ///< (k, N), once per sample
-  /// Each sample as it is taken (may be empty). With keep_samples = false the samples are only
-  /// streamed here, not stored: a caller that needs a few numbers per sample then touches a few
-  /// kB instead of ~200 kB (which cost more than the simulation in a whole `rcac run`, docs/SPEED.md).
+struct FastSettings : FastLoopSettings {
+  bool allow_structured = true;  ///< false: always the dense update (for comparisons)
+  /// Each sample as it is taken (may be empty); with keep_samples = false the samples reach only this.
   std::function<void(const Record&)> on_sample;
-  bool keep_samples = true;
   bool keep_P_final = true;  ///< false: FastRunResult::P_final left empty (dense P is 62 kB at n_c = 2)
 };
 
-struct FastRunResult {
-  std::vector<Record> samples;
-  std::map<int, Eigen::VectorXd> Theta_snapshots;
-  bool diverged = false;
-  std::string divergence_reason;
-  Dopri5Stats integrator;
-  double rtol = 0, atol = 0;
-  long max_steps_per_interval = 0;
-  std::string integrator_method;
+struct FastRunResult : LoopRun<Record, Eigen::VectorXd> {
+  Dopri5Record integrator;
   std::string rcac_update;      ///< which update ran, e.g. "structured-svd/symmetric/filtered"
   Eigen::VectorXd Theta_final;  ///< Θ after the last step (dense)
   Eigen::MatrixXd P_final;      ///< P after the last step (dense, converted from the structured form)
 };
 
 FastRunResult simulate(const Scenario& s, const FastSettings& settings = {});
-
-/// Integrator defaults of the fast path.
-constexpr double kDefaultRtol = 1e-10, kDefaultAtol = 1e-12;
 
 }  // namespace rcac::fast::sgcmg

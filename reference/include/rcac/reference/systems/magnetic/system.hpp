@@ -223,57 +223,32 @@ template <class T, class Env, class StateVector, class Block = RcacBlock<T>> cla
   VecX<T> R_Z_diag_, R_U_diag_;
 };
 
-struct RunSettings {
-  int max_intervals = -1;                  ///< stop early; −1: all
-  std::function<void(int, int)> progress;  ///< (k, N), once per sample
-  std::vector<int> Theta_snapshot_steps;   ///< samples k after whose update vec Θ is kept
-};
-
-template <class T> struct RunResult {
-  std::vector<Sample<T>> samples;
-  std::map<int, VecX<T>> Theta_snapshots;  ///< k → vec Θ after the update at k (LoopSystem::Theta_vec)
-  bool diverged = false;
-  std::string divergence_reason;
+/// A run of System B: the loop's samples, Θ snapshots and end (LoopRun), and its integrator's record.
+template <class T, class IntegratorRecord> struct Run : LoopRun<Sample<T>, VecX<T>> {
+  IntegratorRecord integrator;
 };
 
 /// The closed loop of System B with a given environment, integrator and RCAC block type (both
-/// paths call this, with the scenario validated).
+/// paths call this, with the scenario validated); fills the loop part of `run`.
 template <class T, class StateVector, class Block = RcacBlock<T>, class Env, class Integrator>
-RunResult<T> run_loop(const Scenario& sc, Env environment, Integrator& integrator, const RunSettings& settings) {
+void run_loop(const Scenario& sc, Env environment, Integrator& integrator, const LoopSettings& settings,
+              LoopRun<Sample<T>, VecX<T>>& run) {
   LoopSystem<T, Env, StateVector, Block> system(sc, std::move(environment));
-  const int N = run_intervals(sample_intervals(sc), settings.max_intervals);
-  RunResult<T> result;
-  result.samples.reserve(static_cast<size_t>(N) + 1);
-  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& s) {
-    result.samples.push_back(s);
-    if (is_snapshot_step(settings.Theta_snapshot_steps, s.k)) result.Theta_snapshots[s.k] = system.Theta_vec();
-    if (settings.progress) settings.progress(s.k, N);
-  });
-  result.diverged = outcome.diverged;
-  result.divergence_reason = outcome.divergence_reason;
-  return result;
+  run_closed_loop(system, integrator, sample_intervals(sc), T(sc.sample_time_s), settings, run, [](const Sample<T>&) {});
 }
 
 /// Default tolerance of the reference integrator: ε^(5/6), as for System A.
 template <class T> T default_tolerance() { return eps_five_sixths<T>(); }
 
-/// The reference path's run: its own environment and the extrapolation integrator.
-template <class T> struct ReferenceRun {
-  RunResult<T> result;
-  IntegratorStats integrator;
-  T integrator_tolerance;
-  int integrator_max_rows = 0;
-};
+/// A run of the reference path: its own environment and the extrapolation integrator.
+template <class T> using RunResult = Run<T, ExtrapolationRecord<T>>;
 
-template <class T> ReferenceRun<T> simulate(const Scenario& sc, const T& tolerance = T(0), const RunSettings& settings = {}) {
+template <class T> RunResult<T> simulate(const Scenario& sc, const T& tolerance = T(0), const LoopSettings& settings = {}) {
   validate(sc);
-  const T tol = run_tolerance(tolerance, sc.integrator_tolerance, default_tolerance<T>());
-  ExtrapolationIntegrator<T> integrator(tol);
-  ReferenceRun<T> run;
-  run.result = run_loop<T, VecX<T>>(sc, Environment<T>(sc.magnetic()), integrator, settings);
-  run.integrator = integrator.stats();
-  run.integrator_tolerance = tol;
-  run.integrator_max_rows = integrator.max_rows();
+  ExtrapolationIntegrator<T> integrator(run_tolerance(tolerance, sc.integrator_tolerance, default_tolerance<T>()));
+  RunResult<T> run;
+  run_loop<T, VecX<T>>(sc, Environment<T>(sc.magnetic()), integrator, settings, run);
+  run.integrator = record_of(integrator);
   return run;
 }
 
@@ -281,8 +256,8 @@ template <class T> ReferenceRun<T> simulate(const Scenario& sc, const T& toleran
 
 // Compiled once per precision in reference/src/systems/magnetic.
 namespace rcac::reference::magnetic {
-extern template ReferenceRun<double> simulate<double>(const Scenario&, const double&, const RunSettings&);
-extern template ReferenceRun<long double> simulate<long double>(const Scenario&, const long double&, const RunSettings&);
-extern template ReferenceRun<mp50> simulate<mp50>(const Scenario&, const mp50&, const RunSettings&);
-extern template ReferenceRun<mp100> simulate<mp100>(const Scenario&, const mp100&, const RunSettings&);
+extern template RunResult<double> simulate<double>(const Scenario&, const double&, const LoopSettings&);
+extern template RunResult<long double> simulate<long double>(const Scenario&, const long double&, const LoopSettings&);
+extern template RunResult<mp50> simulate<mp50>(const Scenario&, const mp50&, const LoopSettings&);
+extern template RunResult<mp100> simulate<mp100>(const Scenario&, const mp100&, const LoopSettings&);
 }  // namespace rcac::reference::magnetic

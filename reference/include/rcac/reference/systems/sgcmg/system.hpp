@@ -159,21 +159,13 @@ inline std::vector<std::string> trace_column_names(const rcac::sgcmg::Parameters
   return names;
 }
 
-template <class T> struct RunResult {
-  std::vector<Sample<T>> samples;
-  std::map<int, VecX<T>> Theta_snapshots;  ///< Θ_{k+1} after step k, at the requested k
-  bool diverged = false;
-  std::string divergence_reason;
-  IntegratorStats integrator;
-  T integrator_tolerance;
-  int integrator_max_rows = 0;
+/// A run of the reference path: the loop's samples, Θ snapshots and end (LoopRun), and its integrator.
+template <class T> struct RunResult : LoopRun<Sample<T>, VecX<T>> {
+  ExtrapolationRecord<T> integrator;
 };
 
-template <class T> struct RunSettings {
-  T integrator_tolerance = T(0);           ///< 0: default_tolerance<T>()
-  int max_intervals = -1;                  ///< stop early (e.g. first 60 s of a golden trace); −1: all
-  std::vector<int> Theta_snapshot_steps;   ///< steps k after which Θ_{k+1} is kept
-  std::function<void(int, int)> progress;  ///< (k, N), called once per sample
+template <class T> struct RunSettings : LoopSettings {
+  T integrator_tolerance = T(0);  ///< 0: the scenario's integrator_tolerance if set, else default_tolerance<T>()
   /// Called after the RCAC step at k with the controller's state (Θ_{k+1}, P_{k+1}); for checks.
   std::function<void(int, const RcacState<T>&)> on_rcac_step;
 };
@@ -240,6 +232,7 @@ template <class T> class LoopSystem {
   T omega_bound() const { return T(sc_.omega_divergence_bound_rad_s); }
 
   const RcacController<T>& controller() const { return controller_; }
+  const VecX<T>& Theta_vec() const { return controller_.state().Theta; }
 
  private:
   const Scenario& sc_;
@@ -256,22 +249,13 @@ template <class T> class LoopSystem {
 template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T>& settings = {}) {
   validate(sc);
   LoopSystem<T> system(sc);
-  const T tol = run_tolerance(settings.integrator_tolerance, sc.integrator_tolerance, default_tolerance<T>());
-  ExtrapolationIntegrator<T> integrator(tol);
-  const int N = run_intervals(sample_intervals(sc), settings.max_intervals);
-
+  ExtrapolationIntegrator<T> integrator(
+      run_tolerance(settings.integrator_tolerance, sc.integrator_tolerance, default_tolerance<T>()));
   RunResult<T> result;
-  result.integrator_tolerance = tol;
-  result.integrator_max_rows = integrator.max_rows();
-  const LoopOutcome outcome = run_sampled_data_loop(system, integrator, N, T(sc.sample_time_s), [&](const Sample<T>& smp) {
+  run_closed_loop(system, integrator, sample_intervals(sc), T(sc.sample_time_s), settings, result, [&](const Sample<T>& smp) {
     if (settings.on_rcac_step) settings.on_rcac_step(smp.k, system.controller().state());
-    if (is_snapshot_step(settings.Theta_snapshot_steps, smp.k)) result.Theta_snapshots[smp.k] = system.controller().state().Theta;
-    result.samples.push_back(smp);
-    if (settings.progress) settings.progress(smp.k, N);
   });
-  result.diverged = outcome.diverged;
-  result.divergence_reason = outcome.divergence_reason;
-  result.integrator = integrator.stats();
+  result.integrator = record_of(integrator);
   return result;
 }
 
