@@ -27,6 +27,7 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -419,6 +420,7 @@ class PointDealer {
 
  private:
   void compute_on_this_rank();               // one thread's loop
+  void wait_or_stop(const SweepArgs& a);      // the calling thread, until the threads end
   void accept(nlohmann::json point, int rank);  // a finished point: its file, its result, progress
   void keep_failure(std::exception_ptr e);
   void report(bool final);
@@ -431,7 +433,9 @@ class PointDealer {
   std::atomic<size_t> next_{0}, done_{0};
   std::atomic<bool> failed_{false};
   std::exception_ptr failure_;
-  std::mutex mutex_;  // results, failure, first_outcome, progress output
+  std::mutex mutex_;  // results, failure, first_outcome, progress output, running
+  int running_ = 0;   // threads still computing
+  std::condition_variable threads_ended_;
   std::vector<size_t> computed_by_rank_;
   std::optional<RunOutcome> first_outcome_;
   std::chrono::steady_clock::time_point t0_, last_report_;
@@ -469,12 +473,36 @@ double PointDealer::compute(const SweepArgs& a, const SweepSetup& s, OpenSweepDi
   last_report_ = t0_;
   std::vector<std::thread> threads;
   const int jobs = static_cast<int>(std::min<size_t>(static_cast<size_t>(a.jobs), std::max<size_t>(todo_.size(), 1)));
-  for (int t = 0; t < jobs; ++t) threads.emplace_back([this] { compute_on_this_rank(); });
+  running_ = jobs;
+  for (int t = 0; t < jobs; ++t)
+    threads.emplace_back([this] {
+      compute_on_this_rank();
+      std::lock_guard<std::mutex> g(mutex_);
+      --running_;
+      threads_ended_.notify_all();
+    });
   serve_other_ranks();  // this thread answers the other ranks while the threads compute
+  wait_or_stop(a);
   for (std::thread& t : threads) t.join();
   if (failure_) std::rethrow_exception(failure_);
   report(true);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
+void PointDealer::wait_or_stop(const SweepArgs& a) {
+  if (!a.stop_requested) return;
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!threads_ended_.wait_for(lock, std::chrono::milliseconds(100), [this] { return running_ == 0; })) {
+    lock.unlock();
+    const bool stop = a.stop_requested();  // outside the lock: it may wait (for Python's GIL)
+    lock.lock();
+    if (stop && !failed_) {
+      failure_ = std::make_exception_ptr(SweepStopped(
+          "rcac sweep " + s_->d.name + ": stopped; the finished points are kept in " + opened_->dir +
+          "/points (the same sweep run again resumes)"));
+      failed_ = true;
+    }
+  }
 }
 
 void PointDealer::compute_on_this_rank() {

@@ -35,8 +35,8 @@ from . import _core
 
 __version__ = _core.__version__
 # eval is left out so that `from rcac import *` does not hide the built-in eval; use rcac.eval.
-__all__ = ["run", "read_golden", "compare", "scenario", "scenario_names", "precisions",
-           "Trace", "RunResult", "Golden", "InputError", "VerifyError"]
+__all__ = ["run", "sweep", "read_golden", "compare", "scenario", "scenario_names", "precisions",
+           "Trace", "RunResult", "SweepResult", "Golden", "InputError", "VerifyError"]
 
 # A decimal number as the project writes it (and nan, inf, -inf); only these strings become Decimal.
 _NUMBER = _re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|nan|-?inf")
@@ -354,6 +354,73 @@ def run(scenario="nominal", path="reference", precision=None, set=None, toleranc
         if tmp is not None:
             _os.unlink(tmp.name)
     return RunResult(raw, decimal)
+
+
+# ---------------------------------------------------------------- sweeps
+
+def _sweep_cell(text):
+    """A cell of a sweep's table.csv: a number as float, anything else (divergence_reason) as str."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+class SweepResult:
+    """What :func:`sweep` computed and wrote.
+
+    - ``report``: the figures ``rcac sweep`` prints (points, resumed, computed, settled, diverged,
+      the watched metric's smallest value and where, wall_time_s, ...), a dict;
+    - ``dir``: the directory written (table.csv, timing.csv, manifest.json, points/);
+    - ``table``: table.csv as {column: list}, numbers as float (nan where the table says nan),
+      ``divergence_reason`` as str; ``columns``: its columns in order (docs/SWEEPS.md);
+    - ``manifest``: manifest.json as a dict.
+    """
+
+    def __init__(self, report):
+        import csv
+        self.report = report
+        self.dir = report["dir"]
+        with open(_os.path.join(self.dir, "table.csv"), newline="") as f:
+            rows = list(csv.reader(line for line in f if not line.startswith("#")))
+        self.columns = rows[0]
+        self.table = {c: [_sweep_cell(r[i]) for r in rows[1:]] for i, c in enumerate(self.columns)}
+        with open(_os.path.join(self.dir, "manifest.json")) as f:
+            self.manifest = _json.load(f)
+
+    def __len__(self):
+        return self.report["points"]
+
+    def __repr__(self):
+        r = self.report
+        return (f"<rcac.SweepResult {r['name']}, {r['path']} {r['precision']}: {r['points']} points, "
+                f"{r['settled']} settled, {r['diverged']} diverged, in {self.dir}>")
+
+
+def sweep(name, path="fast", precision=None, tolerance=None, step=None, set=None, out=None, jobs=1):
+    """A sweep of section VI, as ``rcac sweep NAME --path P --precision Q --step S --set K=V ... --jobs N --out DIR``.
+
+    name: one of the sweeps ``rcac sweep --help`` lists (angle-sweep, inertia-grid, rotated-inertia,
+        passthrough, misalignment; docs/SWEEPS.md).
+    path, precision, tolerance, set: as for :func:`run` (the path's default is "fast" here, as for
+        the command); set applies at every point, before the swept keys.
+    step: the grid step, in the unit of the sweep's grid (None: the sweep's default).
+    out: the directory to write (default sweep-NAME). Run the same sweep again to resume it:
+        finished points are kept and skipped.
+    jobs: closed loops run at once, one thread each.
+
+    A progress line goes to standard error. Ctrl-C stops the sweep (KeyboardInterrupt) after the
+    points being computed; they are kept, so the same call resumes. Returns a :class:`SweepResult`.
+    Raises InputError naming the bad field.
+
+    Example::
+
+        >>> s = rcac.sweep("passthrough", jobs=2, out="out/passthrough")
+        >>> s.report["settled"], min(s.table["min_singular_value"])
+    """
+    report = _core.sweep(str(name), path, precision or "", _text_arg(tolerance), _text_arg(step), _sets(set),
+                         _os.fspath(out) if out is not None else "", int(jobs))
+    return SweepResult(report)
 
 
 # ---------------------------------------------------------------- golden cases

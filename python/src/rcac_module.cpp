@@ -1,7 +1,7 @@
 // rcac._core: the Python face of the rcac command line (python/rcac/__init__.py wraps it).
 //
 // Every function calls the function the command calls (rcac/engine/commands.hpp): eval_request_text
-// (`rcac eval`), run_command (`rcac run`), read_golden_case (`rcac golden verify`, before its checks)
+// (`rcac eval`), run_command (`rcac run`), sweep_command (`rcac sweep`), read_golden_case (`rcac golden verify`, before its checks)
 // and compare_command (`rcac compare`). JSON crosses the boundary as the text the command prints,
 // so a response is the same dictionary as the command's JSON; trace values cross as the decimal
 // strings of trace.csv, with a float64 view parsed from them (correctly rounded, as Python's float()).
@@ -169,6 +169,56 @@ void bind_run(py::module_& m) {
       "`rcac run` (engine::run_command): summary (JSON text), trace table, Theta snapshots.");
 }
 
+/// `rcac sweep`.
+void bind_sweep(py::module_& m) {
+  m.def(
+      "sweep",
+      [](const std::string& name, const std::string& path, const std::string& precision, const std::string& tolerance,
+         const std::string& step, const std::vector<std::string>& sets, const std::string& out, int jobs) {
+        engine::SweepArgs a;
+        a.name = name;
+        a.path = path;
+        a.precision = precision;
+        a.tolerance = tolerance;
+        a.step = step;
+        a.sets = sets;
+        a.out = out;
+        a.jobs = jobs;
+        a.stop_requested = [] {
+          py::gil_scoped_acquire gil;
+          return PyErr_CheckSignals() != 0;  // Ctrl-C: KeyboardInterrupt is then pending
+        };
+        engine::SweepReport r;
+        try {
+          py::gil_scoped_release nogil;
+          r = engine::sweep_command(a);
+        } catch (const engine::SweepStopped&) {
+          throw py::error_already_set();
+        }
+        py::dict d;
+        d["name"] = r.name;
+        d["path"] = r.path;
+        d["precision"] = r.precision;
+        d["dir"] = r.dir;
+        d["points"] = r.points;
+        d["resumed"] = r.resumed;
+        d["computed"] = r.computed;
+        d["settled"] = r.settled;
+        d["diverged"] = r.diverged;
+        d["jobs"] = r.jobs;
+        d["watched_label"] = r.watched_label;
+        d["watched_unit"] = r.watched_unit;
+        d["smallest_point"] = r.smallest_point;
+        d["smallest"] = r.smallest;
+        d["below_threshold"] = r.below_threshold;
+        d["below"] = r.below;
+        d["wall_time_s"] = r.wall_time_s;
+        return d;
+      },
+      py::arg("name"), py::arg("path"), py::arg("precision"), py::arg("tolerance"), py::arg("step"), py::arg("sets"),
+      py::arg("out"), py::arg("jobs"), "`rcac sweep` (engine::sweep_command): the report.");
+}
+
 /// Reading a golden directory and `rcac compare`.
 void bind_golden_compare(py::module_& m) {
   m.def(
@@ -240,6 +290,7 @@ PYBIND11_MODULE(_core, m) {
   register_errors();
   bind_eval(m);
   bind_run(m);
+  bind_sweep(m);
   bind_golden_compare(m);
   bind_scenarios_and_precisions(m);
 }

@@ -1,4 +1,4 @@
-"""The module answers what the command line answers: eval, run, golden, compare, scenario.
+"""The module answers what the command line answers: eval, run, sweep, golden, compare, scenario.
 
 Fast path and double: bit for bit (dicts equal, floats equal, trace arrays equal as IEEE bits to
 float() of trace.csv). long-double and mp50: digit string for digit string."""
@@ -7,7 +7,11 @@ import json
 import math
 import os
 import shutil
+import signal
+import subprocess
+import sys
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -228,6 +232,60 @@ class Golden(unittest.TestCase):
             self.assertEqual(p.stderr.strip(), "rcac: error: " + str(e.exception))
         finally:
             shutil.rmtree(tmp)
+
+
+class Sweep(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def test_table_and_report_as_the_command(self):
+        a, b = os.path.join(self.tmp, "cli"), os.path.join(self.tmp, "module")
+        printed = cli("sweep", "passthrough", "--step", "2", "--jobs", "2", "--out", a).stdout
+        s = rcac.sweep("passthrough", step=2, jobs=2, out=b)
+        with open(os.path.join(a, "table.csv")) as fa, open(os.path.join(b, "table.csv")) as fb:
+            self.assertEqual(fa.read(), fb.read())  # the same bytes, whatever the process
+        r = s.report
+        self.assertIn(f"rcac sweep passthrough: {r['points']} points (0 resumed, {r['points']} computed)", printed)
+        self.assertIn(f"settled             {r['settled']} of {r['points']}", printed)
+        self.assertIn(f"smallest min sv     {r['smallest']} N m s/rad at point {r['smallest_point']}", printed)
+        self.assertEqual(len(s.table["point"]), r["points"])
+        self.assertEqual(sum(1 for t in s.table["settling_time_s"] if not math.isnan(t)), r["settled"])
+        self.assertEqual((s.manifest["kind"], s.manifest["sweep"]["sweep"]), ("sweep", "passthrough"))
+        again = rcac.sweep("passthrough", step=2, jobs=2, out=b)  # resumed: nothing computed again
+        self.assertEqual((again.report["resumed"], again.report["computed"]), (r["points"], 0))
+
+    def test_bad_input_names_the_field(self):
+        with self.assertRaises(rcac.InputError) as e:
+            rcac.sweep("no-such-sweep", out=os.path.join(self.tmp, "x"))
+        self.assertEqual(e.exception.field, "sweep")
+        with self.assertRaises(rcac.InputError) as e:
+            rcac.sweep("passthrough", step=-1, out=os.path.join(self.tmp, "y"))
+        self.assertEqual(e.exception.field, "step")
+
+    def test_ctrl_c_stops_and_the_same_call_resumes(self):
+        out = os.path.join(self.tmp, "interrupted")
+        call = f"import rcac; rcac.sweep('angle-sweep', jobs=2, out={out!r})"  # 1444 points, about 3 s
+        p = subprocess.Popen([sys.executable, "-c", call], stderr=subprocess.PIPE, text=True)
+        points = os.path.join(out, "points")
+        deadline = time.time() + 60
+        while time.time() < deadline and not (os.path.isdir(points) and len(os.listdir(points)) >= 4):
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("KeyboardInterrupt", err)
+        kept = len(os.listdir(points))
+        s = rcac.sweep("angle-sweep", jobs=2, out=out)
+        self.assertLess(kept, s.report["points"], "every point was computed: Ctrl-C did not stop the sweep (or came after its end)")
+        self.assertEqual(s.report["resumed"], kept)
+        self.assertEqual(s.report["resumed"] + s.report["computed"], s.report["points"])
+        whole = os.path.join(self.tmp, "whole")
+        cli("sweep", "angle-sweep", "--jobs", "2", "--out", whole)
+        with open(os.path.join(out, "table.csv")) as fa, open(os.path.join(whole, "table.csv")) as fb:
+            self.assertEqual(fa.read(), fb.read())
 
 
 class Compare(unittest.TestCase):

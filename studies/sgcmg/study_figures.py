@@ -2,15 +2,14 @@
 """The System A study's figures (the equivalents of the paper's Figs. 6-12) from sweep tables and traces.
 
 Usage (from the repository root, Debian's python3 with python3-matplotlib):
-    PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/study_figures.py --rcac build/cli/rcac --out OUT \
-        [--data DIR] [--jobs 2] [--reuse]
+    PYTHONPATH=build/python /usr/bin/python3 studies/sgcmg/study_figures.py --out OUT [--data DIR] [--jobs 2] [--reuse]
 
-It runs, with the fast path:
-  - the five sweeps (rcac sweep NAME --jobs J --out DIR/sweeps/NAME, with the executable --rcac:
-    the Python module has no sweep), unless --reuse is given and DIR already holds them
-    (DIR/sweeps/NAME/table.csv);
+It runs, with the fast path, through the Python module:
+  - the five sweeps (rcac.sweep(NAME, jobs=J, out=DIR/sweeps/NAME), as rcac sweep), unless --reuse
+    is given and DIR already holds them (DIR/sweeps/NAME/table.csv); a sweep stopped by Ctrl-C
+    resumes where it stopped when the script is run again;
   - the slew, passthrough, gimbal-lock and thrusters scenarios (rcac.run(NAME, path="fast",
-    out=DIR/traces/NAME), the Python module);
+    out=DIR/traces/NAME));
 then draws, as PNG and SVG into --out (default: the current directory):
   study_angle_sweep       settling time and final error against the command angle, per axis
   study_inertia_grid      settling time over the principal-moment grid, one panel per lambda1
@@ -26,7 +25,6 @@ import argparse
 import csv
 import math
 import os
-import subprocess
 
 import matplotlib
 
@@ -171,7 +169,6 @@ def summary(tab):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--rcac", default="build/cli/rcac", help="the rcac executable, for `rcac sweep` only")
     ap.add_argument("--out", default=".", help="where the figures and summary.txt go (default: the current directory)")
     ap.add_argument("--data", default=None, help="where the sweeps and traces go (default: OUT/data)")
     ap.add_argument("--jobs", type=int, default=2)
@@ -182,8 +179,7 @@ def main():
     for s in SWEEPS:
         d = os.path.join(data, "sweeps", s)
         if not (a.reuse and os.path.exists(os.path.join(d, "table.csv"))):
-            # The Python module has no sweep (rcac sweep: the family's points, its table.csv): the executable.
-            subprocess.run([a.rcac, "sweep", s, "--jobs", str(a.jobs), "--out", d], check=True)
+            rcac.sweep(s, jobs=a.jobs, out=d)  # DIR/table.csv, timing.csv, manifest.json
     for s in TRACES:
         d = os.path.join(data, "traces", s)
         if not (a.reuse and os.path.exists(os.path.join(d, "trace.csv"))):

@@ -15,6 +15,7 @@
 #include <iosfwd>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -153,6 +154,14 @@ struct SweepArgs {
   std::vector<std::string> sets;
   std::string out;        ///< empty: sweep-NAME
   int jobs = 1;
+  /// If set, asked by the calling thread every 0.1 s while the points are computed (for example:
+  /// has the user pressed Ctrl-C?). true stops the handing out of points; those computing finish
+  /// and are kept, so the same sweep run again resumes, and sweep_command throws SweepStopped.
+  std::function<bool()> stop_requested;
+};
+/// A sweep stopped by SweepArgs::stop_requested.
+struct SweepStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 /// What `rcac sweep` wrote to dir ({table.csv, timing.csv, manifest.json}), for its report. On an MPI
 /// rank other than 0 the sweep's points are computed for rank 0 and `worker_rank` is set; nothing else.
