@@ -1,6 +1,5 @@
 // The checks of `rcac eval` request keys shared by every component.
 #include "numeric_io.hpp"
-#include "json_keys.hpp"
 
 #include "rcac/common/bytes_text.hpp"
 #include "rcac/common/metrics.hpp"

@@ -131,20 +131,19 @@ Scenario read_scenario(const json& j_given, const Scenario* start) {
   std::visit(
       [&](auto& part) {
         const auto& system_fields = fields(part);
+        const std::vector<std::string> common_keys = schema::keys(common_fields());
+        const std::vector<std::string> system_keys = schema::keys(system_fields);
+        std::vector<std::string> known = {"base"};
+        known.insert(known.end(), common_keys.begin(), common_keys.end());
+        known.insert(known.end(), system_keys.begin(), system_keys.end());
+        if (const auto key = first_unknown_key(j, known)) schema::unknown_key(*key, *key, known);
         for (auto it = j.begin(); it != j.end(); ++it) {
           const std::string& key = it.key();
           if (key == "base") continue;  // applied above
-          bool done = false;
-          for (const auto& f : common_fields())
-            if (f.key == key) f.read(it.value(), key, s), done = true;
-          for (const auto& f : system_fields)
-            if (!done && f.key == key) f.read(it.value(), key, part), done = true;
-          if (!done) {
-            std::vector<std::string> known = {"base"};
-            for (const std::string& k : schema::keys(common_fields())) known.push_back(k);
-            for (const std::string& k : schema::keys(system_fields)) known.push_back(k);
-            schema::unknown_key(key, key, known);
-          }
+          if (std::find(common_keys.begin(), common_keys.end(), key) != common_keys.end())
+            schema::field_of(common_fields(), key).read(it.value(), key, s);
+          else
+            schema::field_of(system_fields, key).read(it.value(), key, part);
         }
       },
       s.system);

@@ -12,8 +12,11 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace rcac {
 
@@ -36,6 +39,19 @@ class JsonSyntaxError : public InputError {
 /// finite number (number overflow ...)". An overflow outside any object or array is named
 /// field_if_unknown. Malformed text is a JsonSyntaxError(field_if_unknown, ...).
 nlohmann::json parse_json_strict(const std::string& text, const std::string& field_if_unknown);
+
+/// The first key of the object j, in j's order, that is in neither allowed nor also_allowed: the
+/// one test behind every "unknown key" error (scenario files, --set, eval requests); each caller
+/// words its own message.
+inline std::optional<std::string> first_unknown_key(const nlohmann::json& j, const std::vector<std::string>& allowed,
+                                                    const std::vector<std::string>& also_allowed = {}) {
+  auto in = [](const std::vector<std::string>& keys, const std::string& key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!in(also_allowed, it.key()) && !in(allowed, it.key())) return it.key();
+  return std::nullopt;
+}
 
 /// x as a JSON number if finite, else "nan", "inf" or "-inf" (the output policy above).
 nlohmann::json json_number(double x);

@@ -9,7 +9,6 @@
 // (field_components_fast.cpp).
 #pragma once
 
-#include "../../json_keys.hpp"
 #include "../../run_support.hpp"
 #include "unit.hpp"
 #include "rcac/reference/systems/magnetic/allocation.hpp"

@@ -3,7 +3,6 @@
 // (fast.cpp). Included by the one translation unit per precision (engine/src/precisions/*.cpp).
 #pragma once
 
-#include "../../json_keys.hpp"
 #include "../../run_support.hpp"
 #include "unit.hpp"
 #include "rcac/common/json.hpp"

@@ -6,10 +6,12 @@
 #pragma once
 
 #include "rcac/common/errors.hpp"
+#include "rcac/common/json.hpp"  // first_unknown_key
 #include "rcac/scenario/inputs.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -89,20 +91,24 @@ std::vector<T> read_list(const json& v, const std::string& path, const std::vect
 /// "unknown key" with the nearest known key named (most unknown keys are typos).
 [[noreturn]] void unknown_key(const std::string& key_path, const std::string& key, const std::vector<std::string>& known);
 
+/// The keys of a table, in its order (the known keys of an object; the documentation test).
+template <class P> std::vector<std::string> keys(const std::vector<Field<P>>& fields) {
+  std::vector<std::string> k;
+  for (const Field<P>& f : fields) k.push_back(f.key);
+  return k;
+}
+
+/// The field of a table with this key (the key known).
+template <class P> const Field<P>& field_of(const std::vector<Field<P>>& fields, const std::string& key) {
+  return *std::find_if(fields.begin(), fields.end(), [&](const Field<P>& f) { return f.key == key; });
+}
+
 /// Applies every key of object j with the matching field; a key without one is an error.
 template <class P> void read_object(const json& j, const std::string& path, const std::vector<Field<P>>& fields, P& part) {
   if (!j.is_object()) fail(path.empty() ? "scenario" : path, "expected a JSON object");
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const Field<P>* f = nullptr;
-    for (const Field<P>& c : fields)
-      if (c.key == it.key()) f = &c;
-    if (!f) {
-      std::vector<std::string> known;
-      for (const Field<P>& c : fields) known.push_back(c.key);
-      unknown_key(member_path(path, it.key()), it.key(), known);
-    }
-    f->read(it.value(), member_path(path, it.key()), part);
-  }
+  const std::vector<std::string> known = keys(fields);
+  if (const auto key = first_unknown_key(j, known)) unknown_key(member_path(path, *key), *key, known);
+  for (auto it = j.begin(); it != j.end(); ++it) field_of(fields, it.key()).read(it.value(), member_path(path, it.key()), part);
 }
 
 /// Every field of part, in the table's order.
@@ -110,13 +116,6 @@ template <class P> json write_object(const std::vector<Field<P>>& fields, const 
   json j = json::object();
   for (const Field<P>& f : fields) j[f.key] = f.write(part);
   return j;
-}
-
-/// The keys of a table, for the documentation test.
-template <class P> std::vector<std::string> keys(const std::vector<Field<P>>& fields) {
-  std::vector<std::string> k;
-  for (const Field<P>& f : fields) k.push_back(f.key);
-  return k;
 }
 
 }  // namespace rcac::schema
