@@ -11,8 +11,12 @@ endif()
 # Typed property suites over the reference scalars: compiled once per precision (property_support.hpp),
 # NAME for long double and NAME_mp50 for 50 digits, so that the quick tier does not wait for mp50.
 set(RCAC_TYPED_SUITES test_reference_rotation_plant test_reference_performance_rcac)
-# GoogleTest filters of the unit tests that stay out of the quick tier (each takes seconds).
-set(RCAC_NOT_QUICK_test_reference_closed_loop "ReferenceClosedLoop.TheUnfilteredControlTermAsPrintedDivergesTheNominalScenario")
+# RCAC_NOT_QUICK_<test>: GoogleTest filters of a unit test's cases that stay out of the quick tier
+# (each takes seconds), set by its system in tests/<system>/tiers.cmake.
+file(GLOB RCAC_TEST_TIER_FRAGMENTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tiers.cmake)
+foreach(fragment ${RCAC_TEST_TIER_FRAGMENTS})
+  include(${fragment})
+endforeach()
 include(GoogleTest)
 function(rcac_unit_test name src)
   add_executable(${name} ${src})
@@ -61,6 +65,8 @@ set_tests_properties(oracles_independence PROPERTIES LABELS "unit;quick")
 # Code names a system only in that system's folders and the registration (docs/ARCHITECTURE.md).
 add_test(NAME layout_system_homes COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_system_homes.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layout_system_homes PROPERTIES LABELS "unit;quick")
+add_test(NAME layout_system_homes_self_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/test_check_system_homes.py)
+set_tests_properties(layout_system_homes_self_test PROPERTIES LABELS "unit;quick")
 # Tests that drive the rcac executable (tests/cli/*.sh, and a system's own in tests/cli/<system>/).
 file(GLOB RCAC_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/*/*.sh)
 foreach(script ${RCAC_CLI_TESTS})

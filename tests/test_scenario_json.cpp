@@ -331,7 +331,7 @@ TEST(ScenarioJson, EveryBadInputIsAnInputErrorNamingItsField) {
       {R"({"plant": "thrusters", "wheels": []})", "initial_gimbal_deg", "must be empty"},
       {R"({"base": "thrusters", "plant": "cmg"})", "wheels", "exactly 4 wheels"},
       // the system, and keys given under both their new and their old name
-      {R"({"system": "other"})", "system", "unknown system \"other\" (known: sgcmg, magnetic)"},
+      {R"({"system": "other"})", "system", "unknown system \"other\" (known: sgcmg, magnetic"},  // and any system registered after them,
       {R"({"system": "other", "base": "nominal"})", "system", "the base scenario is of system \"sgcmg\""},
       {R"({"system": 5})", "system", "expected a string"},
       {R"({"eta_theta": 0.1, "eta_Theta": 0.2})", "eta_Theta", "given twice"},

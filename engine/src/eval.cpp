@@ -23,7 +23,7 @@
 namespace rcac::engine {
 namespace {
 
-/// The built-in scenarios, built once: most requests name one, or none ("nominal"), and building
+/// The built-in scenarios, built once: most requests name one, or none (default_scenario_name()), and building
 /// a scenario costs more than evaluating a fast component.
 const Scenario* cached_builtin_scenario(const std::string& name) {
   static const std::map<std::string, Scenario> builtins = [] {
@@ -38,7 +38,7 @@ const Scenario* cached_builtin_scenario(const std::string& name) {
 /// The request's scenario: a cached built-in one, or one of its own (kept in `own`).
 const Scenario& request_scenario(const nlohmann::json& rq, std::optional<Scenario>& own) {
   const auto it = rq.find("scenario");
-  if (it == rq.end()) return *cached_builtin_scenario("nominal");
+  if (it == rq.end()) return *cached_builtin_scenario(default_scenario_name());
   try {
     if (it->is_string()) {
       if (const Scenario* builtin = cached_builtin_scenario(it->get<std::string>())) return *builtin;

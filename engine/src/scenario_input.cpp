@@ -1,26 +1,11 @@
 // A scenario as the commands take it: a name or file, then --set overrides, then --orbits.
 #include "rcac/engine/commands.hpp"
 
-#include "rcac/common/bytes_text.hpp"
-#include "rcac/common/metrics.hpp"
-#include "rcac/common/noise.hpp"
 #include "rcac/scenario/scenario_json.hpp"
 
-#include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <dirent.h>
-#include <fcntl.h>
-#include <filesystem>
-#include <memory>
+#include <cstdlib>
 #include <optional>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <sys/statvfs.h>
-#include <unistd.h>
 
 
 namespace rcac::engine {

@@ -1,5 +1,5 @@
-// `rcac sweep NAME`: the System A study of section VI (docs/SWEEPS.md) as one closed loop
-// per grid point, on every core, resumable.
+// `rcac sweep NAME`: one closed loop per point of a system's grid (its unit's sweeps;
+// docs/SWEEPS.md), on every core and MPI process, resumable.
 //
 // Layout of --out DIR:
 //   sweep.json         what the sweep is (name, grid, path, precision, --set): a resumed command must match it

@@ -320,7 +320,7 @@ def run(scenario="nominal", path="reference", precision=None, set=None, toleranc
     set: {key: value} overrides, e.g. ``{"duration_s": 1, "options.covariance_update": "joseph"}``
         (or a list of "KEY=VALUE"), applied together and validated, as --set.
     tolerance: integrator tolerance (a number or decimal string), as --tolerance.
-    orbits: System B: the run length in orbits, as --orbits.
+    orbits: for a scenario that flies an orbit, the run length in orbits, as --orbits.
     out: also write DIR/trace.csv and DIR/manifest.json, as --out.
     Theta_steps: steps k at which to keep Θ_{k+1} (result.Theta).
     text: keep the trace's decimal strings (Trace.text / Trace.decimal); default: outside double only.

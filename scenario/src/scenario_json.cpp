@@ -99,10 +99,10 @@ json with_current_keys(json j) {
   return j;
 }
 
-// Without "base", a file starts from the first built-in scenario of its "system" (nominal for
-// sgcmg, orbit-uncontrolled for magnetic), or nominal if it names no system.
+// Without "base", a file starts from the first built-in scenario of its "system", or from
+// default_scenario_name() if it names no system.
 std::string default_base(const json& j) {
-  if (!j.contains("system")) return "nominal";
+  if (!j.contains("system")) return default_scenario_name();
   const std::string system = schema::string_value(j["system"], "system");
   std::string base;
   std::vector<std::string> known;

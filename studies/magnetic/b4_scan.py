@@ -6,7 +6,7 @@ epsilon = 1e-5, alpha = 0.1, n_c = 10, P0 = 100), 10 orbits each.
 
 Two modes.
 
-* Without --out (the first pass, unchanged): the R_U grid of --R_U only; one row per run printed on
+* Without --out (the first pass): the R_U grid of --R_U only; one row per run printed on
   stdout (settling time to phi_eig <= 3 deg for good, phi_eig at the end, the largest |omega_tilde|
   and the largest coil dipole); machine-readable with --json.
 
@@ -274,7 +274,7 @@ def first_pass(a):
              for s in SCENARIOS for R_U in a.R_U.split(",")]
     results = run_pool(a.jobs, tasks, "b4")
     for r, R_U in zip(results, [R_U for s in SCENARIOS for R_U in a.R_U.split(",")]):
-        r["R_U"] = R_U  # the string as given, as before
+        r["R_U"] = R_U  # the string as given
     if a.json:
         print(json.dumps(results))
         return

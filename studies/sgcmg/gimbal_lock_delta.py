@@ -19,7 +19,7 @@ import rcac
 
 
 def run(delta_rad, path, precision):
-    # The --set text of the command, as before: the module parses it as the command does.
+    # The --set text of the command: the module parses it as the command does.
     return rcac.run("gimbal-lock-delta", path=path, precision=precision,
                     set=[f"initial_gimbal_offset_rad=[{delta_rad!r},0,0,0]"]).summary
 

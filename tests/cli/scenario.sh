@@ -5,8 +5,10 @@ source "$2/tests/cli/common.sh"
 
 expect_status 0 "$RCAC" scenario list
 NAMES=$(printf '%s\n' "$OUT" | awk '{print $1}')
-[ "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" = "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock gimbal-lock-delta thrusters misalignment orbit-uncontrolled orbit-pd M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-cylinder-decentralized M2R-arbitrary-averaged M2R-arbitrary-decentralized M2S-sphere-averaged M2S-sphere-decentralized M2S-cylinder-averaged M2S-cylinder-decentralized M2S-arbitrary-averaged M2S-arbitrary-decentralized " ] \
-  || fail "built-in names: $NAMES"
+# The built-ins of the two systems, in registration order (a system registered later lists its own after them).
+case "$(printf '%s\n' "$NAMES" | tr '\n' ' ')" in "nominal angle-sweep slew inertia-grid rotated-inertia passthrough gimbal-lock gimbal-lock-delta thrusters misalignment orbit-uncontrolled orbit-pd M2R-sphere-averaged M2R-sphere-decentralized M2R-cylinder-averaged M2R-cylinder-decentralized M2R-arbitrary-averaged M2R-arbitrary-decentralized M2S-sphere-averaged M2S-sphere-decentralized M2S-cylinder-averaged M2S-cylinder-decentralized M2S-arbitrary-averaged M2S-arbitrary-decentralized "*) ;;
+  *) fail "built-in names: $NAMES" ;;
+esac
 for n in $NAMES; do
   expect_status 0 "$RCAC" scenario show "$n"
   printf '%s\n' "$OUT" > "$TMP/$n.json"
@@ -22,8 +24,7 @@ if j["system"] == "sgcmg":
     for k in ["covariance_update", "control_term", "Theta_for_control", "adapt_during_wait", "thruster_h_sign",
               "gimbal_servo_time_constant_s", "gimbal_servo_B1_term"]:
         assert k in j["options"], k
-else:
-    assert j["system"] == "magnetic", j["system"]
+elif j["system"] == "magnetic":
     for k in ["J_kgm2", "inclination_deg", "orbit_period_s", "epoch_utc", "field_noise_std_nT", "dipole_limit_Am2",
               "dipole_clip", "controller"]:
         assert k in j, k

@@ -6,9 +6,10 @@ true: every file of code (C++, CMake, Python, shell) outside a system's homes th
 (its name in code, comments left out, also as a part of a longer name: sgcmg_run, "magnetic_plant")
 is reported, and the check fails.
 
-A system's homes are the paths with a folder of its name, or a file whose name starts with
-"name." or "name_" (scenario/include/rcac/scenario/systems/sgcmg.hpp, reference/.../systems/sgcmg/,
-tests/sgcmg/, tests/cli/sgcmg/, bench/sgcmg.cpp, bench/sgcmg_python_speed_ratio.sh, oracles/sgcmg/, ...). The systems are the scenario parts of
+A system's homes are the paths with a folder of its name (reference/.../systems/sgcmg/, tests/sgcmg/,
+tests/cli/sgcmg/, oracles/sgcmg/, ...) and, in the folders that hold one file per system
+(FILE_HOME_DIRS), a file whose name starts with "name." or "name_" (scenario/src/systems/sgcmg.cpp,
+bench/sgcmg.cpp, bench/sgcmg_python_speed_ratio.sh); elsewhere a file named so is no home. The systems are the scenario parts of
 scenario/include/rcac/scenario/systems/; the registration is scenario/include/rcac/scenario/systems.hpp.
 EXCEPTIONS below are the places that name systems on purpose, each with its reason.
 
@@ -27,7 +28,6 @@ EXCEPTIONS = {
     "tests/layout/check_system_homes.py": "this check",
     "tests/cli/scenario.sh": "checks `rcac scenario show` of every built-in scenario, each system's keys",
     "tests/install/install_package.sh": "a user's program against the installed package, which holds every system",
-    "tests/oracles/check_independence.py": "names the comparison harnesses that the oracles' rule exempts",
     "tools/migrate_golden_format2.py": "converts System A's golden files of manifest format 1, which predates System B",
     "tools/mutation_check.sh": "names the files of each system that its mutations change",
     "tests/mutation/enclosure_mutation.sh": "names the file of each system that its mutation changes",
@@ -39,6 +39,7 @@ EXCEPTIONS = {
     "tests/docs/check_output_keys.py": "a request per component, its response's keys checked against docs/CLI.md",
     "tests/toolchains/sanitize.sh": "the CLI tests that run under the sanitizers, by name (cli_magnetic_plant among them)",
 }
+FILE_HOME_DIRS = ("scenario/include/rcac/scenario/systems", "scenario/src/systems", "bench")
 CODE = re.compile(r"(\.(cpp|hpp|h|in|py|sh|cmake)|CMakeLists\.txt)$")
 SKIP_DIRS = ("docs/", "golden/", "data/", "examples/", "fuzz/corpus/")
 
@@ -48,6 +49,14 @@ def strip_comments(text, path):
         return "\n".join(line.split("#", 1)[0] if not line.lstrip().startswith("#!") else "" for line in text.splitlines())
     text = re.sub(r"/\*.*?\*/", " ", text, flags=re.S)
     return "\n".join(line.split("//", 1)[0] for line in text.splitlines())
+
+
+def is_home(path, system):
+    """Whether path is in a folder named system, or a file of system's in a folder of FILE_HOME_DIRS."""
+    folder, name = os.path.split(path)
+    if system in folder.split("/"):
+        return True
+    return folder in FILE_HOME_DIRS and re.match(re.escape(system) + r"[._]", name) is not None
 
 
 def main():
@@ -64,8 +73,8 @@ def main():
     for path in files:
         if not CODE.search(path) or path.startswith(SKIP_DIRS) or path in EXCEPTIONS:
             continue
-        if any(re.search(r"(^|/)" + re.escape(s) + r"(/|\.|_[^/]*$)", path) for s in systems):
-            continue  # a system's home
+        if any(is_home(path, s) for s in systems):
+            continue
         full = os.path.join(src, path)
         if not os.path.isfile(full):
             continue

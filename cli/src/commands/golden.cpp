@@ -65,7 +65,7 @@ std::vector<Command> add_golden(CLI::App& app, const CommandContext& c) {
         ->type_name("TOL");
     gen->add_option("--duration", ga.duration, "run length in seconds (whole samples), i.e. --set duration_s=S")
         ->type_name("S");
-    gen->add_option("--orbits", ga.orbits, "System B: run length in orbits, rounded up to whole samples (as for run)")
+    gen->add_option("--orbits", ga.orbits, "for a scenario that flies an orbit: run length in orbits, rounded up to whole samples (as for run)")
         ->type_name("N");
     gen->add_option("--Theta-steps", ga.Theta_steps,
                     "steps k at which Theta_{k+1} (the RCAC parameters) is stored in Theta.csv; default: every tenth of the run")

@@ -63,8 +63,9 @@ std::vector<Command> add_run(CLI::App& app, const CommandContext& c) {
                     "command line). DIR is created if missing; files are written atomically")
         ->type_name("DIR");
     run->add_option("--orbits", ra.orbits,
-                    "System B: the run length in orbits (orbit_period_s, 5615 s by default), rounded up to whole "
-                    "samples: --orbits 10 gives duration_s = 56150, --orbits 1 gives 5620; applied after --set")
+                    "for a scenario that flies an orbit: the run length in orbits of orbit_period_s, rounded up to "
+                    "whole samples (at orbit_period_s = 5615 and sample_time_s = 10: --orbits 10 gives duration_s = "
+                    "56150, --orbits 1 gives 5620); applied after --set")
         ->type_name("N");
     run->add_option("--tolerance", ra.tolerance,
                     "integrator tolerance (relative and absolute per component; decimal, parsed in the working "
@@ -73,8 +74,8 @@ std::vector<Command> add_run(CLI::App& app, const CommandContext& c) {
         ->type_name("TOL");
     run->add_flag("--json", ra.json,
                   "also print the summary as one JSON object on the last line of stdout: settling_time_s (null if it "
-                  "never settles), final_error_deg, min_singular_value, min_singular_value_time_s, steps, diverged, "
-                  "divergence_reason, path, precision, integrator, tolerance, wall_time_s, version, ...");
+                  "never settles), final_error_deg, the system's own figures (above), steps, diverged, "
+                  "divergence_reason, path, precision, integrator, tolerance, wall_time_s, version, ... (docs/CLI.md)");
     run->footer(run_details + "\n\n" + c.status_help);
   }
   return {{run, [args] { return print_run(*args); }}};

@@ -23,19 +23,19 @@
 namespace rcac::engine {
 
 /// load_scenario(name_or_path) then apply_overrides(sets), then, if orbits is not empty (--orbits,
-/// System B only), duration_s = N orbits rounded up to whole samples.
+/// for a system that flies an orbit: orbit_period_s), duration_s = N orbits rounded up to whole samples.
 Scenario load_scenario_with_overrides(const std::string& name_or_path, const std::vector<std::string>& sets,
                                       const std::string& orbits = "");
 
 // ---- run ----
 struct RunArgs {
-  std::string scenario = "nominal";
+  std::string scenario = default_scenario_name();
   std::string path = "reference";
   std::string precision;  ///< empty: the path's default
   std::vector<std::string> sets;
   std::string out;
   std::string tolerance;
-  std::string orbits;  ///< --orbits N (System B): the run length in orbits
+  std::string orbits;  ///< --orbits N (a system that flies an orbit): the run length in orbits
   bool json = false;   ///< --json (printing only)
 };
 
@@ -81,7 +81,7 @@ struct GoldenGenerateArgs {
   std::string precision = "mp50";
   std::string tolerance;
   std::string duration;
-  std::string orbits;       ///< --orbits N (System B): the run length in orbits
+  std::string orbits;       ///< --orbits N (a system that flies an orbit): the run length in orbits
   std::string Theta_steps;  ///< --Theta-steps: steps k at which Θ_{k+1} is stored
   std::string certify_precision = "none";
   std::string certify_tolerance;

@@ -17,7 +17,7 @@
 // The extern declarations hold only where the definitions are linked: RCAC_REFERENCE_EXTERN_TEMPLATES
 // is set by the library rcac_reference (CMake, for everything that links it). Code that uses the
 // header-only target rcac::reference_headers (or rcac::testing) alone instantiates the templates
-// itself, as before.
+// itself.
 #if RCAC_REFERENCE_EXTERN_TEMPLATES
 #define RCAC_FOR_EACH_EXTERN_REFERENCE_SCALAR(M) RCAC_FOR_EACH_REFERENCE_SCALAR(M)
 #else

@@ -13,7 +13,7 @@
 namespace rcac {
 
 struct Scenario {
-  std::string name = "nominal";
+  std::string name = default_scenario_name();
   std::string description;
 
   // ---- Initial state (docs/MODEL.md §7) ----

@@ -29,7 +29,14 @@ template <class F> void for_each_system(F&& f) {
   for_each_system_impl(f, std::make_index_sequence<std::variant_size_v<SystemParameters>>{});
 }
 
-/// A system whose scenario part P declares orbit_period_of(const P&) flies an orbit (System B).
+/// The scenario of a command that names none, and the base of a scenario file that names no
+/// system: the first built-in scenario of the first registered system.
+inline const std::string& default_scenario_name() {
+  static const std::string name = builtin_names(std::variant_alternative_t<0, SystemParameters>{}).front();
+  return name;
+}
+
+/// A system whose scenario part P declares orbit_period_of(const P&) flies an orbit.
 template <class P, class = void> struct HasOrbit : std::false_type {};
 template <class P>
 struct HasOrbit<P, std::void_t<decltype(orbit_period_of(std::declval<const P&>()))>> : std::true_type {};

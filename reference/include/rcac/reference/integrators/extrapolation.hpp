@@ -25,6 +25,10 @@ struct IntegratorStats {
   int max_rows_used = 0;
 };
 
+/// The reference path's default tolerance, every system: ε^(5/6), e.g. 1e-16 in long double,
+/// 1e-42 in mp50, 1e-84 in mp100 (docs/MODEL.md §5).
+template <class T> T default_extrapolation_tolerance() { return eps_five_sixths<T>(); }
+
 template <class T> class ExtrapolationIntegrator {
  public:
   /// tolerance: relative and absolute per component; max_rows: rows of the extrapolation table.

@@ -1,7 +1,7 @@
 // System B in the fast path (double): the one loop of reference/.../systems/magnetic/system.hpp
-// with the fast path's own environment (the field by GeographicLib, the Earth rotation angle by
-// ERFA; environment.hpp), its own RCAC block (rcac_block.hpp) and Dormand–Prince 5(4) on a
-// fixed-size state.
+// with the fast path's own environment (environment.hpp: the field by Cunningham's recursion,
+// field.hpp, the Earth rotation angle by ERFA), the reference RCAC block with the fast kernels
+// (rcac_block.hpp) and Dormand–Prince 5(4) on a fixed-size state.
 #pragma once
 
 #include "rcac/fast/closed_loop.hpp"

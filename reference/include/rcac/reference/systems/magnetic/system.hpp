@@ -237,15 +237,13 @@ void run_loop(const Scenario& sc, Env environment, Integrator& integrator, const
   run_closed_loop(system, integrator, sample_intervals(sc), T(sc.sample_time_s), settings, run, [](const Sample<T>&) {});
 }
 
-/// Default tolerance of the reference integrator: ε^(5/6), as for System A.
-template <class T> T default_tolerance() { return eps_five_sixths<T>(); }
 
 /// A run of the reference path: its own environment and the extrapolation integrator.
 template <class T> using RunResult = Run<T, ExtrapolationRecord<T>>;
 
 template <class T> RunResult<T> simulate(const Scenario& sc, const T& tolerance = T(0), const LoopSettings& settings = {}) {
   validate(sc);
-  ExtrapolationIntegrator<T> integrator(run_tolerance(tolerance, sc.integrator_tolerance, default_tolerance<T>()));
+  ExtrapolationIntegrator<T> integrator(run_tolerance(tolerance, sc.integrator_tolerance, default_extrapolation_tolerance<T>()));
   RunResult<T> run;
   run_loop<T, VecX<T>>(sc, Environment<T>(sc.magnetic()), integrator, settings, run);
   run.integrator = record_of(integrator);

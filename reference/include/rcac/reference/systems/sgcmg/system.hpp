@@ -165,13 +165,11 @@ template <class T> struct RunResult : LoopRun<Sample<T>, VecX<T>> {
 };
 
 template <class T> struct RunSettings : LoopSettings {
-  T integrator_tolerance = T(0);  ///< 0: the scenario's integrator_tolerance if set, else default_tolerance<T>()
+  T integrator_tolerance = T(0);  ///< 0: the scenario's integrator_tolerance if set, else default_extrapolation_tolerance<T>()
   /// Called after the RCAC step at k with the controller's state (Θ_{k+1}, P_{k+1}); for checks.
   std::function<void(int, const RcacState<T>&)> on_rcac_step;
 };
 
-/// Default tolerance: ε^(5/6), e.g. 1e-16 in long double, 1e-42 in mp50, 1e-84 in mp100.
-template <class T> T default_tolerance() { return eps_five_sixths<T>(); }
 
 /// σ_min(B_CMG) (3 × n).
 template <class T> T min_singular_value(const MatX<T>& B) {
@@ -250,7 +248,7 @@ template <class T> RunResult<T> simulate(const Scenario& sc, const RunSettings<T
   validate(sc);
   LoopSystem<T> system(sc);
   ExtrapolationIntegrator<T> integrator(
-      run_tolerance(settings.integrator_tolerance, sc.integrator_tolerance, default_tolerance<T>()));
+      run_tolerance(settings.integrator_tolerance, sc.integrator_tolerance, default_extrapolation_tolerance<T>()));
   RunResult<T> result;
   run_closed_loop(system, integrator, sample_intervals(sc), T(sc.sample_time_s), settings, result, [&](const Sample<T>& smp) {
     if (settings.on_rcac_step) settings.on_rcac_step(smp.k, system.controller().state());
