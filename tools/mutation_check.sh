@@ -26,7 +26,7 @@ mutations=(
   "refit-regularization|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/setConstant(T(1) \/ sqrt(P0))/setConstant(T(1) \/ P0)/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Refit*"
   "rls-mirror-dropped|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/    P.row(j).tail(dim - j - 1) = P.col(j).tail(dim - j - 1).transpose();//|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=*Rls*"
   "fast-rls-unit-term|fast/src/systems/magnetic/rcac_block.cpp|s/UnitTerm ? 1.0 + phiPphi : phiPphi/UnitTerm ? phiPphi : phiPphi/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticRcacFast.Rls*"
-  "fast-block-regressor-index|fast/src/systems/magnetic/rcac_block.cpp|s/= z_\[i + 1\];/= z_[i];/|test_magnetic_plant|./tests/test_magnetic_plant --gtest_filter=MagneticRcacFast.Block*"
+  "block-regressor-index|reference/include/rcac/reference/systems/magnetic/rcac.hpp|s/= z_\[i + 1\];/= z_[i];/|rcac|./cli/rcac golden verify --precision long-double --samples 20 ../golden/M2R-arbitrary-averaged-2orbits"
   "rls-weight|reference/include/rcac/reference/systems/sgcmg/rcac.hpp|s/-(c.eta_z \/ (c.eta_z + c.eta_u)) \* (z - u_f)/-(z - u_f)/|test_reference_performance_rcac|./tests/test_reference_performance_rcac --gtest_filter=*/long_double.*"
 )
 

@@ -44,13 +44,7 @@ nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
       f::cmg_rhs(plant, x, u, xdot);
       f::CmgMatrices m;
       f::cmg_matrices(plant, gimbal_angle, pr.omega, m);
-      out["R_dot"] = matrix_json(f::state_R(xdot));
-      out["omega_dot"] = vector_json(f::state_omega(xdot));
-      out["gimbal_angle_dot"] = vector_json(f::state_gimbal_angle(xdot));
-      out["J"] = matrix_json(m.J);
-      out["B1"] = matrix_json(m.B1);
-      out["B2"] = matrix_json(m.B2);
-      out["B_cmg"] = matrix_json(m.B_cmg);
+      put_cmg_plant_response(out, f::state_R(xdot), f::state_omega(xdot), f::state_gimbal_angle(xdot), m);
     } else {
       const f::ThrusterPlant plant = f::make_thruster_plant(p);
       const f::Vec3 u = pr.u;
@@ -58,9 +52,7 @@ nlohmann::json eval_fast(const nlohmann::json& rq, const Scenario& sc) {
       Eigen::Map<f::Mat3>(x.data()) = pr.R;
       x.segment<3>(9) = pr.omega;
       f::thruster_rhs(plant, x, u, xdot);
-      out["R_dot"] = matrix_json(f::state_R(xdot));
-      out["omega_dot"] = vector_json(f::state_omega(xdot));
-      out["J"] = matrix_json(plant.J_B);
+      put_plant_response(out, f::state_R(xdot), f::state_omega(xdot), plant.J_B);
     }
   });
 }

@@ -87,6 +87,24 @@ inline void check_plant_state(const nlohmann::json& state, bool cmg) {
                                               (cmg ? ")" : "; the thruster plant has no gimbals)"));
 }
 
+/// The plant component's response (docs/CLI.md), written from either path's parts of ẋ: Ṙ_B and ω̇,
+/// and with CMGs θ̇ and the matrices of (A.9–A.15) (members J, B1, B2, B_cmg in both paths).
+template <class Rdot, class OmegaDot, class J>
+void put_plant_response(nlohmann::json& out, const Rdot& R_dot, const OmegaDot& omega_dot, const J& J_B) {
+  out["R_dot"] = matrix_json(R_dot);
+  out["omega_dot"] = vector_json(omega_dot);
+  out["J"] = matrix_json(J_B);
+}
+template <class Rdot, class OmegaDot, class ThetaDot, class Matrices>
+void put_cmg_plant_response(nlohmann::json& out, const Rdot& R_dot, const OmegaDot& omega_dot,
+                            const ThetaDot& gimbal_angle_dot, const Matrices& m) {
+  put_plant_response(out, R_dot, omega_dot, m.J);
+  out["gimbal_angle_dot"] = vector_json(gimbal_angle_dot);
+  out["B1"] = matrix_json(m.B1);
+  out["B2"] = matrix_json(m.B2);
+  out["B_cmg"] = matrix_json(m.B_cmg);
+}
+
 /// What the plant component is given: the state (R_B, ω, θ) and the held control u.
 template <class T> struct PlantRequest {
   Mat3<T> R;
@@ -157,18 +175,11 @@ template <class T> nlohmann::json eval_reference(const nlohmann::json& rq, const
   return eval<T>(rq, sc, [&](const PlantRequest<T>& pr, nlohmann::json& out) {
     const ref::Plant<T> plant = ref::make_plant<T>(sc.sgcmg());
     const VecX<T> xdot = plant.rhs(ref::pack_state<T>(pr.R, pr.omega, pr.gimbal_angle), pr.u);
-    out["R_dot"] = matrix_json(ref::state_R(xdot));
-    out["omega_dot"] = vector_json(ref::state_omega(xdot));
-    if (plant.variant == Variant::Cmg) {
-      out["gimbal_angle_dot"] = vector_json(ref::state_gimbal_angle(xdot));
-      const ref::CmgMatrices<T> m = ref::cmg_matrices(plant.cmg, pr.gimbal_angle, pr.omega);
-      out["J"] = matrix_json(m.J);
-      out["B1"] = matrix_json(m.B1);
-      out["B2"] = matrix_json(m.B2);
-      out["B_cmg"] = matrix_json(m.B_cmg);
-    } else {
-      out["J"] = matrix_json(plant.thrusters.J_B);
-    }
+    if (plant.variant == Variant::Cmg)
+      put_cmg_plant_response(out, ref::state_R(xdot), ref::state_omega(xdot), ref::state_gimbal_angle(xdot),
+                             ref::cmg_matrices(plant.cmg, pr.gimbal_angle, pr.omega));
+    else
+      put_plant_response(out, ref::state_R(xdot), ref::state_omega(xdot), plant.thrusters.J_B);
   });
 }
 
