@@ -31,7 +31,7 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-IGRF_FILE = os.path.normpath(os.path.join(HERE, "..", "..", "data", "igrf", "igrf14coeffs.txt"))
+IGRF_FILE = os.path.normpath(os.path.join(HERE, "..", "..", "data", "magnetic", "igrf", "igrf14coeffs.txt"))
 
 MU_EARTH = 3.986004418e14      # m^3/s^2 (MODEL.md 8.2)
 A_REF_KM = 6371.2              # IGRF reference radius

@@ -40,7 +40,7 @@ struct CheckValue {
 };
 
 std::vector<CheckValue> check_values() {
-  std::istringstream in(read_project_file("data/igrf/CHECK_VALUES.md"));
+  std::istringstream in(read_project_file("data/magnetic/igrf/CHECK_VALUES.md"));
   std::vector<CheckValue> out;
   for (std::string line; std::getline(in, line);) {
     if (line.size() < 2 || line[0] != '|' || !std::isdigit(static_cast<unsigned char>(line[2]))) continue;
@@ -79,9 +79,9 @@ Geodetic geocentric_to_geodetic(LD radius_km, LD colat_rad) {
 }
 
 TEST(MagneticTable, EmbeddedTextIsTheProjectCopyWithItsRecordedMd5) {
-  EXPECT_EQ(std::string(rcac::magnetic::igrf14_text()), read_project_file("data/igrf/igrf14coeffs.txt"));
+  EXPECT_EQ(std::string(rcac::magnetic::igrf14_text()), read_project_file("data/magnetic/igrf/igrf14coeffs.txt"));
   EXPECT_EQ(std::string(rcac::magnetic::igrf14_md5()), "3606931c15c9234d9ba8e2e91b729cb0");
-  EXPECT_NE(read_project_file("data/igrf/SOURCE.md").find("3606931c15c9234d9ba8e2e91b729cb0"), std::string::npos);
+  EXPECT_NE(read_project_file("data/magnetic/igrf/SOURCE.md").find("3606931c15c9234d9ba8e2e91b729cb0"), std::string::npos);
 }
 
 TEST(MagneticTable, ParsesEveryRowAndTheFactsOfSourceMd) {

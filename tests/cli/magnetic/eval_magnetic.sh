@@ -1,12 +1,12 @@
 # `rcac eval` for System B's components `igrf` and `orbit` (engine/src/systems/magnetic/field_components.hpp):
-# the published IGRF-14 check values (data/igrf/CHECK_VALUES.md) to 0.01 nT in both paths and every
+# the published IGRF-14 check values (data/magnetic/igrf/CHECK_VALUES.md) to 0.01 nT in both paths and every
 # eval precision, reference against fast, the frames, the Table 1 orbit (radius, period, Earth
 # rotation), mp50 decimal strings, and each bad request.
 # Usage: bash eval_magnetic.sh RCAC SOURCE_DIR
 set -u
 source "$2/tests/cli/common.sh"
 
-python3 - "$RCAC" "$SRC/data/igrf/CHECK_VALUES.md" <<'PY' || fail "eval igrf/orbit"
+python3 - "$RCAC" "$SRC/data/magnetic/igrf/CHECK_VALUES.md" <<'PY' || fail "eval igrf/orbit"
 import json, math, random, subprocess, sys
 from decimal import Decimal, getcontext
 rcac, check_file = sys.argv[1], sys.argv[2]

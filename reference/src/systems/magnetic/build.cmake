@@ -1,7 +1,7 @@
 # System B's build fragment of the reference path (included by the top-level CMakeLists.txt): the
-# IGRF-14 table, data/igrf/igrf14coeffs.txt embedded at build time (so binaries stand alone) with
+# IGRF-14 table, data/magnetic/igrf/igrf14coeffs.txt embedded at build time (so binaries stand alone) with
 # its parser, as the library rcac_igrf_table that the reference headers and the fast field read.
-set(RCAC_IGRF14_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/igrf/igrf14coeffs.txt)
+set(RCAC_IGRF14_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/magnetic/igrf/igrf14coeffs.txt)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RCAC_IGRF14_FILE})
 file(READ ${RCAC_IGRF14_FILE} RCAC_IGRF14_TEXT)
 file(MD5 ${RCAC_IGRF14_FILE} RCAC_IGRF14_MD5)

@@ -3,7 +3,7 @@
 // The field is B = −∇V with the scalar potential (geocentric spherical r, θ = colatitude, λ = east
 // longitude; reference radius a = 6371.2 km)
 //   V(r, θ, λ) = a Σ_{n=1}^{13} (a/r)^{n+1} Σ_{m=0}^{n} (g_n^m cos mλ + h_n^m sin mλ) P_n^m(cos θ),
-// where g, h are the Gauss coefficients of the table data/igrf/igrf14coeffs.txt (nT) and P_n^m the
+// where g, h are the Gauss coefficients of the table data/magnetic/igrf/igrf14coeffs.txt (nT) and P_n^m the
 // Schmidt semi-normalized associated Legendre functions. Components are returned as the IGRF
 // software does: X = north = −B_θ, Y = east = B_φ, Z = down = −B_r, in nT.
 //

@@ -1,5 +1,5 @@
 // The IGRF coefficient table (System B field, docs/MODEL.md §8) as text: the project's copy
-// data/igrf/igrf14coeffs.txt, embedded at build time, and a parser that keeps every number as
+// data/magnetic/igrf/igrf14coeffs.txt, embedded at build time, and a parser that keeps every number as
 // its decimal text so that each path converts it once, directly into its own scalar type
 // (the 50-digit reference then holds the published decimal values, not their double roundings).
 #pragma once
@@ -26,7 +26,7 @@ struct IgrfTable {
   std::vector<IgrfRow> rows;        ///< every (g, n, m) with 0 ≤ m ≤ n and (h, n, m) with m ≥ 1, once each
 };
 
-/// The text of data/igrf/igrf14coeffs.txt as built into the library.
+/// The text of data/magnetic/igrf/igrf14coeffs.txt as built into the library.
 std::string_view igrf14_text();
 /// MD5 of that text, computed by CMake when it embedded the file (provenance check against SOURCE.md).
 std::string_view igrf14_md5();
