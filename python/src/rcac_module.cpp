@@ -29,6 +29,13 @@ namespace {
 // std::exception, so no catch inside the engines takes it for a numerical failure.
 struct Interrupted {};
 
+/// Whether Python has a pending signal (Ctrl-C), checked from any thread: KeyboardInterrupt is then
+/// set, for py::error_already_set to raise once the engine has returned.
+bool interrupt_pending() {
+  py::gil_scoped_acquire gil;
+  return PyErr_CheckSignals() != 0;
+}
+
 // The exception classes of rcac/_errors.py (InputError(field, reason) subclasses ValueError).
 py::handle input_error_type, verify_error_type;
 
@@ -140,8 +147,7 @@ void bind_run(py::module_& m) {
         opt.trace_rows = true;
         opt.Theta_steps = Theta_steps;
         opt.progress = [](int, int) {
-          py::gil_scoped_acquire gil;
-          if (PyErr_CheckSignals() != 0) throw Interrupted{};
+          if (interrupt_pending()) throw Interrupted{};
         };
         std::optional<engine::RunResult> r;
         try {
@@ -184,10 +190,7 @@ void bind_sweep(py::module_& m) {
         a.sets = sets;
         a.out = out;
         a.jobs = jobs;
-        a.stop_requested = [] {
-          py::gil_scoped_acquire gil;
-          return PyErr_CheckSignals() != 0;  // Ctrl-C: KeyboardInterrupt is then pending
-        };
+        a.stop_requested = interrupt_pending;
         engine::SweepReport r;
         try {
           py::gil_scoped_release nogil;
